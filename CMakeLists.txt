@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+project(prisme VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PRISME_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PRISME_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(PRISME_WERROR "Treat warnings as errors" OFF)
+
+# Every dependency is a Debian 12 package found through its own CMake config.
+find_package(embree 3 REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(OpenColorIO 2.1 REQUIRED)
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+set(PRISME_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+if(PRISME_WERROR)
+  list(APPEND PRISME_WARNINGS -Werror)
+endif()
+
+# Spectral data and the Jakob-Hanika table are embedded into the binary so it runs
+# from any directory; see cmake/EmbedFiles.cmake.
+include(cmake/EmbedFiles.cmake)
+file(GLOB PRISME_SPECTRA CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/spectra/*.spd ${CMAKE_SOURCE_DIR}/spectra/*.csv)
+prisme_embed_files(OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_spectra.cpp
+                   NAMESPACE prisme::embedded FILES ${PRISME_SPECTRA})
+
+file(GLOB_RECURSE PRISME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER PRISME_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+list(FILTER PRISME_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
+
+add_library(prisme_data STATIC ${CMAKE_BINARY_DIR}/generated/embedded_spectra.cpp)
+target_include_directories(prisme_data PUBLIC ${CMAKE_SOURCE_DIR}/src)
+
+add_library(prisme_lib STATIC ${PRISME_SOURCES})
+target_include_directories(prisme_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(prisme_lib PRIVATE ${PRISME_WARNINGS})
+target_compile_definitions(prisme_lib PUBLIC PRISME_VERSION="${PROJECT_VERSION}"
+                           GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(prisme_lib PUBLIC prisme_data embree OpenEXR::OpenEXR OpenColorIO::OpenColorIO
+                      glm::glm tinyobjloader::tinyobjloader TBB::tbb CLI11::CLI11 PNG::PNG
+                      Threads::Threads)
+
+add_executable(prisme src/app/main.cpp)
+target_compile_options(prisme PRIVATE ${PRISME_WARNINGS})
+target_link_libraries(prisme PRIVATE prisme_lib)
+
+if(PRISME_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE PRISME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(prisme_tests ${PRISME_TEST_SOURCES})
+  target_compile_options(prisme_tests PRIVATE ${PRISME_WARNINGS})
+  target_compile_definitions(prisme_tests PRIVATE PRISME_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             PRISME_BINARY="$<TARGET_FILE:prisme>")
+  target_link_libraries(prisme_tests PRIVATE prisme_lib GTest::gtest GTest::gtest_main)
+  add_dependencies(prisme_tests prisme)
+  include(GoogleTest)
+  gtest_discover_tests(prisme_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
+if(PRISME_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB PRISME_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cpp)
+  foreach(src ${PRISME_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE ${PRISME_WARNINGS})
+    target_compile_definitions(${name} PRIVATE PRISME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_link_libraries(${name} PRIVATE prisme_lib benchmark::benchmark)
+  endforeach()
+endif()
