@@ -1,0 +1,31 @@
+#pragma once
+// Errors that point at the user's input: file:line:column, the offending line and a
+// caret under the column, in the style of a compiler diagnostic.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace prisme {
+
+struct SourceLocation {
+  std::string file;  // path as the user gave it, or "<string>"
+  int line = 0;      // 1-based; 0 means "whole file"
+  int column = 0;    // 1-based; 0 means "whole line"
+};
+
+// Formats "file:line:col: error: message" followed, when sourceLine is not empty, by
+// the line itself and a caret under the column.
+std::string formatDiagnostic(const SourceLocation& where, std::string_view message,
+                             std::string_view sourceLine = {});
+
+// Returns line `line` (1-based) of text without its line ending, or "" when out of range.
+std::string_view lineOf(std::string_view text, int line);
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+  Error(const SourceLocation& where, std::string_view message, std::string_view sourceLine = {})
+      : std::runtime_error(formatDiagnostic(where, message, sourceLine)) {}
+};
+
+}  // namespace prisme
