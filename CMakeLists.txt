@@ -16,7 +16,15 @@ option(PRISME_WERROR "Treat warnings as errors" OFF)
 # Every dependency is a Debian 12 package found through its own CMake config.
 find_package(embree 3 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
-find_package(OpenColorIO 2.1 REQUIRED)
+# Debian 12 installs OpenColorIOConfig.cmake directly in /usr/share/cmake, outside the
+# default search layout, hence the hint.
+find_package(OpenColorIO 2.1 REQUIRED HINTS /usr/share/cmake)
+# ...and its targets file then computes an empty prefix, so the include directory it
+# declares is "/include"; the headers are in /usr/include/OpenColorIO.
+get_target_property(_ocio_inc OpenColorIO::OpenColorIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_ocio_inc STREQUAL "/include")
+  set_target_properties(OpenColorIO::OpenColorIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
+endif()
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TBB REQUIRED)

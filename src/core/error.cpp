@@ -1,26 +1,28 @@
 #include "core/error.h"
 
+#include <sstream>
+
 namespace prisme {
 
 std::string formatDiagnostic(const SourceLocation& where, std::string_view message,
                              std::string_view sourceLine) {
-  std::string out = where.file.empty() ? std::string("<input>") : where.file;
-  if (where.line > 0) out += ":" + std::to_string(where.line);
-  if (where.line > 0 && where.column > 0) out += ":" + std::to_string(where.column);
-  out += ": error: ";
-  out += message;
+  // Built with a stream: GCC 12 warns falsely (-Wrestrict) on chained string '+'.
+  std::ostringstream out;
+  out << (where.file.empty() ? std::string_view("<input>") : std::string_view(where.file));
+  if (where.line > 0) out << ':' << where.line;
+  if (where.line > 0 && where.column > 0) out << ':' << where.column;
+  out << ": error: " << message;
   if (!sourceLine.empty()) {
-    out += "\n  ";
-    out += sourceLine;
+    out << "\n  " << sourceLine;
     if (where.column > 0) {
-      out += "\n  ";
+      out << "\n  ";
       // Keep tabs so the caret lines up with the line as the terminal shows it.
       for (int i = 0; i + 1 < where.column && i < static_cast<int>(sourceLine.size()); ++i)
-        out += sourceLine[i] == '\t' ? '\t' : ' ';
-      out += '^';
+        out << (sourceLine[i] == '\t' ? '\t' : ' ');
+      out << '^';
     }
   }
-  return out;
+  return out.str();
 }
 
 std::string_view lineOf(std::string_view text, int line) {

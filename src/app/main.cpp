@@ -1,0 +1,25 @@
+// prisme: a spectral ray tracer. Subcommands are defined one per file in src/app/.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/spectrum_command.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"prisme " PRISME_VERSION " - a spectral ray tracer"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("prisme ") + PRISME_VERSION);
+  prisme::app::addSpectrumCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const prisme::Error& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "prisme: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

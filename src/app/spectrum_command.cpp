@@ -1,0 +1,100 @@
+#include "app/spectrum_command.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "spectral/cie.h"
+#include "spectral/colorimetry.h"
+#include "spectral/representation_dispatch.h"
+#include "spectral/spectrum_library.h"
+
+namespace prisme::app {
+namespace {
+
+struct SpectrumOptions {
+  std::string name;
+  std::string illuminant = "d65";
+  std::string representation = "full:5";
+};
+
+CurvePtr resolve(const std::string& nameOrPath) {
+  if (hasNamedSpectrum(nameOrPath)) return namedSpectrum(nameOrPath);
+  if (std::filesystem::exists(nameOrPath)) return loadSpectrumCurve(nameOrPath);
+  return namedSpectrum(nameOrPath);  // throws, listing the known names
+}
+
+bool isEmitter(const std::string& nameOrPath) {
+  if (!hasNamedSpectrum(nameOrPath)) return false;
+  const auto& header = embeddedTable(nameOrPath).header;
+  auto it = header.find("kind");
+  return it != header.end() && it->second == "illuminant";
+}
+
+void run(const SpectrumOptions& o) {
+  CurvePtr curve = resolve(o.name);
+  CurvePtr light = resolve(o.illuminant);
+  bool emitter = isEmitter(o.name);
+  RepresentationSpec spec = RepresentationSpec::parse(o.representation);
+  // Through the representation: project the colour signal (reflectance x illuminant, or
+  // the emitter itself), then back to XYZ, normalised so the illuminant has Y = 1.
+  Vec3d xyz = withRepresentation(spec, [&](const auto& repr) {
+    auto wl = repr.sampleWavelengths(0.5f);
+    if constexpr (std::decay_t<decltype(repr)>::kFixedWavelengths) {
+      auto e = repr.project(*light, CurveRole::Emission, wl);
+      double white = repr.toXyz(e, wl).y;
+      if (emitter) return repr.toXyz(repr.project(*curve, CurveRole::Emission, wl), wl) /
+                          repr.toXyz(repr.project(*curve, CurveRole::Emission, wl), wl).y;
+      return repr.toXyz(repr.project(*curve, CurveRole::Reflectance, wl) * e, wl) / white;
+    } else {
+      // Stochastic: average many independent wavelength sets (stratified u).
+      Vec3d sum(0.0), white(0.0);
+      const int n = 4096;
+      for (int i = 0; i < n; ++i) {
+        auto w = repr.sampleWavelengths((static_cast<float>(i) + 0.5f) / n);
+        auto e = repr.project(*light, CurveRole::Emission, w);
+        auto s = emitter ? repr.project(*curve, CurveRole::Emission, w)
+                         : repr.project(*curve, CurveRole::Reflectance, w) * e;
+        sum += repr.toXyz(s, w);
+        white += repr.toXyz(emitter ? s : e, w);
+      }
+      return sum / white.y;
+    }
+  });
+  color::Xyy xyy = color::xyzToXyy(xyz);
+  Vec3d whiteXyz = emitter ? xyz / xyz.y : spectrumToXyz(*light) / spectrumToXyz(*light).y;
+  Vec3d lab = color::xyzToLab(xyz, whiteXyz);
+  Vec3d rgb = color::xyzToLinearSrgb() * xyz;
+  Vec3d encoded = color::linearToSrgbEncoded(glm::clamp(rgb, 0.0, 1.0));
+  std::cout << std::fixed << std::setprecision(5);
+  std::cout << "spectrum      " << curve->describe() << (emitter ? " (emitter)" : " (reflectance)")
+            << "\n";
+  if (!emitter) std::cout << "illuminant    " << light->describe() << "\n";
+  std::cout << "representation " << spec.name() << "\n";
+  std::cout << "XYZ           " << xyz.x << " " << xyz.y << " " << xyz.z << "\n";
+  std::cout << "xyY           " << xyy.x << " " << xyy.y << " " << xyy.Y << "\n";
+  std::cout << "CIELAB        " << lab.x << " " << lab.y << " " << lab.z << "  (white: "
+            << (emitter ? "itself" : "the illuminant") << ")\n";
+  std::cout << "linear sRGB   " << rgb.x << " " << rgb.y << " " << rgb.z
+            << "  (Rec.709 primaries, D65 white, no adaptation)\n";
+  std::cout << "sRGB 8-bit    " << static_cast<int>(std::lround(encoded.x * 255)) << " "
+            << static_cast<int>(std::lround(encoded.y * 255)) << " "
+            << static_cast<int>(std::lround(encoded.z * 255)) << "\n";
+}
+
+}  // namespace
+
+void addSpectrumCommand(CLI::App& app) {
+  auto options = std::make_shared<SpectrumOptions>();
+  CLI::App* cmd = app.add_subcommand("spectrum", "Print the XYZ / sRGB colour of a spectrum");
+  cmd->add_option("name", options->name, "spectrum name (d65, tcs01, cornell_red, ...) or file")
+      ->required();
+  cmd->add_option("-i,--illuminant", options->illuminant, "illuminant for reflectances")
+      ->capture_default_str();
+  cmd->add_option("-r,--repr", options->representation, "rgb, meyer, hero:N or full:STEP")
+      ->capture_default_str();
+  cmd->callback([options] { run(*options); });
+}
+
+}  // namespace prisme::app

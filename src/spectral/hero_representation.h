@@ -1,0 +1,79 @@
+#pragma once
+// hero:N: N stochastic wavelengths per path (Wilkie, Nawaz, Droske, Weidlich, Hanika,
+// "Hero Wavelength Spectral Sampling", EGSR 2014). The hero wavelength is importance
+// sampled with pbrt-v4's visible-range warp; the others are rotations of it by multiples
+// of Λ/N over [360, 830] nm. Every channel is weighted by the balance heuristic over the
+// N rotation techniques, which for rotations reduces to 1 / Σ_i p(λ_i) for every channel.
+#include "spectral/cie.h"
+#include "spectral/representation.h"
+
+namespace prisme {
+
+// pbrt-v4's visible-wavelength warp: pdf ∝ 1/cosh²(0.0072 (λ - 538)) on [360, 830].
+float sampleVisibleWavelength(float u);
+float visibleWavelengthPdf(float nm);
+
+template <int N>
+class HeroRepresentation {
+ public:
+  static constexpr int kCapacity = N;
+  static constexpr bool kFixedWavelengths = false;
+  using Spectrum = SampledSpectrum<N>;
+
+  explicit HeroRepresentation(int count = N) : count_(count) {}
+
+  std::string name() const { return "hero:" + std::to_string(count_); }
+  int channelCount() const { return count_; }
+
+  Wavelengths<N> sampleWavelengths(float u) const {
+    Wavelengths<N> wl;
+    wl.count = count_;
+    const float range = static_cast<float>(kLambdaMax - kLambdaMin);
+    float hero = sampleVisibleWavelength(u);
+    float pdfSum = 0.0f;
+    for (int j = 0; j < count_; ++j) {
+      float nm = hero + range * static_cast<float>(j) / static_cast<float>(count_);
+      if (nm > static_cast<float>(kLambdaMax)) nm -= range;
+      wl.nm[j] = nm;
+      pdfSum += visibleWavelengthPdf(nm);
+    }
+    for (int j = 0; j < count_; ++j) wl.weight[j] = 1.0f / pdfSum;
+    return wl;
+  }
+
+  Spectrum project(const SpectralCurve& curve, CurveRole, const Wavelengths<N>& wl) const {
+    Spectrum out;
+    for (int j = 0; j < wl.count; ++j) out[j] = static_cast<float>(curve.eval(wl.nm[j]));
+    return out;
+  }
+
+  Vec3d toXyz(const Spectrum& s, const Wavelengths<N>& wl) const {
+    const Observer& obs = cie1931();
+    Vec3d xyz(0.0);
+    for (int j = 0; j < wl.count; ++j)
+      if (wl.weight[j] != 0.0f)
+        xyz += obs.eval(wl.nm[j]) * static_cast<double>(s[j] * wl.weight[j]);
+    return xyz / obs.yIntegral;
+  }
+
+  // Dispersion: only the hero continues, as a single-wavelength estimator.
+  void terminateSecondary(Wavelengths<N>& wl) const {
+    if (wl.secondaryTerminated) return;
+    wl.secondaryTerminated = true;
+    wl.weight[0] = 1.0f / visibleWavelengthPdf(wl.nm[0]);
+    for (int j = 1; j < N; ++j) wl.weight[j] = 0.0f;
+  }
+
+  std::optional<ChannelMatrix<N>> projectReradiation(const BispectralFunction&,
+                                                     std::string& why) const {
+    why =
+        "hero cannot carry fluorescence yet: it needs wavelength-changing path sampling "
+        "(Mojzik, Fichet, Wilkie 2018), which the [fluorescence] work adds; use full:STEP";
+    return std::nullopt;
+  }
+
+ private:
+  int count_;
+};
+
+}  // namespace prisme

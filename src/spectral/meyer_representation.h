@@ -1,0 +1,43 @@
+#pragma once
+// meyer: Meyer's four-sample representation (G. W. Meyer, "Wavelength selection for
+// synthetic image generation", CVGIP 41:57-79, 1988). A colour signal is point-sampled
+// at four wavelengths chosen by Gaussian quadrature against the opponent (A, C1, C2)
+// fundamentals; the samples map linearly to AC1C2 and hence to XYZ.
+//
+// prisme keeps Meyer's published wavelengths but derives the samples -> XYZ weights
+// itself (meyer_weights.cpp): a weighted least-squares fit, over the colour signals of
+// the CIE test colour samples under E, D65, D50 and A, of the four point samples to the
+// CIE 1931 integrals, constrained so that a flat spectrum maps exactly onto the
+// equal-energy white. README and tests/spectral/meyer_test.cpp document the error.
+#include "spectral/representation.h"
+
+namespace prisme {
+
+struct MeyerWeights {
+  std::array<double, 4> nm;
+  std::array<std::array<double, 4>, 3> toXyz;   // rows X, Y, Z (radiometric XYZ)
+  std::array<std::array<double, 4>, 3> toAc1c2; // Meyer's opponent space
+  double rmsTrainingError;  // RMS of the XYZ error / Y over the training signals
+};
+
+// Derived once from the CIE tables (first use), then cached.
+const MeyerWeights& meyerWeights();
+
+class MeyerRepresentation {
+ public:
+  static constexpr int kCapacity = 4;
+  static constexpr bool kFixedWavelengths = true;
+  using Spectrum = SampledSpectrum<4>;
+  static constexpr std::array<float, 4> kNm = {456.4f, 490.9f, 557.7f, 631.4f};
+
+  std::string name() const { return "meyer"; }
+  int channelCount() const { return 4; }
+  Wavelengths<4> sampleWavelengths(float) const;
+  Spectrum project(const SpectralCurve& curve, CurveRole role, const Wavelengths<4>& wl) const;
+  Vec3d toXyz(const Spectrum& s, const Wavelengths<4>& wl) const;
+  void terminateSecondary(Wavelengths<4>& wl) const { wl.secondaryTerminated = true; }
+  std::optional<ChannelMatrix<4>> projectReradiation(const BispectralFunction&,
+                                                     std::string& why) const;
+};
+
+}  // namespace prisme

@@ -1,0 +1,72 @@
+#pragma once
+// Channel values carried along a path: N floats whose meaning (RGB, Meyer samples, hero
+// wavelengths, fixed bins) is given by the representation. Capacity N is a compile-time
+// constant so the arithmetic vectorises; a representation may use fewer channels and
+// keeps the rest at zero.
+#include <array>
+#include <cmath>
+
+namespace prisme {
+
+template <int N>
+struct SampledSpectrum {
+  std::array<float, N> c{};
+
+  SampledSpectrum() = default;
+  explicit SampledSpectrum(float v) { c.fill(v); }
+
+  float& operator[](int i) { return c[i]; }
+  float operator[](int i) const { return c[i]; }
+
+#define PRISME_SPECTRUM_OP(op)                                                   \
+  SampledSpectrum& operator op##=(const SampledSpectrum& o) {                    \
+    for (int i = 0; i < N; ++i) c[i] op## = o.c[i];                              \
+    return *this;                                                                \
+  }                                                                              \
+  SampledSpectrum& operator op##=(float s) {                                     \
+    for (int i = 0; i < N; ++i) c[i] op## = s;                                   \
+    return *this;                                                                \
+  }                                                                              \
+  friend SampledSpectrum operator op(SampledSpectrum a, const SampledSpectrum& b) { \
+    return a op## = b;                                                           \
+  }                                                                              \
+  friend SampledSpectrum operator op(SampledSpectrum a, float s) { return a op## = s; }
+  PRISME_SPECTRUM_OP(+)
+  PRISME_SPECTRUM_OP(-)
+  PRISME_SPECTRUM_OP(*)
+#undef PRISME_SPECTRUM_OP
+
+  friend SampledSpectrum operator*(float s, SampledSpectrum a) { return a *= s; }
+  SampledSpectrum& operator/=(float s) { return *this *= (1.0f / s); }
+  friend SampledSpectrum operator/(SampledSpectrum a, float s) { return a /= s; }
+
+  // Channel-wise a / b that yields 0 where b is 0 (padding channels, zero pdfs).
+  friend SampledSpectrum safeDiv(const SampledSpectrum& a, const SampledSpectrum& b) {
+    SampledSpectrum r;
+    for (int i = 0; i < N; ++i) r.c[i] = b.c[i] != 0.0f ? a.c[i] / b.c[i] : 0.0f;
+    return r;
+  }
+
+  bool isZero() const {
+    for (float v : c)
+      if (v != 0.0f) return false;
+    return true;
+  }
+  float maxValue() const {
+    float m = c[0];
+    for (float v : c) m = v > m ? v : m;
+    return m;
+  }
+  float sum() const {
+    float s = 0.0f;
+    for (float v : c) s += v;
+    return s;
+  }
+  bool allFinite() const {
+    for (float v : c)
+      if (!std::isfinite(v)) return false;
+    return true;
+  }
+};
+
+}  // namespace prisme

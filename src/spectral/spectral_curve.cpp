@@ -1,0 +1,89 @@
+#include "spectral/spectral_curve.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace prisme {
+
+std::string ConstantCurve::describe() const {
+  std::ostringstream s;
+  s << "constant(" << value_ << ")";
+  return s.str();
+}
+
+PiecewiseLinearCurve::PiecewiseLinearCurve(std::vector<double> nm, std::vector<double> values,
+                                           std::string name)
+    : nm_(std::move(nm)), values_(std::move(values)), name_(std::move(name)) {
+  if (nm_.empty() || nm_.size() != values_.size())
+    throw Error("spectrum '" + name_ + "': wavelengths and values differ in count or are empty");
+  for (size_t i = 1; i < nm_.size(); ++i)
+    if (!(nm_[i] > nm_[i - 1]))
+      throw Error("spectrum '" + name_ + "': wavelengths must increase strictly");
+}
+
+double PiecewiseLinearCurve::eval(double nm) const {
+  if (nm <= nm_.front()) return values_.front();
+  if (nm >= nm_.back()) return values_.back();
+  size_t i = static_cast<size_t>(std::upper_bound(nm_.begin(), nm_.end(), nm) - nm_.begin());
+  double t = (nm - nm_[i - 1]) / (nm_[i] - nm_[i - 1]);
+  return values_[i - 1] + t * (values_[i] - values_[i - 1]);
+}
+
+std::string PiecewiseLinearCurve::describe() const {
+  std::ostringstream s;
+  s << "table(" << name_ << ", " << nm_.size() << " samples, " << nm_.front() << "-" << nm_.back()
+    << " nm)";
+  return s.str();
+}
+
+double PiecewiseLinearCurve::maxValue() const {
+  return *std::max_element(values_.begin(), values_.end());
+}
+
+double BlackbodyCurve::planck(double nm, double kelvin) {
+  // CODATA 2018 exact constants.
+  constexpr double h = 6.62607015e-34, c = 299792458.0, kb = 1.380649e-23;
+  double l = nm * 1e-9;
+  return (2.0 * h * c * c) / (l * l * l * l * l * (std::exp(h * c / (l * kb * kelvin)) - 1.0));
+}
+
+BlackbodyCurve::BlackbodyCurve(double kelvin) : kelvin_(kelvin) {
+  if (!(kelvin > 0.0)) throw Error("blackbody temperature must be positive");
+  double peakNm = 2.897771955e6 / kelvin;  // Wien's displacement law, nm K
+  normalisation_ = 1.0 / planck(peakNm, kelvin);
+}
+
+double BlackbodyCurve::eval(double nm) const { return planck(nm, kelvin_) * normalisation_; }
+
+std::string BlackbodyCurve::describe() const {
+  std::ostringstream s;
+  s << "blackbody(" << kelvin_ << " K)";
+  return s.str();
+}
+
+std::string ScaledCurve::describe() const {
+  std::ostringstream s;
+  s << scale_ << " * " << base_->describe();
+  return s.str();
+}
+
+std::optional<Vec3d> ScaledCurve::sourceRgb() const {
+  if (auto rgb = base_->sourceRgb()) return *rgb * scale_;
+  return std::nullopt;
+}
+
+double integrateProduct(const SpectralCurve& a, const SpectralCurve& b, double lo, double hi,
+                        double step) {
+  int n = static_cast<int>(std::round((hi - lo) / step));
+  double sum = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    double nm = lo + (hi - lo) * i / n;
+    double w = (i == 0 || i == n) ? 0.5 : 1.0;
+    sum += w * a.eval(nm) * b.eval(nm);
+  }
+  return sum * (hi - lo) / n;
+}
+
+}  // namespace prisme

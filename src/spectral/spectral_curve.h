@@ -1,0 +1,91 @@
+#pragma once
+// A spectral *function* of wavelength, independent of any colour representation
+// (pbrt-v4's split): materials and lights keep curves, and each representation turns
+// them into its own channel values once per scene (fixed wavelengths) or per path (hero).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+
+namespace prisme {
+
+// Wavelength domain every representation works inside. The CIE observer covers
+// 360-830 nm; 300 nm is reached only for UV excitation (fluorescence).
+inline constexpr double kLambdaMin = 360.0;
+inline constexpr double kLambdaMax = 830.0;
+inline constexpr double kLambdaMinUv = 300.0;
+
+class SpectralCurve {
+ public:
+  virtual ~SpectralCurve() = default;
+  virtual double eval(double nm) const = 0;
+  // Human-readable configuration, so a failing test shows what ran (Nori's toString).
+  virtual std::string describe() const = 0;
+  // When the curve was made from an RGB triplet, that triplet (linear Rec.709): the rgb
+  // representation uses it unchanged instead of projecting the upsampled spectrum.
+  virtual std::optional<Vec3d> sourceRgb() const { return std::nullopt; }
+  // Upper bound of eval over all wavelengths (for checks such as "reflectance <= 1").
+  virtual double maxValue() const = 0;
+};
+
+using CurvePtr = std::shared_ptr<const SpectralCurve>;
+
+class ConstantCurve final : public SpectralCurve {
+ public:
+  explicit ConstantCurve(double value) : value_(value) {}
+  double eval(double) const override { return value_; }
+  std::string describe() const override;
+  double maxValue() const override { return value_; }
+
+ private:
+  double value_;
+};
+
+// Linear between samples, held constant at the end values outside them.
+class PiecewiseLinearCurve final : public SpectralCurve {
+ public:
+  PiecewiseLinearCurve(std::vector<double> nm, std::vector<double> values, std::string name);
+  double eval(double nm) const override;
+  std::string describe() const override;
+  double maxValue() const override;
+  const std::vector<double>& wavelengths() const { return nm_; }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  std::vector<double> nm_, values_;
+  std::string name_;
+};
+
+// Planck's law normalised to 1 at its peak (Wien's law), so "scale" alone sets radiance.
+class BlackbodyCurve final : public SpectralCurve {
+ public:
+  explicit BlackbodyCurve(double kelvin);
+  double eval(double nm) const override;
+  std::string describe() const override;
+  double maxValue() const override { return 1.0; }
+  static double planck(double nm, double kelvin);  // W m^-2 sr^-1 m^-1
+
+ private:
+  double kelvin_, normalisation_;
+};
+
+class ScaledCurve final : public SpectralCurve {
+ public:
+  ScaledCurve(CurvePtr base, double scale) : base_(std::move(base)), scale_(scale) {}
+  double eval(double nm) const override { return scale_ * base_->eval(nm); }
+  std::string describe() const override;
+  std::optional<Vec3d> sourceRgb() const override;
+  double maxValue() const override { return scale_ * base_->maxValue(); }
+
+ private:
+  CurvePtr base_;
+  double scale_;
+};
+
+// Integral of a(λ)·b(λ) over [lo, hi] by the trapezoid rule on a `step` nm grid.
+double integrateProduct(const SpectralCurve& a, const SpectralCurve& b, double lo, double hi,
+                        double step = 1.0);
+
+}  // namespace prisme
