@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's archive, what building and testing prisme needs and is not
+# already installed. Idempotent: a second run installs nothing. Run as root.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libembree-dev libopenexr-dev libopencolorio-dev libglm-dev libtinyobjloader-dev
+  libtbb-dev libcli11-dev libpng-dev libgtest-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
