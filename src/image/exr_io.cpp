@@ -1,0 +1,127 @@
+#include "image/exr_io.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfCompression.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+
+#include <cstddef>
+#include <exception>
+#include <set>
+
+#include "core/error.h"
+#include "image/atomic_file.h"
+
+namespace prisme {
+
+int ExrImage::findChannel(const std::string& name) const {
+  for (std::size_t i = 0; i < channelNames.size(); ++i) {
+    if (channelNames[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+namespace {
+
+// Checked up front because OpenEXR would otherwise read past the end of a short plane
+// or silently merge two channels of the same name.
+void validate(const std::string& path, const ExrImage& image) {
+  const auto fail = [&](const std::string& why) {
+    throw Error("cannot write EXR '" + path + "': " + why);
+  };
+  if (image.width <= 0 || image.height <= 0) {
+    fail("invalid size " + std::to_string(image.width) + "x" + std::to_string(image.height));
+  }
+  if (image.channelNames.empty()) fail("the image has no channels");
+  if (image.channelNames.size() != image.channels.size()) {
+    fail(std::to_string(image.channelNames.size()) + " channel names but " +
+         std::to_string(image.channels.size()) + " channel planes");
+  }
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < image.channels.size(); ++i) {
+    const std::string& name = image.channelNames[i];
+    if (name.empty()) fail("channel " + std::to_string(i) + " has an empty name");
+    if (!seen.insert(name).second) fail("duplicate channel '" + name + "'");
+    if (image.channels[i].size() != pixels) {
+      fail("channel '" + name + "' has " + std::to_string(image.channels[i].size()) +
+           " values, expected " + std::to_string(pixels));
+    }
+  }
+}
+
+}  // namespace
+
+void writeExr(const std::string& path, const ExrImage& image) {
+  validate(path, image);
+  AtomicOutput out(path);
+  try {
+    Imf::Header header(image.width, image.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    for (const auto& [name, value] : image.stringAttributes) {
+      // Header::insert throws on a clash with a predefined attribute of another type
+      // (e.g. "compression"); that surfaces below as an error naming the file.
+      header.insert(name, Imf::StringAttribute(value));
+    }
+    Imf::FrameBuffer frameBuffer;
+    const std::size_t xStride = sizeof(float);
+    const std::size_t yStride = xStride * static_cast<std::size_t>(image.width);
+    for (std::size_t i = 0; i < image.channels.size(); ++i) {
+      header.channels().insert(image.channelNames[i], Imf::Channel(Imf::FLOAT));
+      // Slice wants a mutable pointer for both directions; OutputFile only reads it.
+      char* base = reinterpret_cast<char*>(const_cast<float*>(image.channels[i].data()));
+      frameBuffer.insert(image.channelNames[i], Imf::Slice(Imf::FLOAT, base, xStride, yStride));
+    }
+    {
+      // The file must be closed (destructor) before the rename publishes it.
+      Imf::OutputFile file(out.tempPath().c_str(), header);
+      file.setFrameBuffer(frameBuffer);
+      file.writePixels(image.height);
+    }
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error("cannot write EXR '" + path + "': " + e.what());
+  }
+  out.commit();
+}
+
+ExrImage readExr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i dataWindow = header.dataWindow();
+    ExrImage image;
+    image.width = dataWindow.max.x - dataWindow.min.x + 1;
+    image.height = dataWindow.max.y - dataWindow.min.y + 1;
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+      image.channelNames.emplace_back(it.name());
+      image.channels.emplace_back(pixels, 0.0f);
+    }
+    Imf::FrameBuffer frameBuffer;
+    for (std::size_t i = 0; i < image.channels.size(); ++i) {
+      // Slice::Make offsets the base pointer for a data window not starting at (0,0)
+      // without forming an out-of-range pointer ourselves; FLOAT converts half/uint.
+      frameBuffer.insert(image.channelNames[i],
+                         Imf::Slice::Make(Imf::FLOAT, image.channels[i].data(), dataWindow));
+    }
+    file.setFrameBuffer(frameBuffer);
+    file.readPixels(dataWindow.min.y, dataWindow.max.y);
+
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
+        image.stringAttributes[it.name()] = s->value();
+      }
+    }
+    return image;
+  } catch (const std::exception& e) {
+    throw Error("cannot read EXR '" + path + "': " + e.what());
+  }
+}
+
+}  // namespace prisme

@@ -1,0 +1,33 @@
+#pragma once
+// Float OpenEXR images with arbitrary channels: prisme writes spectral layers (one
+// channel per wavelength) next to RGB/XYZ ones, so the API is channel-name based rather
+// than Imf::Rgba based.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace prisme {
+
+struct ExrImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channelNames;
+  // channels[i] holds channelNames[i], row-major, width * height values.
+  std::vector<std::vector<float>> channels;
+  std::map<std::string, std::string> stringAttributes;
+
+  // Index of the channel called name, or -1.
+  int findChannel(const std::string& name) const;
+};
+
+// 32-bit float channels, ZIP compression, every stringAttributes entry as an
+// Imf::StringAttribute. OpenEXR stores channels sorted by name whatever order they are
+// given in. The file appears under path only once complete (see AtomicOutput). Throws
+// prisme::Error naming the path on malformed images or I/O failure.
+void writeExr(const std::string& path, const ExrImage& image);
+
+// Reads every channel converted to float (in the file's, i.e. sorted, order) and every
+// string attribute. Throws prisme::Error with the path and OpenEXR's message.
+ExrImage readExr(const std::string& path);
+
+}  // namespace prisme

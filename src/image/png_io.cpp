@@ -1,0 +1,184 @@
+#include "image/png_io.h"
+
+#include <png.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+
+#include "core/error.h"
+#include "image/atomic_file.h"
+
+namespace prisme {
+
+namespace {
+
+// libpng reports errors by longjmp back to the setjmp in the calling function. The
+// functions holding a setjmp therefore create no objects with destructors between the
+// setjmp and the libpng calls (C++ would skip them), and the message travels in a
+// plain buffer.
+struct PngErrorContext {
+  char message[256] = "unknown libpng error";
+};
+
+void onPngError(png_structp png, png_const_charp message) {
+  auto* context = static_cast<PngErrorContext*>(png_get_error_ptr(png));
+  std::snprintf(context->message, sizeof(context->message), "%s", message);
+  png_longjmp(png, 1);
+}
+
+void onPngWarning(png_structp, png_const_charp) {}
+
+bool isAscii(const std::string& s) {
+  for (unsigned char c : s) {
+    if (c >= 0x80) return false;
+  }
+  return true;
+}
+
+bool writeStream(std::FILE* file, const std::uint8_t* rgb, int w, int h,
+                 std::vector<png_text>& texts, PngErrorContext& context) {
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, onPngError, onPngWarning);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
+  png_write_info(png, info);
+  const std::size_t stride = static_cast<std::size_t>(w) * 3;
+  for (int y = 0; y < h; ++y) png_write_row(png, rgb + stride * static_cast<std::size_t>(y));
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+bool readStream(std::FILE* file, std::vector<std::uint8_t>& pixels, png_uint_32& w, png_uint_32& h,
+                std::map<std::string, std::string>* text, PngErrorContext& context) {
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, onPngError, onPngWarning);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, file);
+  png_read_info(png, info);
+  // Normalise every colour type and depth to 8-bit RGB.
+  png_set_strip_16(png);
+  png_set_strip_alpha(png);
+  png_set_palette_to_rgb(png);
+  png_set_expand_gray_1_2_4_to_8(png);
+  png_set_gray_to_rgb(png);
+  png_set_packing(png);
+  const int passes = png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  w = png_get_image_width(png, info);
+  h = png_get_image_height(png, info);
+  if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) {
+    png_error(png, "unsupported pixel format after conversion to 8-bit RGB");
+  }
+  const std::size_t stride = static_cast<std::size_t>(w) * 3;
+  pixels.assign(stride * h, 0);
+  // With interlacing, each pass refines the same full-size rows in place.
+  for (int pass = 0; pass < passes; ++pass) {
+    for (png_uint_32 y = 0; y < h; ++y) png_read_row(png, pixels.data() + stride * y, nullptr);
+  }
+  png_read_end(png, info);
+  if (text != nullptr) {
+    png_textp entries = nullptr;
+    const int count = png_get_text(png, info, &entries, nullptr);
+    for (int i = 0; i < count; ++i) {
+      const std::size_t length = entries[i].compression >= PNG_ITXT_COMPRESSION_NONE
+                                     ? entries[i].itxt_length
+                                     : entries[i].text_length;
+      (*text)[entries[i].key].assign(entries[i].text, length);
+    }
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+std::string osError() {
+  return std::strerror(errno);
+}
+
+}  // namespace
+
+void writePng8(const std::string& path, const std::uint8_t* rgb, int w, int h,
+               const std::map<std::string, std::string>& textChunks) {
+  if (rgb == nullptr || w <= 0 || h <= 0) {
+    throw Error("cannot write PNG '" + path + "': invalid image " + std::to_string(w) + "x" +
+                std::to_string(h));
+  }
+  std::vector<png_text> texts;
+  for (const auto& [key, value] : textChunks) {
+    if (key.empty() || key.size() > 79) {
+      throw Error("cannot write PNG '" + path + "': text key '" + key +
+                  "' must be 1-79 characters");
+    }
+    png_text entry{};
+    // libpng copies keys and texts in png_set_text; it never writes through these.
+    entry.key = const_cast<char*>(key.c_str());
+    entry.text = const_cast<char*>(value.c_str());
+    if (isAscii(value)) {
+      entry.compression = PNG_TEXT_COMPRESSION_NONE;
+      entry.text_length = value.size();
+    } else {
+      entry.compression = PNG_ITXT_COMPRESSION_NONE;
+      entry.itxt_length = value.size();
+    }
+    texts.push_back(entry);
+  }
+
+  AtomicOutput out(path);
+  std::FILE* file = std::fopen(out.tempPath().c_str(), "wb");
+  if (file == nullptr) {
+    throw Error("cannot write PNG '" + path + "': cannot create '" + out.tempPath().string() +
+                "': " + osError());
+  }
+  PngErrorContext context;
+  const bool ok = writeStream(file, rgb, w, h, texts, context);
+  // fclose flushes the last buffered bytes, so its failure (e.g. disk full) is a failed
+  // write too.
+  const bool writeFailed = std::ferror(file) != 0;
+  const bool closeFailed = std::fclose(file) != 0;
+  if (!ok) throw Error("cannot write PNG '" + path + "': " + context.message);
+  if (writeFailed || closeFailed) throw Error("cannot write PNG '" + path + "': " + osError());
+  out.commit();
+}
+
+std::vector<std::uint8_t> readPng8(const std::string& path, int& w, int& h,
+                                   std::map<std::string, std::string>* text) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw Error("cannot read PNG '" + path + "': " + osError());
+  std::vector<std::uint8_t> pixels;
+  png_uint_32 width = 0;
+  png_uint_32 height = 0;
+  PngErrorContext context;
+  const bool ok = readStream(file, pixels, width, height, text, context);
+  std::fclose(file);
+  if (!ok) throw Error("cannot read PNG '" + path + "': " + context.message);
+  w = static_cast<int>(width);
+  h = static_cast<int>(height);
+  return pixels;
+}
+
+}  // namespace prisme
