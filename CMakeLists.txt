@@ -51,6 +51,48 @@ list(FILTER PRISME_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
 add_library(prisme_data STATIC ${CMAKE_BINARY_DIR}/generated/embedded_spectra.cpp)
 target_include_directories(prisme_data PUBLIC ${CMAKE_SOURCE_DIR}/src)
 
+# --- rgb2spec table (begin)
+# Jakob & Hanika (2019) RGB -> spectrum coefficients for linear sRGB, fitted at build time.
+# The generator is built from the few sources it needs: linking prisme_lib would be a cycle,
+# since prisme_lib embeds its output. The table (~9 MB at res 64) goes in through .incbin,
+# not a C++ literal, so compiling it costs nothing.
+set(PRISME_RGB2SPEC_RES 64)
+set(PRISME_RGB2SPEC_BIN ${CMAKE_BINARY_DIR}/generated/rgb2spec_srgb.bin)
+set(PRISME_RGB2SPEC_EMBED ${CMAKE_BINARY_DIR}/generated/rgb2spec_srgb_embed.cpp)
+add_executable(prisme_rgb2spec_gen
+  src/tools/rgb2spec_gen.cpp src/core/error.cpp src/spectral/spectrum_file.cpp
+  src/spectral/spectral_curve.cpp src/spectral/spectrum_library.cpp src/spectral/cie.cpp
+  src/spectral/colorimetry.cpp src/spectral/rgb_upsampling_fit.cpp)
+target_include_directories(prisme_rgb2spec_gen PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# Optimised even in Debug builds: the fit would otherwise take minutes.
+target_compile_options(prisme_rgb2spec_gen PRIVATE ${PRISME_WARNINGS} $<$<CONFIG:Debug>:-O2>)
+target_compile_definitions(prisme_rgb2spec_gen PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(prisme_rgb2spec_gen PRIVATE prisme_data glm::glm TBB::tbb)
+add_custom_command(
+  OUTPUT ${PRISME_RGB2SPEC_BIN}
+  COMMAND prisme_rgb2spec_gen ${PRISME_RGB2SPEC_RES} ${PRISME_RGB2SPEC_BIN}
+  DEPENDS prisme_rgb2spec_gen
+  COMMENT "Fitting the Jakob-Hanika sRGB table (resolution ${PRISME_RGB2SPEC_RES})"
+  VERBATIM)
+file(CONFIGURE OUTPUT ${PRISME_RGB2SPEC_EMBED} @ONLY CONTENT [=[
+// Generated from CMakeLists.txt (rgb2spec block); read by spectral/rgb_upsampling.cpp.
+__asm__(".pushsection .rodata.prisme_rgb2spec, \"a\", @progbits\n"
+        ".balign 64\n"
+        ".globl prisme_rgb2spec_srgb_begin\n"
+        ".hidden prisme_rgb2spec_srgb_begin\n"
+        "prisme_rgb2spec_srgb_begin:\n"
+        ".incbin \"@PRISME_RGB2SPEC_BIN@\"\n"
+        ".globl prisme_rgb2spec_srgb_end\n"
+        ".hidden prisme_rgb2spec_srgb_end\n"
+        "prisme_rgb2spec_srgb_end:\n"
+        ".popsection\n");
+]=])
+# The compiler cannot see the .incbin dependency, hence OBJECT_DEPENDS; listing the .bin as
+# a source of prisme_lib attaches the custom command to it.
+set_source_files_properties(${PRISME_RGB2SPEC_EMBED} PROPERTIES OBJECT_DEPENDS ${PRISME_RGB2SPEC_BIN})
+list(APPEND PRISME_SOURCES ${PRISME_RGB2SPEC_EMBED} ${PRISME_RGB2SPEC_BIN})
+# --- rgb2spec table (end)
+
 add_library(prisme_lib STATIC ${PRISME_SOURCES})
 target_include_directories(prisme_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(prisme_lib PRIVATE ${PRISME_WARNINGS})
