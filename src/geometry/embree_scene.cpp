@@ -1,0 +1,284 @@
+#include "geometry/embree_scene.h"
+
+#include <cstring>
+#include <iterator>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "core/frame.h"
+
+namespace prisme {
+
+namespace {
+
+const char* errorName(RTCError code) {
+  static const char* const kNames[] = {"no error",          "unknown error", "invalid argument",
+                                       "invalid operation", "out of memory", "unsupported CPU",
+                                       "cancelled"};
+  unsigned i = static_cast<unsigned>(code);
+  return i < std::size(kNames) ? kNames[i] : "unknown error";
+}
+
+RTCRay toEmbreeRay(const Ray& ray) {
+  const Vec3 &o = ray.origin, &d = ray.direction;
+  return {o.x,      o.y,        o.z, ray.tMin, d.x, d.y, d.z, /*time*/ 0.0f, ray.tMax, /*mask*/ ~0u,
+          /*id*/ 0, /*flags*/ 0};
+}
+
+// A tangent for surfaces whose parameterisation gives none (degenerate uvs, poles).
+Vec3 fallbackTangent(const Vec3& n) {
+  return Frame(n).s;
+}
+
+}  // namespace
+
+struct EmbreeScene::State {
+  struct Shape {
+    ShapeKind kind;
+    std::unique_ptr<TriangleMesh> mesh;
+    Sphere sphere;
+  };
+
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<Shape> shapes;
+  std::mutex errorMutex;
+  std::string firstError;  // recorded by the callback, thrown by check()
+
+  ~State() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  // Exceptions must not unwind through Embree's C API, so the callback only records the
+  // error and the EmbreeScene method that triggered it throws afterwards.
+  static void onError(void* user, RTCError code, const char* message) {
+    auto* self = static_cast<State*>(user);
+    std::lock_guard<std::mutex> lock(self->errorMutex);
+    if (self->firstError.empty())
+      self->firstError = std::string(errorName(code)) + ": " + (message ? message : "");
+  }
+
+  void check(const char* during) {
+    std::string message;
+    {
+      std::lock_guard<std::mutex> lock(errorMutex);
+      message = std::exchange(firstError, std::string());
+    }
+    if (!message.empty()) throw Error(std::string("Embree error in ") + during + ": " + message);
+  }
+};
+
+EmbreeScene::EmbreeScene() : s_(std::make_unique<State>()) {
+  s_->device = rtcNewDevice(nullptr);
+  if (!s_->device)
+    throw Error(std::string("cannot create the Embree device: ") +
+                errorName(rtcGetDeviceError(nullptr)));
+  rtcSetDeviceErrorFunction(s_->device, &State::onError, s_.get());
+  s_->scene = rtcNewScene(s_->device);
+  // ROBUST: watertight traversal that does not lose hits on shared edges and vertices,
+  // which would otherwise show up as leaks between the triangles of a mesh.
+  rtcSetSceneFlags(s_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(s_->scene, RTC_BUILD_QUALITY_HIGH);
+  s_->check("scene creation");
+}
+
+EmbreeScene::~EmbreeScene() = default;
+EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
+EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
+
+uint32_t EmbreeScene::addMesh(const TriangleMesh& mesh) {
+  return attachMesh(std::make_unique<TriangleMesh>(mesh));
+}
+
+uint32_t EmbreeScene::addMesh(TriangleMesh&& mesh) {
+  return attachMesh(std::make_unique<TriangleMesh>(std::move(mesh)));
+}
+
+uint32_t EmbreeScene::attachMesh(std::unique_ptr<TriangleMesh> mesh) {
+  validateMesh(*mesh);
+  if (mesh->indices.empty()) throw Error("mesh '" + mesh->name + "' has no triangles");
+  RTCGeometry geom = rtcNewGeometry(s_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree gets its own copies (rtcSetNewGeometryBuffer pads the vertex buffer for its
+  // 16-byte loads, which a std::vector<Vec3> does not guarantee).
+  void* vertices = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                           sizeof(float) * 3, mesh->positions.size());
+  void* indices = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                          sizeof(uint32_t) * 3, mesh->indices.size());
+  if (vertices && indices) {
+    std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Vec3));
+    std::memcpy(indices, mesh->indices.data(), mesh->indices.size() * sizeof(glm::uvec3));
+  }
+  rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
+  uint32_t id = attachGeometry(geom, "addMesh");
+  s_->shapes.push_back({ShapeKind::Mesh, std::move(mesh), {}});
+  return id;
+}
+
+uint32_t EmbreeScene::attachGeometry(RTCGeometry geom, const char* during) {
+  rtcCommitGeometry(geom);
+  uint32_t id = static_cast<uint32_t>(s_->shapes.size());
+  // Only attach a geometry Embree accepted, so that shape ids stay equal to geomIDs.
+  try {
+    s_->check(during);
+  } catch (...) {
+    rtcReleaseGeometry(geom);
+    throw;
+  }
+  rtcAttachGeometryByID(s_->scene, geom, id);
+  rtcReleaseGeometry(geom);  // the scene keeps its own reference
+  s_->check(during);
+  return id;
+}
+
+uint32_t EmbreeScene::addSphere(Vec3 center, float radius) {
+  if (!isFinite(center) || !(radius > 0.0f) || !std::isfinite(radius))
+    throw Error("sphere needs a finite center and a positive radius (got radius " +
+                std::to_string(radius) + ")");
+  RTCGeometry geom = rtcNewGeometry(s_->device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                        RTC_FORMAT_FLOAT4, sizeof(float) * 4, 1));
+  if (v) {
+    v[0] = center.x;
+    v[1] = center.y;
+    v[2] = center.z;
+    v[3] = radius;
+  }
+  uint32_t id = attachGeometry(geom, "addSphere");
+  s_->shapes.push_back({ShapeKind::Sphere, nullptr, {center, radius}});
+  return id;
+}
+
+void EmbreeScene::commit() {
+  rtcCommitScene(s_->scene);
+  s_->check("commit");
+}
+
+bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray = toEmbreeRay(ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(s_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit = {rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v};
+  return true;
+}
+
+bool EmbreeScene::occluded(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r = toEmbreeRay(ray);
+  rtcOccluded1(s_->scene, &context, &r);
+  // Embree marks an occluded ray by setting tfar to -inf.
+  return r.tfar < 0.0f;
+}
+
+SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit) const {
+  const State::Shape& shape = s_->shapes.at(hit.shapeId);
+  if (shape.kind == ShapeKind::Mesh) return meshInteraction(*shape.mesh, ray, hit);
+
+  SurfaceInteraction si;
+  const Sphere& s = shape.sphere;
+  Vec3 n = glm::normalize(ray.origin + hit.t * ray.direction - s.center);
+  // Re-projecting onto the sphere removes the error of origin + t * dir, which grows
+  // with the distance travelled; what is left is a few ULPs that ray offsetting covers.
+  si.p = s.center + s.radius * n;
+  si.ng = si.ns = n;
+  float phi = std::atan2(n.z, n.x);
+  if (phi < 0.0f) phi += 2.0f * kPi;
+  si.uv = Vec2(phi * kInv2Pi, std::acos(std::clamp(n.y, -1.0f, 1.0f)) * kInvPi);
+  si.dpdu = 2.0f * kPi * s.radius * Vec3(-n.z, 0.0f, n.x);
+  if (!(glm::dot(si.dpdu, si.dpdu) > 1e-12f * s.radius * s.radius)) si.dpdu = fallbackTangent(n);
+  si.t = hit.t;
+  si.shapeId = hit.shapeId;
+  si.primId = 0;
+  si.frontFace = glm::dot(ray.direction, si.ng) < 0.0f;
+  return si;
+}
+
+SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray& ray,
+                                                const Hit& hit) const {
+  SurfaceInteraction si;
+  const glm::uvec3 tri = m.indices[hit.primId];
+  const float b1 = hit.u, b2 = hit.v, b0 = 1.0f - b1 - b2;
+  const Vec3 &p0 = m.positions[tri.x], &p1 = m.positions[tri.y], &p2 = m.positions[tri.z];
+  // Interpolating the vertices keeps the point on the triangle's plane to within a few
+  // ULPs of the vertex coordinates, however far the ray travelled.
+  si.p = b0 * p0 + b1 * p1 + b2 * p2;
+  Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
+  Vec3 cr = glm::cross(dp1, dp2);
+  float len = glm::length(cr);
+  // A degenerate triangle has no plane; facing the ray is the least surprising answer.
+  si.ng = (len > 0.0f && std::isfinite(len)) ? cr / len : -ray.direction;
+  si.frontFace = glm::dot(ray.direction, si.ng) < 0.0f;
+
+  si.ns = si.ng;
+  if (m.shading == ShadingMode::Phong && !m.normals.empty()) {
+    Vec3 n = b0 * m.normals[tri.x] + b1 * m.normals[tri.y] + b2 * m.normals[tri.z];
+    float nl = glm::length(n);
+    if (nl > 0.0f && std::isfinite(nl)) {
+      n /= nl;
+      si.ns = glm::dot(n, si.ng) < 0.0f ? -n : n;
+    }
+  }
+
+  Vec2 duv1(1.0f, 0.0f), duv2(0.0f, 1.0f);  // without uvs, uv = barycentrics
+  si.uv = Vec2(b1, b2);
+  if (!m.uvs.empty()) {
+    const Vec2 &t0 = m.uvs[tri.x], &t1 = m.uvs[tri.y], &t2 = m.uvs[tri.z];
+    si.uv = b0 * t0 + b1 * t1 + b2 * t2;
+    duv1 = t1 - t0;
+    duv2 = t2 - t0;
+  }
+  float det = duv1.x * duv2.y - duv1.y * duv2.x;
+  si.dpdu = (duv2.y * dp1 - duv1.y * dp2) / det;
+  if (!(std::abs(det) > 1e-20f) || !isFinite(si.dpdu) || glm::dot(si.dpdu, si.dpdu) == 0.0f)
+    si.dpdu = fallbackTangent(si.ng);
+  si.t = hit.t;
+  si.shapeId = hit.shapeId;
+  si.primId = hit.primId;
+  return si;
+}
+
+RTCScene EmbreeScene::handle() const {
+  return s_->scene;
+}
+RTCDevice EmbreeScene::device() const {
+  return s_->device;
+}
+size_t EmbreeScene::shapeCount() const {
+  return s_->shapes.size();
+}
+
+Bounds3 EmbreeScene::bounds() const {
+  Bounds3 b;
+  if (s_->shapes.empty()) return b;
+  RTCBounds rb;
+  rtcGetSceneBounds(s_->scene, &rb);
+  b.lower = Vec3(rb.lower_x, rb.lower_y, rb.lower_z);
+  b.upper = Vec3(rb.upper_x, rb.upper_y, rb.upper_z);
+  return b;
+}
+
+ShapeKind EmbreeScene::kind(uint32_t shapeId) const {
+  return s_->shapes.at(shapeId).kind;
+}
+
+const TriangleMesh* EmbreeScene::mesh(uint32_t shapeId) const {
+  if (shapeId >= s_->shapes.size()) return nullptr;
+  return s_->shapes[shapeId].mesh.get();
+}
+
+const Sphere* EmbreeScene::sphere(uint32_t shapeId) const {
+  if (shapeId >= s_->shapes.size() || s_->shapes[shapeId].kind != ShapeKind::Sphere) return nullptr;
+  return &s_->shapes[shapeId].sphere;
+}
+
+}  // namespace prisme

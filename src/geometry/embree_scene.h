@@ -1,0 +1,79 @@
+#pragma once
+// The scene's geometry in an Embree 3 BVH: triangle meshes and Embree's own analytic
+// spheres (RTC_GEOMETRY_TYPE_SPHERE_POINT). Once commit()ed, intersect(), occluded() and
+// interaction() are const and safe to call from any number of threads at once.
+#include <embree3/rtcore.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include "core/ray.h"
+#include "geometry/interaction.h"
+#include "geometry/triangle_mesh.h"
+
+namespace prisme {
+
+inline constexpr uint32_t kInvalidShapeId = RTC_INVALID_GEOMETRY_ID;
+
+struct Hit {
+  float t = std::numeric_limits<float>::infinity();
+  uint32_t shapeId = kInvalidShapeId, primId = kInvalidShapeId;
+  float u = 0.0f, v = 0.0f;  // Embree's barycentrics: p = (1-u-v) p0 + u p1 + v p2
+};
+
+struct Sphere {
+  Vec3 center{0.0f};
+  float radius = 1.0f;
+};
+
+struct Bounds3 {
+  Vec3 lower{std::numeric_limits<float>::infinity()};
+  Vec3 upper{-std::numeric_limits<float>::infinity()};
+  bool empty() const { return !(lower.x <= upper.x); }
+  Vec3 extent() const { return empty() ? Vec3(0.0f) : upper - lower; }
+};
+
+enum class ShapeKind { Mesh, Sphere };
+
+class EmbreeScene {
+ public:
+  // Creates the device; Embree errors from now on are raised as prisme::Error by the
+  // EmbreeScene call during which they occur.
+  EmbreeScene();
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+  EmbreeScene(EmbreeScene&&) noexcept;
+  EmbreeScene& operator=(EmbreeScene&&) noexcept;
+
+  // Each returns the shape id, equal to the Embree geomID (0, 1, 2, ... in call order).
+  // The mesh is validated (throws prisme::Error) and copied, or moved in.
+  uint32_t addMesh(const TriangleMesh& mesh);
+  uint32_t addMesh(TriangleMesh&& mesh);
+  uint32_t addSphere(Vec3 center, float radius);
+
+  // Builds the BVH (robust traversal, high build quality). Call again after adding shapes.
+  void commit();
+
+  bool intersect(const Ray& ray, Hit& hit) const;  // closest hit in [tMin, tMax]
+  bool occluded(const Ray& ray) const;             // any hit in [tMin, tMax]
+  SurfaceInteraction interaction(const Ray& ray, const Hit& hit) const;
+
+  RTCScene handle() const;  // for benchmarks that call rtcIntersect1 themselves
+  RTCDevice device() const;
+  Bounds3 bounds() const;  // of the committed scene
+  size_t shapeCount() const;
+  ShapeKind kind(uint32_t shapeId) const;
+  const TriangleMesh* mesh(uint32_t shapeId) const;  // nullptr for spheres / bad ids
+  const Sphere* sphere(uint32_t shapeId) const;      // nullptr for meshes / bad ids
+
+ private:
+  struct State;
+  uint32_t attachMesh(std::unique_ptr<TriangleMesh> mesh);
+  uint32_t attachGeometry(RTCGeometry geom, const char* during);
+  SurfaceInteraction meshInteraction(const TriangleMesh& m, const Ray& ray, const Hit& hit) const;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace prisme

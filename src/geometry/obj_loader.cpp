@@ -1,0 +1,270 @@
+#include "geometry/obj_loader.h"
+
+#include <tiny_obj_loader.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace prisme {
+
+namespace {
+
+struct Token {
+  std::string_view text;
+  int column;  // 1-based, in the raw line
+};
+
+std::vector<Token> tokenize(std::string_view line) {
+  std::vector<Token> tokens;
+  size_t i = 0;
+  while (i < line.size() && line[i] != '#') {
+    if (line[i] == ' ' || line[i] == '\t') {
+      ++i;
+      continue;
+    }
+    size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '#') ++i;
+    tokens.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
+  }
+  return tokens;
+}
+
+// Built by appending: GCC 12 warns (-Wrestrict, falsely) on "literal" + std::string&&.
+std::string quoted(std::string_view s) {
+  std::string q(1, '\'');
+  q += s;
+  q += '\'';
+  return q;
+}
+
+bool parseFloat(std::string_view s, float& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);  // from_chars rejects '+'
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+}
+
+bool parseInt(std::string_view s, long& out) {
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+}
+
+// Checks what tinyobjloader would otherwise accept silently, so that a broken file is
+// reported at the line and column where it breaks rather than rendered wrongly.
+class ObjValidator {
+ public:
+  explicit ObjValidator(const std::string& file) : file_(file) {}
+
+  void line(std::string_view raw, int lineNo) {
+    raw_ = raw;
+    lineNo_ = lineNo;
+    std::vector<Token> tok = tokenize(raw);
+    if (tok.empty()) return;
+    std::string_view kw = tok[0].text;
+    if (kw == "v") {
+      numbers(tok, 3, "vertex coordinate", true);
+      ++counts_[0];
+    } else if (kw == "vt") {
+      numbers(tok, 1, "texture coordinate", false);
+      ++counts_[1];
+    } else if (kw == "vn") {
+      numbers(tok, 3, "normal component", false);  // NaN is repaired later, not fatal
+      ++counts_[2];
+    } else if (kw == "f") {
+      face(tok);
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(int column, const std::string& message) const {
+    throw Error(SourceLocation{file_, lineNo_, column}, message, raw_);
+  }
+
+  void numbers(const std::vector<Token>& tok, size_t minCount, const char* what,
+               bool mustBeFinite) const {
+    if (tok.size() - 1 < minCount)
+      fail(0, quoted(tok[0].text) + " needs at least " + std::to_string(minCount) +
+                  " numbers, found " + std::to_string(tok.size() - 1));
+    for (size_t i = 1; i < tok.size(); ++i) {
+      float value;
+      if (!parseFloat(tok[i].text, value))
+        fail(tok[i].column, std::string(what) + " " + quoted(tok[i].text) + " is not a number");
+      if (mustBeFinite && i <= 3 && !std::isfinite(value))
+        fail(tok[i].column, std::string(what) + " " + quoted(tok[i].text) + " is not finite");
+    }
+  }
+
+  void face(const std::vector<Token>& tok) const {
+    if (tok.size() < 4)
+      fail(0, "a face needs at least 3 vertices, found " + std::to_string(tok.size() - 1));
+    for (size_t i = 1; i < tok.size(); ++i) {
+      std::string_view ref = tok[i].text;
+      int column = tok[i].column;
+      // v, v/vt, v//vn or v/vt/vn; vt and vn are optional, v is not.
+      for (int slot = 0; slot < 3 && !ref.empty(); ++slot) {
+        size_t slash = ref.find('/');
+        std::string_view part = ref.substr(0, slash);
+        if (!part.empty() || slot == 0) index(part, slot, column, tok[i].text);
+        if (slash == std::string_view::npos) break;
+        column += static_cast<int>(slash) + 1;
+        ref.remove_prefix(slash + 1);
+        if (slot == 2)
+          fail(tok[i].column, std::string("face vertex ") + quoted(tok[i].text) +
+                                  " has more than three '/'-separated parts");
+      }
+    }
+  }
+
+  void index(std::string_view part, int slot, int column, std::string_view whole) const {
+    static const char* const kWhat[3] = {"face index", "texture coordinate index", "normal index"};
+    static const char* const kNoun[3] = {"vertices", "texture coordinates", "normals"};
+    long value;
+    if (!parseInt(part, value))
+      fail(column, std::string("face vertex ") + quoted(whole) +
+                       " is not of the form v, v/vt, v//vn or v/vt/vn");
+    const long count = counts_[slot];
+    if (value == 0)
+      fail(column, std::string(kWhat[slot]) + " 0 is invalid (OBJ indices start at 1)");
+    // Negative indices count back from the last element defined so far.
+    long resolved = value > 0 ? value - 1 : count + value;
+    if (resolved < 0 || resolved >= count)
+      fail(column, std::string(kWhat[slot]) + " " + std::string(part) +
+                       " out of range (the file has " + std::to_string(count) + " " + kNoun[slot] +
+                       " up to this line)");
+  }
+
+  std::string file_;
+  std::string_view raw_;
+  int lineNo_ = 0;
+  long counts_[3] = {0, 0, 0};  // v, vt, vn
+};
+
+void validateObj(const std::string& text, const std::string& file) {
+  ObjValidator validator(file);
+  int lineNo = 1;
+  for (size_t start = 0; start <= text.size(); ++lineNo) {
+    size_t nl = text.find('\n', start);
+    std::string_view line(text.data() + start,
+                          (nl == std::string::npos ? text.size() : nl) - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    validator.line(line, lineNo);
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+}
+
+struct CornerKey {
+  int v, n, t;
+  bool operator==(const CornerKey&) const = default;
+};
+struct CornerHash {
+  size_t operator()(const CornerKey& k) const {
+    uint64_t h = static_cast<uint32_t>(k.v);
+    h = h * 0x9E3779B97F4A7C15ULL ^ static_cast<uint32_t>(k.n);
+    h = h * 0x9E3779B97F4A7C15ULL ^ static_cast<uint32_t>(k.t);
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
+
+TriangleMesh buildMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
+                       const std::string& file) {
+  TriangleMesh mesh;
+  mesh.name = std::filesystem::path(file).stem().string();
+  std::unordered_map<CornerKey, uint32_t, CornerHash> vertexOf;
+  std::vector<int> objPosition, objNormal;  // per output vertex; -1 = none
+  bool anyUv = false;
+  for (const tinyobj::shape_t& shape : shapes) {
+    const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
+    for (size_t i = 0; i + 2 < idx.size(); i += 3) {
+      glm::uvec3 tri;
+      for (int k = 0; k < 3; ++k) {
+        const tinyobj::index_t& c = idx[i + k];
+        CornerKey key{c.vertex_index, c.normal_index, c.texcoord_index};
+        auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
+        if (inserted) {
+          const float* p = &attrib.vertices[3 * size_t(c.vertex_index)];
+          mesh.positions.emplace_back(p[0], p[1], p[2]);
+          Vec2 uv(0.0f);
+          if (c.texcoord_index >= 0) {
+            uv = Vec2(attrib.texcoords[2 * size_t(c.texcoord_index)],
+                      attrib.texcoords[2 * size_t(c.texcoord_index) + 1]);
+            anyUv = true;
+          }
+          mesh.uvs.push_back(uv);
+          objPosition.push_back(c.vertex_index);
+          objNormal.push_back(c.normal_index);
+        }
+        tri[k] = it->second;
+      }
+      mesh.indices.push_back(tri);
+    }
+  }
+  if (mesh.indices.empty()) throw Error(SourceLocation{file}, "the OBJ file has no faces");
+  if (!anyUv) mesh.uvs.clear();
+
+  // Computed normals are built on the OBJ's position indices, not the de-indexed
+  // vertices, so that a uv seam does not turn into a shading crease.
+  std::vector<Vec3> objPositions(attrib.vertices.size() / 3);
+  for (size_t i = 0; i < objPositions.size(); ++i)
+    objPositions[i] =
+        Vec3(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+  std::vector<glm::uvec3> objTriangles(mesh.indices.size());
+  for (size_t f = 0; f < mesh.indices.size(); ++f)
+    for (int k = 0; k < 3; ++k) objTriangles[f][k] = uint32_t(objPosition[mesh.indices[f][k]]);
+  WeightedNormals computed = angleWeightedNormals(objPositions, objTriangles);
+
+  mesh.report.degenerateTriangles = computed.degenerateTriangles;
+  mesh.normals.resize(mesh.positions.size());
+  std::vector<bool> statusCounted(objPositions.size(), false);
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (int n = objNormal[v]; n >= 0) {
+      Vec3 given(attrib.normals[3 * size_t(n)], attrib.normals[3 * size_t(n) + 1],
+                 attrib.normals[3 * size_t(n) + 2]);
+      if (isFinite(given) && glm::dot(given, given) > 1e-20f) {
+        mesh.normals[v] = glm::normalize(given);
+        continue;
+      }
+      ++mesh.report.replacedNormals;
+    }
+    int p = objPosition[v];
+    mesh.normals[v] = computed.normals[p];
+    if (!statusCounted[p]) {
+      statusCounted[p] = true;
+      mesh.report.cancelledNormals += computed.status[p] == NormalStatus::Cancelled;
+      mesh.report.isolatedVertices += computed.status[p] == NormalStatus::Isolated;
+    }
+  }
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh parseObj(const std::string& text, const std::string& fileName) {
+  validateObj(text, fileName);
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromString(text, "", config))
+    throw Error(SourceLocation{fileName}, "tinyobjloader: " + reader.Error());
+  return buildMesh(reader.GetAttrib(), reader.GetShapes(), fileName);
+}
+
+TriangleMesh loadObj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw Error(SourceLocation{path}, std::string("cannot open OBJ file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(SourceLocation{path}, "cannot read OBJ file");
+  return parseObj(text.str(), path);
+}
+
+}  // namespace prisme

@@ -1,0 +1,102 @@
+#include "geometry/shape_sampler.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "core/frame.h"
+#include "core/warp.h"
+
+namespace prisme {
+
+ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
+  validateMesh(mesh);
+  double total = 0.0;
+  for (size_t f = 0; f < mesh.indices.size(); ++f) {
+    const glm::uvec3& t = mesh.indices[f];
+    const Vec3 &a = mesh.positions[t.x], &b = mesh.positions[t.y], &c = mesh.positions[t.z];
+    // Degenerate triangles have no usable normal; leaving them out of the CDF (rather
+    // than giving them a zero-width bin) means rounding can never select one.
+    if (isDegenerateTriangle(a, b, c)) continue;
+    total += 0.5 * glm::length(glm::cross(Vec3d(b - a), Vec3d(c - a)));
+    triangles_.push_back(static_cast<uint32_t>(f));
+    cdf_.push_back(total);
+  }
+  if (!(total > 0.0)) throw Error("emitting mesh '" + mesh.name + "' has no area to sample");
+  area_ = static_cast<float>(total);
+}
+
+ShapeSampler::ShapeSampler(Vec3 center, float radius) : center_(center), radius_(radius) {
+  if (!(radius > 0.0f) || !std::isfinite(radius) || !isFinite(center))
+    throw Error("emitting sphere needs a finite center and a positive radius");
+  area_ = 4.0f * kPi * radius * radius;
+}
+
+ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
+  ShapeSample s;
+  s.pdfArea = pdfArea();
+  if (isSphere()) {
+    s.n = warp::squareToUniformSphere(u);
+    s.p = center_ + radius_ * s.n;
+    return s;
+  }
+  double target = static_cast<double>(uComponent) * cdf_.back();
+  size_t i = static_cast<size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin());
+  i = std::min(i, cdf_.size() - 1);  // uComponent == 1 or rounding at the top end
+  s.primId = triangles_[i];
+  const glm::uvec3& t = mesh_->indices[s.primId];
+  const Vec3 &a = mesh_->positions[t.x], &b = mesh_->positions[t.y], &c = mesh_->positions[t.z];
+  Vec2 bary = warp::squareToUniformTriangle(u);
+  s.p = bary.x * a + bary.y * b + (1.0f - bary.x - bary.y) * c;
+  s.n = glm::normalize(glm::cross(b - a, c - a));
+  return s;
+}
+
+namespace {
+struct Cone {
+  float sin2Max, oneMinusCosMax;
+};
+// 1 - cos(thetaMax) computed as sin^2 / (1 + cos): the direct form cancels to 0 for a
+// small or distant sphere and would make the pdf infinite.
+bool coneOf(const Vec3& ref, const Vec3& center, float radius, Cone& cone) {
+  Vec3 d = ref - center;
+  float dist2 = glm::dot(d, d);
+  if (!(dist2 > radius * radius)) return false;
+  cone.sin2Max = radius * radius / dist2;
+  float cosMax = safeSqrt(1.0f - cone.sin2Max);
+  cone.oneMinusCosMax = cone.sin2Max / (1.0f + cosMax);
+  return cone.oneMinusCosMax > 0.0f;
+}
+}  // namespace
+
+bool ShapeSampler::sampleSphereCone(const Vec3& ref, Vec2 u, ConeSample& out) const {
+  Cone cone;
+  if (!isSphere() || !coneOf(ref, center_, radius_, cone)) return false;
+  const Vec3 axis = glm::normalize(ref - center_);
+  float x = u.x * cone.oneMinusCosMax;  // 1 - cos(theta), kept small without cancellation
+  float cosTheta = 1.0f - x;
+  float sin2Theta = x * (2.0f - x);
+  // Angle alpha at the centre between the axis and the hit point: by the law of sines in
+  // the triangle (ref, centre, p), taking the near intersection of the sampled ray.
+  float ratio = std::min(1.0f, sin2Theta / cone.sin2Max);
+  float cosAlpha = sin2Theta / std::sqrt(cone.sin2Max) + cosTheta * safeSqrt(1.0f - ratio);
+  cosAlpha = std::clamp(cosAlpha, -1.0f, 1.0f);
+  float sinAlpha = safeSqrt(1.0f - cosAlpha * cosAlpha);
+  float phi = 2.0f * kPi * u.y;
+  Frame frame(axis);
+  out.n = glm::normalize(
+      frame.toWorld(Vec3(sinAlpha * std::cos(phi), sinAlpha * std::sin(phi), cosAlpha)));
+  out.p = center_ + radius_ * out.n;
+  Vec3 w = out.p - ref;
+  out.distance = glm::length(w);
+  out.wi = w / out.distance;
+  out.pdfSolidAngle = 1.0f / (2.0f * kPi * cone.oneMinusCosMax);
+  return true;
+}
+
+float ShapeSampler::sphereConePdf(const Vec3& ref) const {
+  Cone cone;
+  if (!isSphere() || !coneOf(ref, center_, radius_, cone)) return 0.0f;
+  return 1.0f / (2.0f * kPi * cone.oneMinusCosMax);
+}
+
+}  // namespace prisme

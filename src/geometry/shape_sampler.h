@@ -1,0 +1,58 @@
+#pragma once
+// Points on emitting shapes for next-event estimation: uniform by area over a mesh or a
+// sphere, and, for a sphere seen from outside, uniform over the solid angle it subtends
+// (much less variance than area sampling when the sphere is small or far away).
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "geometry/triangle_mesh.h"
+
+namespace prisme {
+
+struct ShapeSample {
+  Vec3 p{0.0f};
+  Vec3 n{0.0f};  // geometric normal at p (winding-based for meshes, outward for spheres)
+  float pdfArea = 0.0f;
+  uint32_t primId = 0;  // triangle of the mesh; 0 for spheres
+};
+
+struct ConeSample {
+  Vec3 p{0.0f};        // point on the visible cap of the sphere
+  Vec3 n{0.0f};        // outward normal at p
+  Vec3 wi{0.0f};       // unit direction from the reference point to p
+  float distance = 0;  // from the reference point to p
+  float pdfSolidAngle = 0.0f;
+};
+
+class ShapeSampler {
+ public:
+  // Keeps a reference: the mesh must outlive the sampler (EmbreeScene::mesh() pointers
+  // do). Degenerate triangles are never sampled. Throws prisme::Error if the mesh has no
+  // area at all, since an emitter without area cannot be sampled.
+  explicit ShapeSampler(const TriangleMesh& mesh);
+  ShapeSampler(Vec3 center, float radius);
+
+  // u picks the point within a triangle (or on the sphere), uComponent the triangle.
+  ShapeSample sample(Vec2 u, float uComponent) const;
+  float area() const { return area_; }
+  float pdfArea() const { return 1.0f / area_; }
+  bool isSphere() const { return mesh_ == nullptr; }
+
+  // Uniform direction inside the cone of the sphere as seen from ref, and the point it
+  // hits. Returns false for meshes and when ref is inside the sphere: use sample() then.
+  bool sampleSphereCone(const Vec3& ref, Vec2 u, ConeSample& out) const;
+  // Solid-angle pdf of sampleSphereCone, the same for every direction that hits the
+  // sphere (and 0 for the others); 0 when cone sampling does not apply.
+  float sphereConePdf(const Vec3& ref) const;
+
+ private:
+  const TriangleMesh* mesh_ = nullptr;
+  std::vector<uint32_t> triangles_;  // non-degenerate triangles, in CDF order
+  std::vector<double> cdf_;          // inclusive cumulative area
+  Vec3 center_{0.0f};
+  float radius_ = 0.0f;
+  float area_ = 0.0f;
+};
+
+}  // namespace prisme

@@ -1,0 +1,164 @@
+// Ray queries against Embree: analytic distances, interactions, occlusion, threads.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+#include <vector>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "geometry/embree_scene.h"
+#include "geometry/shapes.h"
+
+namespace prisme {
+namespace {
+
+Ray makeRay(Vec3 o, Vec3 d, float tMax = std::numeric_limits<float>::infinity()) {
+  Ray r;
+  r.origin = o;
+  r.direction = glm::normalize(d);
+  r.tMax = tMax;
+  return r;
+}
+
+TEST(EmbreeScene, RayHitsQuadAtAnalyticDistanceWithNormalAndUv) {
+  EmbreeScene scene;
+  // Quad in the plane z = -2 spanning [-1, 3] x [-1, 1], facing +z.
+  uint32_t id = scene.addMesh(makeQuad({-1, -1, -2}, {3, -1, -2}, {3, 1, -2}, {-1, 1, -2}));
+  scene.commit();
+  Ray ray = makeRay({1, 0.5f, 3}, {0, 0, -1});
+  Hit hit;
+  ASSERT_TRUE(scene.intersect(ray, hit));
+  EXPECT_EQ(hit.shapeId, id);
+  EXPECT_NEAR(hit.t, 5.0f, 1e-5f);
+  SurfaceInteraction si = scene.interaction(ray, hit);
+  EXPECT_NEAR(si.p.x, 1.0f, 1e-6f);
+  EXPECT_NEAR(si.p.y, 0.5f, 1e-6f);
+  EXPECT_EQ(si.p.z, -2.0f);
+  EXPECT_NEAR(si.ng.z, 1.0f, 1e-6f);
+  EXPECT_NEAR(si.ns.z, 1.0f, 1e-6f);
+  EXPECT_TRUE(si.frontFace);
+  EXPECT_NEAR(si.uv.x, 0.5f, 1e-6f);   // x = 1 is halfway along [-1, 3]
+  EXPECT_NEAR(si.uv.y, 0.75f, 1e-6f);  // y = 0.5 is 3/4 along [-1, 1]
+  EXPECT_NEAR(glm::dot(glm::normalize(si.dpdu), Vec3(1, 0, 0)), 1.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(si.dpdu), 4.0f, 1e-5f);
+
+  // From behind: same winding-based normal, reported as a back face.
+  Ray back = makeRay({1, 0.5f, -7}, {0, 0, 1});
+  ASSERT_TRUE(scene.intersect(back, hit));
+  EXPECT_NEAR(hit.t, 5.0f, 1e-5f);
+  SurfaceInteraction sb = scene.interaction(back, hit);
+  EXPECT_NEAR(sb.ng.z, 1.0f, 1e-6f);
+  EXPECT_FALSE(sb.frontFace);
+
+  EXPECT_FALSE(scene.intersect(makeRay({5, 0, 3}, {0, 0, -1}), hit));
+}
+
+TEST(EmbreeScene, RayHitsSphereAtAnalyticDistance) {
+  EmbreeScene scene;
+  const Vec3 c(0.5f, -1.0f, 4.0f);
+  const float r = 1.5f;
+  uint32_t id = scene.addSphere(c, r);
+  scene.commit();
+  Rng rng(7, 1);
+  for (int i = 0; i < 200; ++i) {
+    // Random rays from a point outside aimed at random points inside the sphere.
+    Vec3 o(-3.0f, 2.0f, -1.0f);
+    Vec3 target = c + 0.9f * r * (Vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()) - 0.5f);
+    Ray ray = makeRay(o, target - o);
+    Vec3d oc = Vec3d(o) - Vec3d(c), d = Vec3d(ray.direction);
+    double b = glm::dot(oc, d), disc = b * b - (glm::dot(oc, oc) - double(r) * r);
+    ASSERT_GT(disc, 0.0);
+    double tExpected = -b - std::sqrt(disc);
+    Hit hit;
+    ASSERT_TRUE(scene.intersect(ray, hit));
+    EXPECT_EQ(hit.shapeId, id);
+    EXPECT_NEAR(hit.t, tExpected, 1e-4 * tExpected);
+    SurfaceInteraction si = scene.interaction(ray, hit);
+    EXPECT_NEAR(glm::length(si.p - c), r, 1e-5f);
+    EXPECT_NEAR(glm::dot(si.ng, glm::normalize(si.p - c)), 1.0f, 1e-6f);
+    EXPECT_TRUE(si.frontFace);
+    EXPECT_GE(si.uv.x, 0.0f);
+    EXPECT_LE(si.uv.y, 1.0f);
+  }
+  EXPECT_NE(scene.sphere(id), nullptr);
+  EXPECT_EQ(scene.mesh(id), nullptr);
+}
+
+TEST(EmbreeScene, OccludedRespectsTheRaySegment) {
+  EmbreeScene scene;
+  scene.addMesh(makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));
+  scene.addSphere({0, 0, 10}, 1.0f);
+  scene.commit();
+  EXPECT_TRUE(scene.occluded(makeRay({0, 0, -5}, {0, 0, 1}, 6.0f)));   // crosses the quad
+  EXPECT_FALSE(scene.occluded(makeRay({0, 0, -5}, {0, 0, 1}, 4.9f)));  // stops short
+  EXPECT_FALSE(scene.occluded(makeRay({0, 0, 1}, {0, 0, 1}, 7.9f)));   // stops before sphere
+  EXPECT_TRUE(scene.occluded(makeRay({0, 0, 1}, {0, 0, 1}, 8.1f)));
+  EXPECT_FALSE(scene.occluded(makeRay({3, 0, -5}, {0, 0, 1})));  // misses everything
+}
+
+TEST(EmbreeScene, PhongShadingNormalsAreInterpolatedAndFlipped) {
+  EmbreeScene scene;
+  TriangleMesh m = makeTriangleList({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+  m.shading = ShadingMode::Phong;
+  // Vertex normals that lean away from ng, one even pointing below the surface.
+  m.normals = {glm::normalize(Vec3(1, 0, 1)), glm::normalize(Vec3(-1, 0, 1)), Vec3(0, 0, 1)};
+  uint32_t id = scene.addMesh(std::move(m));
+  scene.commit();
+  Hit hit;
+  Ray ray = makeRay({0.25f, 0.25f, 1}, {0, 0, -1});
+  ASSERT_TRUE(scene.intersect(ray, hit));
+  SurfaceInteraction si = scene.interaction(ray, hit);
+  const TriangleMesh* stored = scene.mesh(id);
+  ASSERT_NE(stored, nullptr);
+  Vec3 expected = glm::normalize(0.5f * stored->normals[0] + 0.25f * stored->normals[1] +
+                                 0.25f * stored->normals[2]);
+  EXPECT_NEAR(glm::dot(si.ns, expected), 1.0f, 1e-5f);
+  EXPECT_GT(glm::dot(si.ns, si.ng), 0.0f);
+}
+
+TEST(EmbreeScene, BoundsAndErrors) {
+  EmbreeScene scene;
+  scene.addSphere({1, 2, 3}, 0.5f);
+  scene.addMesh(makeQuad({-4, 0, 0}, {0, 0, 0}, {0, 1, 0}, {-4, 1, 0}));
+  scene.commit();
+  Bounds3 b = scene.bounds();
+  EXPECT_LE(b.lower.x, -4.0f);
+  EXPECT_GE(b.upper.z, 3.5f);
+  EXPECT_THROW(scene.addSphere({0, 0, 0}, -1.0f), Error);
+  TriangleMesh bad = makeQuad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  bad.indices[0].z = 17;
+  EXPECT_THROW(scene.addMesh(bad), Error);
+}
+
+TEST(EmbreeScene, ConcurrentQueriesAgreeWithSerialOnes) {
+  EmbreeScene scene;
+  scene.addMesh(makeUvSphere({0, 0, 0}, 1.0f, 20000));
+  scene.addSphere({2.5f, 0, 0}, 1.0f);
+  scene.commit();
+  const int kRays = 4000;
+  std::vector<Ray> rays(kRays);
+  std::vector<float> serial(kRays, -1.0f);
+  Rng rng(3, 9);
+  for (int i = 0; i < kRays; ++i) {
+    Vec3 target(rng.nextFloat() * 5 - 1.5f, rng.nextFloat() * 2 - 1, rng.nextFloat() * 2 - 1);
+    rays[i] = makeRay({0.5f, 0.3f, -6}, target - Vec3(0.5f, 0.3f, -6));
+    Hit h;
+    if (scene.intersect(rays[i], h)) serial[i] = h.t;
+  }
+  std::atomic<int> mismatches{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = t; i < kRays; i += 4) {
+        Hit h;
+        float got = scene.intersect(rays[i], h) ? h.t : -1.0f;
+        if (got != serial[i]) ++mismatches;
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  EXPECT_EQ(mismatches.load(), 0);
+}
+
+}  // namespace
+}  // namespace prisme

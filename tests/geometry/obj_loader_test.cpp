@@ -1,0 +1,158 @@
+// OBJ loading through tinyobjloader and the located diagnostics of the pre-pass.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "geometry/obj_loader.h"
+
+namespace prisme {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ObjLoader : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "prisme_obj_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  // Message of the prisme::Error that loading `text` throws ("" if none).
+  std::string loadError(const std::string& name, const std::string& text) {
+    try {
+      loadObj(write(name, text));
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+const char* kCube =
+    "# unit cube, quads, no normals\n"
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n";
+
+TEST_F(ObjLoader, QuadFaceIsTriangulatedIntoTwoTriangles) {
+  TriangleMesh m = loadObj(write("quad.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                 "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                                 "f 1/1 2/2 3/3 4/4\n"));
+  ASSERT_EQ(m.indices.size(), 2u);
+  EXPECT_EQ(m.positions.size(), 4u);
+  ASSERT_EQ(m.uvs.size(), 4u);
+  EXPECT_EQ(m.name, "quad");
+  float area = 0.0f;
+  for (const glm::uvec3& t : m.indices) {
+    Vec3 c = faceCross(m.positions[t.x], m.positions[t.y], m.positions[t.z]);
+    EXPECT_GT(c.z, 0.0f) << "triangulation must keep the face's winding";
+    area += 0.5f * glm::length(c);
+  }
+  EXPECT_NEAR(area, 1.0f, 1e-6f);
+  // No normals in the file: computed ones, all +z for a flat quad.
+  for (const Vec3& n : m.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
+}
+
+TEST_F(ObjLoader, CubeWithoutNormalsGetsAngleWeightedOnes) {
+  TriangleMesh m = loadObj(write("cube.obj", kCube));
+  EXPECT_EQ(m.indices.size(), 12u);
+  EXPECT_EQ(m.positions.size(), 8u);
+  EXPECT_TRUE(m.report.clean()) << m.report.summary();
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    Vec3 expected = glm::normalize(m.positions[v] - Vec3(0.5f));
+    EXPECT_NEAR(glm::dot(m.normals[v], expected), 1.0f, 1e-6f);
+  }
+}
+
+TEST_F(ObjLoader, PerCornerNormalsAreDeIndexedAndNaNNormalsReplaced) {
+  // Two triangles share positions 1 and 3 but not normals: 6 unique corners.
+  TriangleMesh m = loadObj(write("split.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                 "vn 0 0 1\nvn nan 0 0\nvn 0 0 0\n"
+                                 "f 1//1 2//1 3//1\nf -4//2 3//3 -1//1\n"));
+  ASSERT_EQ(m.indices.size(), 2u);
+  EXPECT_EQ(m.positions.size(), 6u);
+  EXPECT_EQ(m.report.replacedNormals, 2u);
+  for (const Vec3& n : m.normals) {
+    ASSERT_TRUE(isFinite(n));
+    EXPECT_NEAR(n.z, 1.0f, 1e-6f);
+  }
+}
+
+TEST_F(ObjLoader, OutOfRangeFaceIndexNamesFileLineAndIndex) {
+  std::string text = kCube;
+  text.insert(text.find("f 1 4 3 2"), "f 1 2 9\n");  // line 10
+  std::string msg = loadError("cube.obj", text);
+  EXPECT_NE(msg.find("cube.obj:10:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("face index 9 out of range"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("8 vertices"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("f 1 2 9"), std::string::npos) << "the offending line is quoted: " << msg;
+  EXPECT_NE(msg.find("\n        ^"), std::string::npos) << "caret under the 9: " << msg;
+}
+
+TEST_F(ObjLoader, RelativeIndexBeforeTheFirstVertexIsOutOfRange) {
+  std::string msg = loadError("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
+  EXPECT_NE(msg.find("rel.obj:4:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("-4"), std::string::npos) << msg;
+}
+
+TEST_F(ObjLoader, IndexToAVertexDefinedLaterIsOutOfRange) {
+  std::string msg = loadError("late.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n");
+  EXPECT_NE(msg.find("late.obj:3:"), std::string::npos) << msg;
+}
+
+TEST_F(ObjLoader, BadNormalIndexIsReported) {
+  std::string msg = loadError("vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n");
+  EXPECT_NE(msg.find("vn.obj:5:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("normal index 2 out of range"), std::string::npos) << msg;
+}
+
+TEST_F(ObjLoader, NonNumericVertexCoordinateNamesFileLineAndText) {
+  std::string msg = loadError("bad.obj", "# header\nv 0 0 0\nv 1.0 abc 2.0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(msg.find("bad.obj:3:7:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'abc'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("v 1.0 abc 2.0"), std::string::npos) << msg;
+}
+
+TEST_F(ObjLoader, TrailingGarbageOnANumberIsRejected) {
+  std::string msg = loadError("junk.obj", "v 0 0 0\nv 1 0 0x\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(msg.find("junk.obj:2:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'0x'"), std::string::npos) << msg;
+}
+
+TEST_F(ObjLoader, MalformedFaceVertexIsReported) {
+  std::string msg = loadError("face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x3\n");
+  EXPECT_NE(msg.find("face.obj:4:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("x3"), std::string::npos) << msg;
+}
+
+TEST_F(ObjLoader, MissingFileErrorNamesThePath) {
+  std::string path = (dir_ / "does_not_exist.obj").string();
+  try {
+    loadObj(path);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ObjLoader, FileWithoutFacesIsAnError) {
+  EXPECT_NE(loadError("empty.obj", "v 0 0 0\n").find("empty.obj"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace prisme

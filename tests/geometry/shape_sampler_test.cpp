@@ -1,0 +1,141 @@
+// Emitter sampling: points on the shape, area-proportional triangle choice, cone pdfs.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "geometry/shape_sampler.h"
+#include "geometry/shapes.h"
+
+namespace prisme {
+namespace {
+
+// Triangle 0 has area 1 (in z = 0, x < 0), triangle 1 area 3 (in z = 0, x > 10), plus a
+// degenerate triangle that must never be chosen.
+TriangleMesh twoTriangles() {
+  return makeTriangleList({{-2, 0, 0},
+                           {0, 0, 0},
+                           {0, 1, 0},  // 1/2 * 2 * 1 = 1
+                           {10, 0, 0},
+                           {13, 0, 0},
+                           {13, 2, 0},  // 1/2 * 3 * 2 = 3
+                           {20, 0, 0},
+                           {21, 0, 0},
+                           {22, 0, 0}},  // collinear
+                          {{0, 1, 2}, {6, 7, 8}, {3, 4, 5}});
+}
+
+bool insideTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  Vec3 n = glm::cross(b - a, c - a);
+  float area2 = glm::length(n);
+  if (std::abs(glm::dot(p - a, n / area2)) > 1e-5f) return false;
+  float w0 = glm::dot(glm::cross(b - p, c - p), n) / (area2 * area2);
+  float w1 = glm::dot(glm::cross(c - p, a - p), n) / (area2 * area2);
+  return w0 >= -1e-6f && w1 >= -1e-6f && w0 + w1 <= 1.0f + 1e-6f;
+}
+
+TEST(ShapeSampler, MeshSamplesLieOnTheirTriangleWithAreaPdf) {
+  TriangleMesh mesh = twoTriangles();
+  ShapeSampler sampler(mesh);
+  EXPECT_NEAR(sampler.area(), 4.0f, 1e-6f);
+  EXPECT_NEAR(sampler.pdfArea(), 0.25f, 1e-7f);
+  Rng rng(1, 2);
+  for (int i = 0; i < 10000; ++i) {
+    ShapeSample s = sampler.sample({rng.nextFloat(), rng.nextFloat()}, rng.nextFloat());
+    ASSERT_NE(s.primId, 1u) << "degenerate triangle sampled";
+    const glm::uvec3& t = mesh.indices[s.primId];
+    ASSERT_TRUE(insideTriangle(s.p, mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]))
+        << s.p.x << " " << s.p.y << " " << s.p.z;
+    EXPECT_NEAR(s.n.z, 1.0f, 1e-6f);
+    EXPECT_EQ(s.pdfArea, sampler.pdfArea());
+  }
+  // The extreme component values still pick a valid triangle.
+  EXPECT_EQ(sampler.sample({0.5f, 0.5f}, 0.0f).primId, 0u);
+  EXPECT_EQ(sampler.sample({0.5f, 0.5f}, 1.0f).primId, 2u);
+}
+
+TEST(ShapeSampler, TrianglesOfArea1And3Get25And75PercentWithin4Sigma) {
+  TriangleMesh mesh = twoTriangles();
+  ShapeSampler sampler(mesh);
+  Rng rng(42, 7);
+  const int n = 200000;
+  int small = 0, big = 0, bigLeft = 0;
+  for (int i = 0; i < n; ++i) {
+    ShapeSample s = sampler.sample({rng.nextFloat(), rng.nextFloat()}, rng.nextFloat());
+    // Classified by position, independently of the reported primId.
+    if (s.p.x < 5.0f) {
+      ++small;
+    } else {
+      ++big;
+      bigLeft += s.p.x < 11.5f;
+    }
+  }
+  const double p = 0.25, sigma = std::sqrt(n * p * (1 - p));
+  EXPECT_LT(std::abs(small - n * p), 4.0 * sigma) << small << " of " << n;
+  // Within the big triangle, x < 11.5 holds 1/4 of its area: the barycentric map must be
+  // uniform, not merely land inside the triangle.
+  const double sigmaBig = std::sqrt(big * 0.25 * 0.75);
+  EXPECT_LT(std::abs(bigLeft - big * 0.25), 4.0 * sigmaBig) << bigLeft << " of " << big;
+}
+
+TEST(ShapeSampler, MeshWithoutAreaIsAnError) {
+  TriangleMesh flat = makeTriangleList({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{0, 1, 2}});
+  EXPECT_THROW(ShapeSampler{flat}, Error);
+}
+
+TEST(ShapeSampler, SphereAreaSamplesLieOnTheSphereAndAverageToTheCentre) {
+  const Vec3 c(1, -2, 3);
+  ShapeSampler sampler(c, 2.0f);
+  EXPECT_NEAR(sampler.area(), 16.0f * kPi, 1e-4f);
+  Rng rng(5, 5);
+  Vec3d mean(0.0);
+  const int n = 50000;
+  for (int i = 0; i < n; ++i) {
+    ShapeSample s = sampler.sample({rng.nextFloat(), rng.nextFloat()}, rng.nextFloat());
+    ASSERT_NEAR(glm::length(s.p - c), 2.0f, 1e-5f);
+    ASSERT_NEAR(glm::dot(s.n, (s.p - c) / 2.0f), 1.0f, 1e-5f);
+    mean += Vec3d(s.p);
+  }
+  mean /= double(n);
+  // Each coordinate of a uniform sphere point has std r/sqrt(3); 4 sigma of the mean.
+  const double tol = 4.0 * 2.0 / std::sqrt(3.0 * n);
+  EXPECT_NEAR(mean.x, c.x, tol);
+  EXPECT_NEAR(mean.y, c.y, tol);
+  EXPECT_NEAR(mean.z, c.z, tol);
+}
+
+TEST(ShapeSampler, SphereConeSamplesAreVisibleInsideTheConeWithSolidAnglePdf) {
+  const Vec3 c(0, 0, 0);
+  const float r = 1.0f;
+  ShapeSampler sampler(c, r);
+  for (float dist : {1.5f, 10.0f, 3000.0f}) {
+    const Vec3 ref(0, dist, 0);
+    const double cosMax = std::sqrt(1.0 - double(r) * r / (double(dist) * dist));
+    const double solidAngle = 2.0 * 3.14159265358979 * (1.0 - cosMax);
+    EXPECT_NEAR(sampler.sphereConePdf(ref), 1.0 / solidAngle, 1e-3 / solidAngle) << dist;
+    Rng rng(9, 9);
+    double meanCos = 0.0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+      ConeSample s;
+      ASSERT_TRUE(sampler.sampleSphereCone(ref, {rng.nextFloat(), rng.nextFloat()}, s));
+      ASSERT_NEAR(glm::length(s.p - c), r, 1e-5f);
+      ASSERT_GE(glm::dot(s.n, ref - s.p), -1e-4f * dist) << "point not visible from ref";
+      double cosTheta = glm::dot(Vec3d(s.wi), Vec3d(0, -1, 0));
+      ASSERT_GE(cosTheta, cosMax - 1e-6);
+      ASSERT_NEAR(glm::length(s.p - ref), s.distance, 1e-5f * dist);
+      meanCos += cosTheta;
+    }
+    // Uniform in the cone: cos(theta) is uniform on [cosMax, 1]. (For the distant
+    // sphere the cone is narrower than float resolution of wi, so only check near ones.)
+    meanCos /= n;
+    if (dist > 100.0f) continue;
+    const double halfWidth = 0.5 * (1.0 - cosMax);
+    EXPECT_NEAR(meanCos, 1.0 - halfWidth, 4.0 * halfWidth / std::sqrt(3.0 * n)) << dist;
+  }
+  ConeSample s;
+  EXPECT_FALSE(sampler.sampleSphereCone({0, 0.5f, 0}, {0.5f, 0.5f}, s));  // inside
+  EXPECT_EQ(sampler.sphereConePdf({0, 0.5f, 0}), 0.0f);
+}
+
+}  // namespace
+}  // namespace prisme
