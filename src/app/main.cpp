@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "core/error.h"
 
@@ -9,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"prisme " PRISME_VERSION " - a spectral ray tracer"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("prisme ") + PRISME_VERSION);
+  prisme::app::addRenderCommand(app);
   prisme::app::addSpectrumCommand(app);
   try {
     app.parse(argc, argv);

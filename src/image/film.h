@@ -1,0 +1,46 @@
+#pragma once
+// The film accumulates XYZ per pixel (and, for full:STEP on request, the spectral
+// radiance of every bin). Each pixel is written by exactly one task, so no locking and
+// the sums are the same whatever the thread count.
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+
+namespace prisme {
+
+class Film {
+ public:
+  Film(int width, int height, int spectralChannels = 0)
+      : width_(width), height_(height), channels_(spectralChannels),
+        xyz_(static_cast<size_t>(width) * height, Vec3d(0.0)),
+        spectral_(static_cast<size_t>(width) * height * spectralChannels, 0.0) {}
+
+  void add(int x, int y, const Vec3d& xyz) { xyz_[index(x, y)] += xyz; }
+  void addSpectral(int x, int y, int channel, double value) {
+    spectral_[index(x, y) * channels_ + channel] += value;
+  }
+  void scale(double s) {
+    for (Vec3d& v : xyz_) v *= s;
+    for (double& v : spectral_) v *= s;
+  }
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int spectralChannels() const { return channels_; }
+  const Vec3d& xyz(int x, int y) const { return xyz_[index(x, y)]; }
+  double spectral(int x, int y, int c) const { return spectral_[index(x, y) * channels_ + c]; }
+  Vec3d meanXyz() const {
+    Vec3d s(0.0);
+    for (const Vec3d& v : xyz_) s += v;
+    return s / static_cast<double>(xyz_.size());
+  }
+
+ private:
+  size_t index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
+  int width_, height_, channels_;
+  std::vector<Vec3d> xyz_;
+  std::vector<double> spectral_;
+};
+
+}  // namespace prisme

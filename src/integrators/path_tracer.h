@@ -1,0 +1,149 @@
+#pragma once
+// Unidirectional path tracing with next-event estimation and multiple importance sampling
+// (power heuristic) between light sampling and BSDF sampling, Russian roulette and a
+// maximum depth (Veach 1997; pbrt-v4's PathIntegrator follows the same structure).
+// One path per call, for one set of wavelengths; the image loop lives in render_loop.h.
+#include <cstdint>
+
+#include "core/frame.h"
+#include "core/rng.h"
+#include "geometry/ray_offset.h"
+#include "integrators/prepared_scene.h"
+
+namespace prisme {
+
+struct PathStats {
+  uint64_t cameraRays = 0, extensionRays = 0, shadowRays = 0;
+  uint64_t nonFiniteSamples = 0;  // samples dropped because they were NaN or Inf
+  uint64_t rays() const { return cameraRays + extensionRays + shadowRays; }
+  void add(const PathStats& o) {
+    cameraRays += o.cameraRays;
+    extensionRays += o.extensionRays;
+    shadowRays += o.shadowRays;
+    nonFiniteSamples += o.nonFiniteSamples;
+  }
+};
+
+inline float powerHeuristic(float a, float b) {
+  float a2 = a * a, b2 = b * b;
+  if (std::isinf(a2)) return 1.0f;
+  return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+}
+
+template <class R>
+class PathTracer {
+ public:
+  using Spectrum = typename R::Spectrum;
+  using Wl = Wavelengths<R::kCapacity>;
+
+  explicit PathTracer(const PreparedScene<R>& scene) : s_(scene) {}
+
+  Spectrum radiance(Ray ray, const Wl& wl, Rng& rng, PathStats& stats) const {
+    const R& repr = s_.repr;
+    const EmbreeScene& embree = s_.geometry.embree;
+    Spectrum L(0.0f), beta(1.0f);
+    bool specularBounce = true;  // the camera ray counts as specular: no MIS on direct hits
+    float prevPdf = 0.0f;
+    Vec3 prevP(0.0f);
+    ++stats.cameraRays;
+    for (int depth = 0;; ++depth) {
+      Hit hit;
+      if (!embree.intersect(ray, hit)) {
+        if (s_.environment >= 0) {
+          const Light<R>& env = s_.lights[s_.environment];
+          float w = 1.0f;
+          if (!specularBounce) {
+            float lightPdf = s_.lightPmf[s_.environment] * warp::uniformSpherePdf();
+            w = powerHeuristic(prevPdf, lightPdf);
+          }
+          L += beta * env.spectrum(repr, wl) * w;
+        }
+        break;
+      }
+      SurfaceInteraction si = embree.interaction(ray, hit);
+      Vec3 wo = -ray.direction;
+      int lightIndex = s_.shapeLight[si.shapeId];
+      if (lightIndex >= 0) {
+        const Light<R>& light = s_.lights[lightIndex];
+        Spectrum le = light.emitted(repr, wl, si.ng, ray.direction);
+        if (!le.isZero()) {
+          float w = 1.0f;
+          if (!specularBounce) {
+            float lightPdf = s_.lightPmf[lightIndex] * light.pdfArea(prevP, si.p, si.ng);
+            w = powerHeuristic(prevPdf, lightPdf);
+          }
+          L += beta * le * w;
+        }
+      }
+      int materialIndex = s_.shapeMaterial[si.shapeId];
+      if (materialIndex < 0 || depth >= s_.desc.render.maxDepth) break;
+
+      // Two-sided shading: the frame faces the viewer; ng keeps light from leaking through.
+      Vec3 ns = glm::dot(si.ns, wo) < 0.0f ? -si.ns : si.ns;
+      Vec3 ng = si.ngFacing(wo);
+      Frame frame(ns, si.dpdu);
+      Vec3 woLocal = frame.toLocal(wo);
+      auto bsdf = s_.materials[materialIndex].bsdf(repr, wl);
+
+      if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {
+        float pmf = 0.0f;
+        const Light<R>& light = s_.lights[s_.pickLight(rng.nextFloat(), pmf)];
+        Vec2 u(rng.nextFloat(), rng.nextFloat());
+        float uc = rng.nextFloat();
+        if (auto ls = light.sample(repr, wl, si.p, u, uc)) {
+          Vec3 wiLocal = frame.toLocal(ls->wi);
+          Spectrum f = bsdf.evalCos(woLocal, wiLocal);
+          // Reflection needs wi on the viewer's geometric side, else it is a leak.
+          if (glm::dot(ls->wi, ng) <= 0.0f) f = Spectrum(0.0f);
+          if (!f.isZero() && unoccluded(si, ng, *ls, stats)) {
+            float w = ls->delta ? 1.0f
+                                : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));
+            L += beta * f * ls->radiance * (w / (pmf * ls->pdf));
+          }
+        }
+      }
+
+      Vec2 u(rng.nextFloat(), rng.nextFloat());
+      auto bs = bsdf.sample(woLocal, rng.nextFloat(), u);
+      if (!bs) break;
+      Vec3 wi = frame.toWorld(bs->wi);
+      if (glm::dot(wi, ng) <= 0.0f) break;
+      beta *= bs->weight;
+      specularBounce = bs->isDelta();
+      prevPdf = bs->pdf;
+      prevP = si.p;
+      if (depth + 1 >= s_.desc.render.rouletteDepth) {
+        float q = std::max(0.05f, 1.0f - beta.maxValue());
+        if (rng.nextFloat() < q) break;
+        beta /= (1.0f - q);
+      }
+      ray = Ray{offsetRayOrigin(si.p, ng, wi), wi};
+      ++stats.extensionRays;
+    }
+    return L;
+  }
+
+ private:
+  bool unoccluded(const SurfaceInteraction& si, const Vec3& ng,
+                  const LightSample<R::kCapacity>& ls, PathStats& stats) const {
+    ++stats.shadowRays;
+    Ray shadow;
+    shadow.origin = offsetRayOrigin(si.p, ng, ls.wi);
+    if (std::isinf(ls.distance)) {
+      shadow.direction = ls.wi;
+    } else {
+      // Aim at the light point lifted off its own surface, and stop just short of it.
+      Vec3 target = ls.n == Vec3(0.0f) ? ls.p : offsetRayOrigin(ls.p, ls.n, -ls.wi);
+      Vec3 d = target - shadow.origin;
+      float len = glm::length(d);
+      if (!(len > 0.0f)) return true;
+      shadow.direction = d / len;
+      shadow.tMax = len * (1.0f - 1e-4f);
+    }
+    return !s_.geometry.embree.occluded(shadow);
+  }
+
+  const PreparedScene<R>& s_;
+};
+
+}  // namespace prisme

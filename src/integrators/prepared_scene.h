@@ -1,0 +1,112 @@
+#pragma once
+// A scene bound to one representation: materials and lights hold channel values (or, for
+// hero, curves evaluated per path), and a power-proportional light distribution.
+#include <vector>
+
+#include "integrators/scene_geometry.h"
+#include "lights/light.h"
+#include "materials/material.h"
+#include "spectral/cie.h"
+
+namespace prisme {
+
+template <class R>
+struct PreparedScene {
+  const R& repr;
+  const SceneDescription& desc;
+  const SceneGeometry& geometry;
+  std::vector<Material<R>> materials;
+  std::vector<int> shapeMaterial;   // per shape, -1 = none (black emitter)
+  std::vector<int> shapeLight;      // per shape, index into lights or -1
+  std::vector<Light<R>> lights;
+  std::vector<float> lightCdf;      // inclusive, normalised
+  std::vector<float> lightPmf;
+  int environment = -1;
+
+  PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g)
+      : repr(r), desc(d), geometry(g) {
+    for (const MaterialDescription& m : d.materials) materials.emplace_back(r, m);
+    std::vector<double> power;
+    for (size_t i = 0; i < d.shapes.size(); ++i) {
+      const ShapeDescription& s = d.shapes[i];
+      shapeMaterial.push_back(s.material);
+      shapeLight.push_back(-1);
+      if (!s.emission) continue;
+      Light<R> l;
+      l.kind = LightKind::Area;
+      l.spectrum = SpectrumParam<R>(r, s.emission->radiance, CurveRole::Emission);
+      l.shape = g.emitterSamplers[i];
+      l.shapeId = static_cast<uint32_t>(i);
+      l.twoSided = s.emission->twoSided;
+      shapeLight.back() = static_cast<int>(lights.size());
+      lights.push_back(l);
+      power.push_back(luminance(*s.emission->radiance) * l.shape->area() * kPi *
+                      (l.twoSided ? 2.0 : 1.0));
+    }
+    for (const LightDescription& ld : d.lights) {
+      Light<R> l;
+      l.spectrum = SpectrumParam<R>(r, ld.spectrum, CurveRole::Emission);
+      l.position = ld.position;
+      l.direction = glm::normalize(ld.direction);
+      l.cosTotalWidth = ld.cosTotalWidth;
+      l.cosFalloffStart = ld.cosFalloffStart;
+      l.sceneRadius = g.radius;
+      double y = luminance(*ld.spectrum);
+      double area = kPi * double(g.radius) * g.radius;
+      switch (ld.kind) {
+        case LightDescription::Kind::Point:
+          l.kind = LightKind::Point;
+          power.push_back(4.0 * kPi * y);
+          break;
+        case LightDescription::Kind::Spot:
+          l.kind = LightKind::Spot;
+          power.push_back(2.0 * kPi * y * (1.0 - 0.5 * (ld.cosFalloffStart + ld.cosTotalWidth)));
+          break;
+        case LightDescription::Kind::Directional:
+          l.kind = LightKind::Directional;
+          power.push_back(y * area);
+          break;
+        case LightDescription::Kind::Environment:
+          l.kind = LightKind::Environment;
+          environment = static_cast<int>(lights.size());
+          power.push_back(4.0 * kPi * kPi * y * area / kPi);
+          break;
+      }
+      lights.push_back(l);
+    }
+    double total = 0.0;
+    for (double p : power) total += std::max(p, 0.0);
+    double run = 0.0;
+    for (double p : power) {
+      // Lights with no visible power still get a small share: a UV lamp has zero Y but
+      // matters once fluorescence converts it.
+      double share = total > 0.0 ? std::max(p, 0.0) / total : 1.0 / power.size();
+      if (share == 0.0) share = 1e-3;
+      lightPmf.push_back(static_cast<float>(share));
+      run += share;
+    }
+    run = 0.0;
+    double sum = 0.0;
+    for (float p : lightPmf) sum += p;
+    for (float& p : lightPmf) {
+      p = static_cast<float>(p / sum);
+      run += p;
+      lightCdf.push_back(static_cast<float>(run));
+    }
+    if (!lightCdf.empty()) lightCdf.back() = 1.0f;
+  }
+
+  // Picks a light proportionally to power; returns its index (or -1) and probability.
+  int pickLight(float u, float& pmf) const {
+    if (lights.empty()) return -1;
+    size_t i = static_cast<size_t>(std::upper_bound(lightCdf.begin(), lightCdf.end(), u) - lightCdf.begin());
+    i = std::min(i, lights.size() - 1);
+    pmf = lightPmf[i];
+    return static_cast<int>(i);
+  }
+
+ private:
+  static double luminance(const SpectralCurve& c) { return std::max(spectrumToXyz(c).y, 0.0); }
+};
+
+}  // namespace prisme

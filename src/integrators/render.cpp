@@ -1,0 +1,30 @@
+#include "integrators/render.h"
+
+#include <tbb/global_control.h>
+
+#include "integrators/render_loop.h"
+#include "integrators/scene_geometry.h"
+#include "spectral/representation_dispatch.h"
+
+namespace prisme {
+
+RenderResult render(const SceneDescription& scene, const SceneGeometry& geometry,
+                    const RenderOptions& options) {
+  RepresentationSpec spec = RepresentationSpec::parse(
+      options.representation.empty() ? scene.render.representation : options.representation);
+  // Only full:STEP can carry UV excitation to a visible emission; only reach down to
+  // 300 nm when the scene has UV light, so other scenes pay nothing for it.
+  spec.uv = scene.hasUvLight;
+  std::optional<tbb::global_control> limit;
+  if (options.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(options.threads));
+  return withRepresentation(
+      spec, [&](const auto& repr) { return renderWith(repr, scene, geometry, options); });
+}
+
+RenderResult render(const SceneDescription& scene, const RenderOptions& options) {
+  SceneGeometry geometry(scene);
+  return render(scene, geometry, options);
+}
+
+}  // namespace prisme

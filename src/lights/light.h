@@ -1,0 +1,134 @@
+#pragma once
+// Lights bound to a representation. Point, spot and directional lights are delta lights
+// (no MIS possible); area lights are emitting shapes; the environment is constant.
+// Units: point/spot intensity W sr^-1 nm^-1; directional irradiance W m^-2 nm^-1;
+// area and environment radiance W m^-2 sr^-1 nm^-1.
+#include <memory>
+#include <optional>
+
+#include "core/math.h"
+#include "core/warp.h"
+#include "geometry/shape_sampler.h"
+#include "spectral/spectrum_param.h"
+
+namespace prisme {
+
+template <int N>
+struct LightSample {
+  Vec3 wi{0.0f};       // from the shading point towards the light
+  Vec3 p{0.0f};        // point on the light (area, point, spot)
+  Vec3 n{0.0f};        // light normal at p (area)
+  float distance = 0;  // infinity for directional and environment
+  SampledSpectrum<N> radiance{};  // arriving radiance (or intensity/d², irradiance)
+  float pdf = 0.0f;    // solid angle, excluding the light selection probability; 1 for delta
+  bool delta = false;
+};
+
+enum class LightKind { Point, Spot, Directional, Area, Environment };
+
+template <class R>
+struct Light {
+  using Spectrum = typename R::Spectrum;
+  using Wl = Wavelengths<R::kCapacity>;
+
+  LightKind kind = LightKind::Point;
+  SpectrumParam<R> spectrum;
+  Vec3 position{0.0f};
+  Vec3 direction{0.0f, -1.0f, 0.0f};
+  float cosTotalWidth = 0.0f, cosFalloffStart = 1.0f;
+  float sceneRadius = 1.0f;  // directional/environment: bounding sphere of the scene
+  std::shared_ptr<const ShapeSampler> shape;  // area
+  uint32_t shapeId = 0;
+  bool twoSided = false;
+
+  // Radiance leaving an area light's surface point towards -w (w = ray direction).
+  Spectrum emitted(const R& repr, const Wl& wl, const Vec3& n, const Vec3& w) const {
+    if (!twoSided && glm::dot(n, w) >= 0.0f) return Spectrum(0.0f);
+    return spectrum(repr, wl);
+  }
+
+  float spotFalloff(const Vec3& wFromLight) const {
+    float c = glm::dot(wFromLight, direction);
+    if (c >= cosFalloffStart) return 1.0f;
+    if (c <= cosTotalWidth) return 0.0f;
+    float t = (c - cosTotalWidth) / (cosFalloffStart - cosTotalWidth);
+    return t * t * (3.0f - 2.0f * t);  // smoothstep, as pbrt-v4
+  }
+
+  std::optional<LightSample<R::kCapacity>> sample(const R& repr, const Wl& wl, const Vec3& ref,
+                                                  Vec2 u, float uComponent) const {
+    LightSample<R::kCapacity> s;
+    switch (kind) {
+      case LightKind::Point:
+      case LightKind::Spot: {
+        Vec3 d = position - ref;
+        float d2 = glm::dot(d, d);
+        if (!(d2 > 0.0f)) return std::nullopt;
+        s.distance = std::sqrt(d2);
+        s.wi = d / s.distance;
+        s.p = position;
+        float falloff = kind == LightKind::Spot ? spotFalloff(-s.wi) : 1.0f;
+        if (falloff == 0.0f) return std::nullopt;
+        s.radiance = spectrum(repr, wl) * (falloff / d2);
+        s.pdf = 1.0f;
+        s.delta = true;
+        return s;
+      }
+      case LightKind::Directional:
+        s.wi = -direction;
+        s.distance = std::numeric_limits<float>::infinity();
+        s.radiance = spectrum(repr, wl);
+        s.pdf = 1.0f;
+        s.delta = true;
+        return s;
+      case LightKind::Environment: {
+        s.wi = warp::squareToUniformSphere(u);
+        s.distance = std::numeric_limits<float>::infinity();
+        s.radiance = spectrum(repr, wl);
+        s.pdf = warp::uniformSpherePdf();
+        return s;
+      }
+      case LightKind::Area: {
+        ConeSample cone;
+        if (shape->isSphere() && shape->sampleSphereCone(ref, u, cone)) {
+          s.p = cone.p;
+          s.n = cone.n;
+          s.wi = cone.wi;
+          s.distance = cone.distance;
+          s.pdf = cone.pdfSolidAngle;
+        } else {
+          ShapeSample ps = shape->sample(u, uComponent);
+          Vec3 d = ps.p - ref;
+          float d2 = glm::dot(d, d);
+          if (!(d2 > 0.0f)) return std::nullopt;
+          s.distance = std::sqrt(d2);
+          s.wi = d / s.distance;
+          s.p = ps.p;
+          s.n = ps.n;
+          float cosLight = std::abs(glm::dot(ps.n, s.wi));
+          if (cosLight < 1e-7f) return std::nullopt;
+          s.pdf = ps.pdfArea * d2 / cosLight;
+        }
+        s.radiance = emitted(repr, wl, s.n, s.wi);
+        if (s.radiance.isZero() || !(s.pdf > 0.0f) || !std::isfinite(s.pdf)) return std::nullopt;
+        return s;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Solid-angle pdf that sample() would have produced the point p (normal n) from ref.
+  float pdfArea(const Vec3& ref, const Vec3& p, const Vec3& n) const {
+    if (shape->isSphere()) {
+      float cone = shape->sphereConePdf(ref);
+      if (cone > 0.0f) return cone;
+    }
+    Vec3 d = p - ref;
+    float d2 = glm::dot(d, d);
+    float cosLight = std::abs(glm::dot(n, d)) / std::sqrt(d2);
+    if (cosLight < 1e-7f) return 0.0f;
+    return shape->pdfArea() * d2 / cosLight;
+  }
+};
+
+}  // namespace prisme

@@ -1,0 +1,81 @@
+#pragma once
+// A scene as parsed from JSON, before any colour representation is chosen (Mitsuba 3's
+// split): spectra are curves, geometry is in world space. The renderer projects it once
+// per representation (integrators/prepared_scene.h).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/math.h"
+#include "geometry/triangle_mesh.h"
+#include "spectral/spectral_curve.h"
+
+namespace prisme {
+
+struct CameraDescription {
+  Vec3 position{0.0f, 0.0f, 0.0f};
+  Vec3 lookAt{0.0f, 0.0f, 1.0f};
+  Vec3 up{0.0f, 1.0f, 0.0f};
+  float verticalFovDegrees = 40.0f;  // from "fov" or from focal length and film size
+  int width = 512, height = 512;
+};
+
+enum class MaterialType { Lambert, Phong };
+
+struct MaterialDescription {
+  std::string name;
+  MaterialType type = MaterialType::Lambert;
+  CurvePtr kd;              // diffuse reflectance
+  CurvePtr ks;              // specular reflectance (phong)
+  CurvePtr ka;              // ambient coefficient (used by the local model only)
+  float exponent = 1.0f;    // phong n
+  SourceLocation where;     // for messages that arise after parsing
+};
+
+struct EmissionDescription {
+  CurvePtr radiance;  // W m^-2 sr^-1 nm^-1, already multiplied by "scale"
+  bool twoSided = false;
+};
+
+struct ShapeDescription {
+  enum class Kind { Mesh, Sphere } kind = Kind::Mesh;
+  TriangleMesh mesh;  // world space (Kind::Mesh)
+  Vec3 center{0.0f};  // Kind::Sphere, world space
+  float radius = 1.0f;
+  int material = -1;  // index into SceneDescription::materials; -1 = black, emitter only
+  std::optional<EmissionDescription> emission;
+  SourceLocation where;
+};
+
+struct LightDescription {
+  enum class Kind { Point, Spot, Directional, Environment } kind = Kind::Point;
+  Vec3 position{0.0f};
+  Vec3 direction{0.0f, -1.0f, 0.0f};  // spot axis / direction light travels
+  // Point and spot: intensity, W sr^-1 nm^-1. Directional: irradiance on a surface facing
+  // it, W m^-2 nm^-1. Environment: radiance, W m^-2 sr^-1 nm^-1. "scale" is applied.
+  CurvePtr spectrum;
+  float cosTotalWidth = 0.0f;    // spot: outside this cone no light
+  float cosFalloffStart = 1.0f;  // spot: inside this cone full intensity
+  SourceLocation where;
+};
+
+struct RenderSettings {
+  int spp = 16;
+  int maxDepth = 8;              // path vertices after the camera
+  int rouletteDepth = 3;         // Russian roulette starts after this many bounces
+  uint64_t seed = 0;
+  std::string representation = "full:5";
+};
+
+struct SceneDescription {
+  std::string file;  // scene file, for EXR metadata
+  CameraDescription camera;
+  std::vector<MaterialDescription> materials;
+  std::vector<ShapeDescription> shapes;
+  std::vector<LightDescription> lights;
+  RenderSettings render;
+  bool hasUvLight = false;  // some emitter has power below 360 nm: full:STEP reaches 300 nm
+};
+
+}  // namespace prisme

@@ -1,0 +1,41 @@
+#pragma once
+// A spectral curve bound to one representation. Representations with fixed wavelengths
+// (rgb, meyer, full) project the curve once, at scene preparation; hero projects it at
+// each path's wavelengths, which is the cost hero pays for its flexibility.
+#include "spectral/representation.h"
+
+namespace prisme {
+
+template <class R>
+class SpectrumParam {
+ public:
+  using Spectrum = typename R::Spectrum;
+
+  SpectrumParam() = default;
+  SpectrumParam(const R& repr, CurvePtr curve, CurveRole role)
+      : curve_(std::move(curve)), role_(role) {
+    if constexpr (R::kFixedWavelengths) {
+      if (curve_) cached_ = repr.project(*curve_, role_, repr.sampleWavelengths(0.5f));
+    }
+  }
+
+  bool valid() const { return curve_ != nullptr; }
+  const SpectralCurve* curve() const { return curve_.get(); }
+
+  Spectrum operator()(const R& repr, const Wavelengths<R::kCapacity>& wl) const {
+    if constexpr (R::kFixedWavelengths) {
+      (void)repr;
+      (void)wl;
+      return cached_;
+    } else {
+      return curve_ ? repr.project(*curve_, role_, wl) : Spectrum(0.0f);
+    }
+  }
+
+ private:
+  CurvePtr curve_;
+  CurveRole role_ = CurveRole::Reflectance;
+  Spectrum cached_{};
+};
+
+}  // namespace prisme

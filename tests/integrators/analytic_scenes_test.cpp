@@ -1,0 +1,164 @@
+// The path tracer against analytic answers: the white furnace and inverse-square light.
+#include <gtest/gtest.h>
+
+#include "geometry/shapes.h"
+#include "integrators/render.h"
+#include "integrators/scene_geometry.h"
+#include "spectral/representation_dispatch.h"
+
+namespace prisme {
+namespace {
+
+SceneDescription furnace(float albedo) {
+  SceneDescription s;
+  s.file = "<furnace>";
+  s.camera.position = Vec3(0, 0, -4);
+  s.camera.lookAt = Vec3(0, 0, 0);
+  s.camera.verticalFovDegrees = 40.0f;
+  s.camera.width = s.camera.height = 32;
+  MaterialDescription m;
+  m.kd = std::make_shared<ConstantCurve>(albedo);
+  s.materials.push_back(m);
+  ShapeDescription sphere;
+  sphere.kind = ShapeDescription::Kind::Sphere;
+  sphere.radius = 1.0f;
+  sphere.material = 0;
+  s.shapes.push_back(sphere);
+  LightDescription env;
+  env.kind = LightDescription::Kind::Environment;
+  env.spectrum = std::make_shared<ConstantCurve>(1.0);
+  s.lights.push_back(env);
+  s.render.spp = 32;
+  return s;
+}
+
+struct Stats {
+  double mean = 0, stderror = 0;
+  int n = 0;
+};
+
+// Y over the pixels whose whole footprint lies on the sphere (inside = true) or off it.
+Stats sphereStats(const Film& film, const SceneDescription& s, bool inside) {
+  // The sphere subtends asin(r / d) from the camera; in raster units its radius is
+  // tan(asin(1/4)) / tan(fov/2) * height/2.
+  double rad = std::tan(std::asin(0.25)) / std::tan(glm::radians(20.0)) * s.camera.height / 2.0;
+  std::vector<double> v;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      double dx = x + 0.5 - film.width() / 2.0, dy = y + 0.5 - film.height() / 2.0;
+      double r = std::sqrt(dx * dx + dy * dy);
+      if (inside ? r < rad - 1.5 : r > rad + 1.5) v.push_back(film.xyz(x, y).y);
+    }
+  Stats st;
+  st.n = static_cast<int>(v.size());
+  for (double x : v) st.mean += x;
+  st.mean /= st.n;
+  double var = 0;
+  for (double x : v) var += (x - st.mean) * (x - st.mean);
+  st.stderror = std::sqrt(var / (st.n - 1) / st.n);
+  return st;
+}
+
+class WhiteFurnace : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WhiteFurnace, LambertSphereInUniformLightHasTheAnalyticRadiance) {
+  for (float albedo : {0.5f, 1.0f}) {
+    SceneDescription s = furnace(albedo);
+    RenderOptions o;
+    o.representation = GetParam();
+    RenderResult r = render(s, o);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+    Stats sphere = sphereStats(r.film, s, true);
+    Stats background = sphereStats(r.film, s, false);
+    ASSERT_GT(sphere.n, 100);
+    // A convex sphere sees only the environment: L = albedo * Le, with Le = 1 (Y = 1).
+    // Bound: 5 standard errors of the pixel mean, plus 0.2% for the representation's own
+    // projection of a flat spectrum.
+    EXPECT_NEAR(sphere.mean, albedo, 5 * sphere.stderror + 2e-3)
+        << GetParam() << " albedo " << albedo << " stderr " << sphere.stderror;
+    EXPECT_NEAR(background.mean, 1.0, 5 * background.stderror + 2e-3) << GetParam();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRepresentation, WhiteFurnace,
+                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           for (char& c : n)
+                             if (c == ':') c = '_';
+                           return n;
+                         });
+
+TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
+  SceneDescription s;
+  s.camera.position = Vec3(0, 3, 0);
+  s.camera.lookAt = Vec3(0, 0, 0);
+  s.camera.up = Vec3(0, 0, 1);
+  s.camera.verticalFovDegrees = 60.0f;
+  s.camera.width = s.camera.height = 24;
+  MaterialDescription m;
+  const double kd = 0.5;
+  m.kd = std::make_shared<ConstantCurve>(kd);
+  s.materials.push_back(m);
+  ShapeDescription plane;
+  plane.mesh = makeQuad(Vec3(-10, 0, -10), Vec3(10, 0, -10), Vec3(10, 0, 10), Vec3(-10, 0, 10));
+  plane.material = 0;
+  s.shapes.push_back(plane);
+  LightDescription light;
+  light.kind = LightDescription::Kind::Point;
+  const double intensity = 5.0, h = 1.0;
+  light.position = Vec3(0.3f, h, 0.2f);
+  light.spectrum = std::make_shared<ConstantCurve>(intensity);
+  s.lights.push_back(light);
+  s.render.spp = 64;
+  s.render.maxDepth = 1;
+  RenderOptions o;
+  o.representation = "full:10";
+  RenderResult r = render(s, o);
+  double worst = 0.0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 24; ++x) {
+      // Where the pixel centre's ray meets the plane y = 0.
+      double t = std::tan(glm::radians(30.0));
+      double sx = (2.0 * (x + 0.5) / 24 - 1.0) * t, sy = (1.0 - 2.0 * (y + 0.5) / 24) * t;
+      // forward (0,-1,0); right = forward x up = (-1,0,0)... computed as the camera does.
+      Vec3d forward(0, -1, 0), up0(0, 0, 1);
+      Vec3d right = glm::normalize(glm::cross(forward, up0));
+      Vec3d up = glm::cross(right, forward);
+      Vec3d d = forward + sx * right + sy * up;
+      Vec3d p = Vec3d(0, 3, 0) + d * (3.0 / -d.y);
+      Vec3d toLight = Vec3d(light.position) - p;
+      double dist2 = glm::dot(toLight, toLight);
+      double cosTheta = h / std::sqrt(dist2);
+      double expected = kd / kPi * intensity * cosTheta / dist2;
+      double got = r.film.xyz(x, y).y;
+      if (std::abs(got - expected) / expected > worst)
+        std::cout << x << "," << y << " got " << got << " expected " << expected << "\n";
+      worst = std::max(worst, std::abs(got - expected) / expected);
+    }
+  // Only pixel jitter varies the result; over a pixel the irradiance changes by < 1%.
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(Determinism, SameSeedGivesBitIdenticalImagesWithOneAndTwoThreads) {
+  SceneDescription s = furnace(0.7f);
+  s.camera.width = 40;
+  s.camera.height = 24;
+  s.render.spp = 4;
+  for (const char* repr : {"rgb", "hero:4"}) {
+    RenderOptions o;
+    o.representation = repr;
+    o.threads = 1;
+    RenderResult a = render(s, o);
+    o.threads = 2;
+    RenderResult b = render(s, o);
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 40; ++x) ASSERT_EQ(a.film.xyz(x, y), b.film.xyz(x, y)) << repr;
+    o.seed = 99;
+    RenderResult c = render(s, o);
+    EXPECT_NE(a.film.xyz(20, 12), c.film.xyz(20, 12)) << "the seed must matter";
+  }
+}
+
+}  // namespace
+}  // namespace prisme

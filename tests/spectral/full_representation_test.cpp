@@ -1,0 +1,144 @@
+// full:STEP against the CIE tables: white points and the test colour samples.
+#include <gtest/gtest.h>
+
+#include "spectral/ciede2000.h"
+#include "spectral/colorimetry.h"
+#include "spectral/representation_dispatch.h"
+#include "spectral/spectrum_library.h"
+
+namespace prisme {
+namespace {
+
+// Colourimetric XYZ of reflectance x illuminant through a representation, white Y = 1.
+template <class R>
+Vec3d throughRepresentation(const R& repr, const SpectralCurve& refl, const SpectralCurve& ill) {
+  auto wl = repr.sampleWavelengths(0.5f);
+  auto e = repr.project(ill, CurveRole::Emission, wl);
+  auto r = repr.project(refl, CurveRole::Reflectance, wl);
+  return repr.toXyz(r * e, wl) / repr.toXyz(e, wl).y;
+}
+
+// The reference: the sum over the 5 nm tables exactly as published, computed here
+// independently of the representation code.
+Vec3d directTableIntegral(const std::string& reflectance, const std::string& illuminant) {
+  const SpectrumTable& cmf = embeddedTable("cie1931_2deg");
+  const SpectrumTable& r = embeddedTable(reflectance);
+  const SpectrumTable& s = embeddedTable(illuminant);
+  // Tables shorter than 360-830 nm (F-series: 380-780) are held at their end values,
+  // the documented rule of every spectra/ file.
+  auto at = [](const SpectrumTable& t, double nm) {
+    if (nm < t.wavelengths.front()) return t.columns[0].front();
+    if (nm > t.wavelengths.back()) return t.columns[0].back();
+    for (size_t i = 0; i < t.wavelengths.size(); ++i)
+      if (std::abs(t.wavelengths[i] - nm) < 1e-9) return t.columns[0][i];
+    ADD_FAILURE() << t.file << " has no sample at " << nm;
+    return 0.0;
+  };
+  Vec3d xyz(0.0);
+  double white = 0.0;
+  for (size_t i = 0; i < cmf.wavelengths.size(); ++i) {
+    double nm = cmf.wavelengths[i];
+    double e = at(s, nm);
+    double rv = at(r, nm);
+    xyz += Vec3d(cmf.column("xbar")[i], cmf.column("ybar")[i], cmf.column("zbar")[i]) * (rv * e);
+    white += cmf.column("ybar")[i] * e;
+  }
+  return xyz / white;
+}
+
+TEST(FullRepresentation, PerfectWhiteUnderD65IsTheD65WhitePoint) {
+  BinsRepresentation<96> full(5.0);
+  Vec3d w = throughRepresentation(full, ConstantCurve(1.0), *namedSpectrum("d65"));
+  EXPECT_NEAR(w.x, 0.95047, 1e-4);
+  EXPECT_NEAR(w.y, 1.0, 1e-4);
+  EXPECT_NEAR(w.z, 1.08897, 1e-4);
+}
+
+TEST(FullRepresentation, PerfectWhiteUnderAIsTheAWhitePoint) {
+  BinsRepresentation<96> full(5.0);
+  Vec3d w = throughRepresentation(full, ConstantCurve(1.0), *namedSpectrum("a"));
+  EXPECT_NEAR(w.x, 1.09850, 1e-4);
+  EXPECT_NEAR(w.y, 1.0, 1e-4);
+  EXPECT_NEAR(w.z, 0.35585, 1e-4);
+}
+
+TEST(FullRepresentation, EveryTestColourSampleMatchesDirectIntegrationWithin0_05dE2000) {
+  BinsRepresentation<96> full(5.0);
+  for (const char* ill : {"d65", "a", "f2"}) {
+    CurvePtr illuminant = namedSpectrum(ill);
+    Vec3d white = throughRepresentation(full, ConstantCurve(1.0), *illuminant);
+    for (int t = 1; t <= 14; ++t) {
+      std::string name = (t < 10 ? "tcs0" : "tcs") + std::to_string(t);
+      Vec3d got = throughRepresentation(full, *namedSpectrum(name), *illuminant);
+      Vec3d want = directTableIntegral(name, ill);
+      double de = color::deltaE2000(color::xyzToLab(got, white), color::xyzToLab(want, white));
+      EXPECT_LT(de, 0.05) << name << " under " << ill;
+    }
+  }
+}
+
+TEST(FullRepresentation, CoarseBinsUnderSpikyF11DriftFromTheReference) {
+  // Not a tolerance test: it shows the cost of coarse bins is real and measurable, so the
+  // accuracy-cost study has something to measure (40 nm bins miss the F11 lines).
+  BinsRepresentation<24> coarse(40.0);
+  BinsRepresentation<96> fine(5.0);
+  CurvePtr f11 = namedSpectrum("f11");
+  Vec3d white = throughRepresentation(fine, ConstantCurve(1.0), *f11);
+  Vec3d a = throughRepresentation(coarse, *namedSpectrum("tcs09"), *f11);
+  Vec3d b = throughRepresentation(fine, *namedSpectrum("tcs09"), *f11);
+  EXPECT_GT(color::deltaE2000(color::xyzToLab(a, white), color::xyzToLab(b, white)), 1.0);
+}
+
+TEST(FullRepresentation, UvRangeStartsAt300nmAndAddsNothingVisible) {
+  BinsRepresentation<128> uv(5.0, kLambdaMinUv);
+  BinsRepresentation<96> visible(5.0);
+  EXPECT_EQ(uv.channelCount(), 107);
+  EXPECT_EQ(visible.channelCount(), 95);
+  Vec3d a = throughRepresentation(uv, *namedSpectrum("tcs05"), *namedSpectrum("d65"));
+  Vec3d b = throughRepresentation(visible, *namedSpectrum("tcs05"), *namedSpectrum("d65"));
+  EXPECT_NEAR(a.x, b.x, 1e-6);
+  EXPECT_NEAR(a.z, b.z, 1e-6);
+}
+
+TEST(FullRepresentation, CarriesAReradiationMatrixWhereRgbAndMeyerRefuse) {
+  struct Diagonal : BispectralFunction {
+    double eval(double o, double i) const override { return o == i ? 0.5 : 0.0; }
+  } diag;
+  std::string why;
+  auto m = BinsRepresentation<24>(20.0).projectReradiation(diag, why);
+  ASSERT_TRUE(m.has_value());
+  SampledSpectrum<24> in(2.0f);
+  EXPECT_FLOAT_EQ(m->apply(in)[3], 1.0f);
+  EXPECT_FALSE(RgbRepresentation{}.projectReradiation(diag, why).has_value());
+  EXPECT_NE(why.find("rgb cannot carry fluorescence"), std::string::npos);
+  EXPECT_FALSE(MeyerRepresentation{}.projectReradiation(diag, why).has_value());
+  EXPECT_NE(why.find("meyer"), std::string::npos);
+}
+
+TEST(RepresentationSpec, ParsesTheFourFormsAndRejectsOthersWithAMessage) {
+  EXPECT_EQ(RepresentationSpec::parse("rgb").name(), "rgb");
+  EXPECT_EQ(RepresentationSpec::parse("meyer").name(), "meyer");
+  EXPECT_EQ(RepresentationSpec::parse("hero").heroCount, 4);
+  EXPECT_EQ(RepresentationSpec::parse("hero:8").heroCount, 8);
+  EXPECT_DOUBLE_EQ(RepresentationSpec::parse("full:10").step, 10.0);
+  EXPECT_DOUBLE_EQ(RepresentationSpec::parse("full").step, 5.0);
+  for (const char* bad : {"RGB", "hero:0", "hero:2.5", "hero:17", "full:0", "full:x", "spectral"}) {
+    try {
+      RepresentationSpec::parse(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RepresentationDispatch, InstantiatesTheRightRepresentationForEveryName) {
+  for (const char* name : {"rgb", "meyer", "hero:1", "hero:3", "hero:16", "full:40", "full:5", "full:1"}) {
+    std::string got = withRepresentation(RepresentationSpec::parse(name),
+                                         [](const auto& r) { return r.name(); });
+    EXPECT_EQ(got, name);
+  }
+}
+
+}  // namespace
+}  // namespace prisme

@@ -1,0 +1,83 @@
+// hero:N is an unbiased estimator of XYZ, for smooth and for spiky spectra.
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "spectral/hero_representation.h"
+#include "spectral/spectrum_library.h"
+
+namespace prisme {
+namespace {
+
+TEST(VisibleWavelengthWarp, PdfIntegratesToOneOverTheVisibleRange) {
+  double sum = 0.0;
+  for (double nm = 360.0; nm < 830.0; nm += 0.01) sum += visibleWavelengthPdf(static_cast<float>(nm + 0.005)) * 0.01;
+  EXPECT_NEAR(sum, 1.0, 2e-3);
+}
+
+// Mean and standard error of the estimator over `n` independent paths.
+template <int N>
+void expectUnbiased(const HeroRepresentation<N>& hero, const SpectralCurve& s, int n) {
+  Vec3d ref = spectrumToXyz(s, cie1931(), 0.1);
+  Rng rng(7, 11);
+  Vec3d sum(0.0), sum2(0.0);
+  for (int i = 0; i < n; ++i) {
+    auto wl = hero.sampleWavelengths(rng.nextFloat());
+    Vec3d v = hero.toXyz(hero.project(s, CurveRole::Emission, wl), wl);
+    sum += v;
+    sum2 += v * v;
+  }
+  Vec3d mean = sum / double(n);
+  for (int c = 0; c < 3; ++c) {
+    double var = sum2[c] / n - mean[c] * mean[c];
+    double stderror = std::sqrt(var / n);
+    // 5 standard errors: a false alarm has probability ~6e-7 per check.
+    EXPECT_NEAR(mean[c], ref[c], 5.0 * stderror + 1e-4 * std::abs(ref[c]))
+        << hero.name() << " channel " << c << " " << s.describe();
+  }
+}
+
+TEST(Hero, EstimatorIsUnbiasedForSmoothD65) {
+  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("d65"), 200000);
+  expectUnbiased(HeroRepresentation<1>(1), *namedSpectrum("d65"), 200000);
+}
+
+TEST(Hero, EstimatorIsUnbiasedForSpikyF11) {
+  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("f11"), 400000);
+  expectUnbiased(HeroRepresentation<16>(16), *namedSpectrum("f11"), 100000);
+}
+
+TEST(Hero, EstimatorIsUnbiasedForANarrowMercuryLine) {
+  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("blacklight_365"), 400000);
+}
+
+TEST(Hero, TerminatedSecondaryWavelengthsLeaveAnUnbiasedSingleWavelengthEstimator) {
+  HeroRepresentation<4> hero(4);
+  CurvePtr d65 = namedSpectrum("d65");
+  Vec3d ref = spectrumToXyz(*d65, cie1931(), 0.1);
+  Rng rng(3, 5);
+  Vec3d sum(0.0);
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    auto wl = hero.sampleWavelengths(rng.nextFloat());
+    hero.terminateSecondary(wl);
+    EXPECT_EQ(wl.weight[1], 0.0f);
+    sum += hero.toXyz(hero.project(*d65, CurveRole::Emission, wl), wl);
+  }
+  EXPECT_NEAR(sum.y / n, ref.y, 0.01 * ref.y);
+}
+
+TEST(Hero, RotatedWavelengthsStayInRangeAndAreEvenlySpaced) {
+  HeroRepresentation<4> hero(4);
+  for (float u : {0.0f, 0.3f, 0.9999f}) {
+    auto wl = hero.sampleWavelengths(u);
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_GE(wl.nm[j], 360.0f);
+      EXPECT_LE(wl.nm[j], 830.0f);
+    }
+    float d = std::fmod(wl.nm[1] - wl.nm[0] + 470.0f, 470.0f);
+    EXPECT_NEAR(d, 117.5f, 1e-2f);
+  }
+}
+
+}  // namespace
+}  // namespace prisme
