@@ -112,6 +112,8 @@ def blacklight():
         v.append(s / 0.85)
     write("blacklight_365", [
         "UV black light: modelled mercury lines through a Wood's glass filter (not a measurement)",
+        "source: prisme's own model (tools/make_spectra.py); Hg line wavelengths from the NIST "
+        "Atomic Spectra Database, intensities and filter values typical, not measured",
         "model: Hg lines 313.2, 334.1, 365.0, 404.7, 435.8, 546.1 nm with relative intensities "
         "0.25, 0.06, 1, 0.40, 0.80, 1 times filter transmittance 0.30, 0.65, 0.85, 0.06, 0.004, 0",
         "each line a triangle of 2 nm FWHM; peak at 365 nm normalised to 1",

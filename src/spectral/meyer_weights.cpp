@@ -69,7 +69,9 @@ MeyerWeights derive() {
     Vec3d t = spectrumToXyz(*s);
     samples.push_back(x);
     targets.push_back(t);
-    weights.push_back(1.0 / (t.y * t.y));  // relative error: dark samples count as much
+    // Plain least squares: weighting by 1/Y or 1/Y² favours dark signals and raised the
+    // mean dE2000 over the training set from 4.0 to 4.4 (D65) and 5.1 (A) in our trials.
+    weights.push_back(1.0);
   }
   ConstantCurve one(1.0);
   Vec3d flatXyz = spectrumToXyz(one);

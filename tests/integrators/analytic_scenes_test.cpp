@@ -110,7 +110,7 @@ TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
   light.position = Vec3(0.3f, h, 0.2f);
   light.spectrum = std::make_shared<ConstantCurve>(intensity);
   s.lights.push_back(light);
-  s.render.spp = 64;
+  s.render.spp = 256;
   s.render.maxDepth = 1;
   RenderOptions o;
   o.representation = "full:10";
@@ -118,26 +118,30 @@ TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
   double worst = 0.0;
   for (int y = 0; y < 24; ++y)
     for (int x = 0; x < 24; ++x) {
-      // Where the pixel centre's ray meets the plane y = 0.
-      double t = std::tan(glm::radians(30.0));
-      double sx = (2.0 * (x + 0.5) / 24 - 1.0) * t, sy = (1.0 - 2.0 * (y + 0.5) / 24) * t;
-      // forward (0,-1,0); right = forward x up = (-1,0,0)... computed as the camera does.
-      Vec3d forward(0, -1, 0), up0(0, 0, 1);
-      Vec3d right = glm::normalize(glm::cross(forward, up0));
-      Vec3d up = glm::cross(right, forward);
-      Vec3d d = forward + sx * right + sy * up;
-      Vec3d p = Vec3d(0, 3, 0) + d * (3.0 / -d.y);
-      Vec3d toLight = Vec3d(light.position) - p;
-      double dist2 = glm::dot(toLight, toLight);
-      double cosTheta = h / std::sqrt(dist2);
-      double expected = kd / kPi * intensity * cosTheta / dist2;
+      // The pixel's analytic mean: the irradiance varies by ~25% across an edge pixel, so
+      // average the exact value over a 16x16 grid of positions inside it.
+      double expected = 0.0;
+      for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 16; ++i) {
+          double t = std::tan(glm::radians(30.0));
+          double sx = (2.0 * (x + (i + 0.5) / 16) / 24 - 1.0) * t;
+          double sy = (1.0 - 2.0 * (y + (j + 0.5) / 16) / 24) * t;
+          Vec3d forward(0, -1, 0), up0(0, 0, 1);
+          Vec3d right = glm::normalize(glm::cross(forward, up0));
+          Vec3d up = glm::cross(right, forward);
+          Vec3d d = glm::normalize(forward + sx * right + sy * up);
+          Vec3d p = Vec3d(0, 3, 0) + d * (3.0 / -d.y);
+          Vec3d toLight = Vec3d(light.position) - p;
+          double dist2 = glm::dot(toLight, toLight);
+          double cosTheta = h / std::sqrt(dist2);
+          expected += kd / kPi * intensity * cosTheta / dist2 / 256.0;
+        }
       double got = r.film.xyz(x, y).y;
-      if (std::abs(got - expected) / expected > worst)
-        std::cout << x << "," << y << " got " << got << " expected " << expected << "\n";
       worst = std::max(worst, std::abs(got - expected) / expected);
     }
-  // Only pixel jitter varies the result; over a pixel the irradiance changes by < 1%.
-  EXPECT_LT(worst, 0.01);
+  // Only pixel jitter is random: at 256 spp its standard error is below 0.4% per pixel.
+  std::cout << "worst relative error over the pixels: " << worst << "\n";
+  EXPECT_LT(worst, 0.015);
 }
 
 TEST(Determinism, SameSeedGivesBitIdenticalImagesWithOneAndTwoThreads) {
