@@ -1,0 +1,145 @@
+#include "scene/camera_value.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "scene/json_reader.h"
+#include "scene/transform_value.h"
+#include "spectral/representation_dispatch.h"
+
+namespace prisme {
+namespace {
+
+std::string formatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+double degrees(double radians) {
+  return radians * 180.0 / 3.14159265358979323846;
+}
+
+// Positive and finite, with the key in the message.
+double positive(const json::Value& v, const char* key, const char* unit) {
+  double x = v.asNumber();
+  if (!(x > 0.0 && std::isfinite(x)))
+    throw v.error(std::string(key) + " " + formatNumber(x) + unit + " must be positive");
+  return x;
+}
+
+// "resolution": [w, h], whole numbers; also the film aspect ratio check needs it.
+void parseResolution(const json::Value& v, CameraDescription& camera) {
+  if (!v.isArray() || v.size() != 2)
+    throw v.error("expected [width, height] in pixels for 'resolution'");
+  int size[2];
+  for (int i = 0; i < 2; ++i) {
+    double x = v[i].asNumber();
+    if (x != std::floor(x) || x < 1.0 || x > 65536.0)
+      throw v[i].error("resolution " + std::string(i == 0 ? "width" : "height") + " " +
+                       formatNumber(x) + " must be a whole number of pixels in [1, 65536]");
+    size[i] = static_cast<int>(x);
+  }
+  camera.width = size[0];
+  camera.height = size[1];
+}
+
+}  // namespace
+
+CameraDescription parseCamera(const json::Value& value) {
+  json::ObjectReader r(value, "camera");
+  CameraDescription camera;
+  camera.position = r.vec3("position", camera.position);
+
+  const json::Value* lookAt = r.optional("look_at");
+  const json::Value* direction = r.optional("direction");
+  if (lookAt && direction)
+    throw value.keyError("direction", "give the camera either 'look_at' or 'direction', not both");
+  if (lookAt) {
+    camera.lookAt = r.vec3("look_at", camera.lookAt);
+    if (camera.lookAt == camera.position)
+      throw lookAt->error(
+          "the camera looks at its own position: 'look_at' must differ from "
+          "'position'");
+  } else {
+    Vec3 d = r.vec3("direction", Vec3(0.0f, 0.0f, 1.0f));
+    if (!(glm::length(d) > 0.0f)) throw direction->error("camera direction must not be zero");
+    camera.lookAt = camera.position + glm::normalize(d);
+  }
+
+  camera.up = r.vec3("up", camera.up);
+  Vec3 view = glm::normalize(camera.lookAt - camera.position);
+  if (!(glm::length(camera.up) > 0.0f) ||
+      glm::length(glm::cross(view, glm::normalize(camera.up))) < 1e-3f)
+    throw(value.find("up") ? *value.find("up") : value)
+        .error("the camera 'up' vector must be non-zero and not parallel to the view direction");
+
+  const json::Value* fov = r.optional("fov");
+  const json::Value* focal = r.optional("focal_length");
+  const json::Value* film = r.optional("film_size");
+  if (const json::Value* res = r.optional("resolution")) parseResolution(*res, camera);
+  r.finish();
+
+  if (fov && (focal || film))
+    throw value.keyError(focal ? "focal_length" : "film_size",
+                         "give the camera either 'fov' or 'focal_length' with 'film_size', "
+                         "not both");
+  if (fov) {
+    double f = fov->asNumber();
+    if (!(f > 0.0 && f < 180.0))
+      throw fov->error("fov " + formatNumber(f) +
+                       " degrees must be in (0, 180) (it is the vertical field of view)");
+    camera.verticalFovDegrees = static_cast<float>(f);
+  } else if (focal || film) {
+    if (!focal) throw film->error("'film_size' needs 'focal_length' to give a field of view");
+    if (!film)
+      throw focal->error(
+          "'focal_length' needs 'film_size' (the film height in mm, or "
+          "[width, height]) to give a field of view");
+    double f = positive(*focal, "focal_length", " mm");
+    double height;
+    if (film->isArray()) {
+      if (film->size() != 2) throw film->error("expected film_size as [width, height] in mm");
+      double w = positive((*film)[0], "film width", " mm");
+      height = positive((*film)[1], "film height", " mm");
+      // A film of another shape than the image would stretch it: say so instead.
+      double filmAspect = w / height;
+      double imageAspect = static_cast<double>(camera.width) / camera.height;
+      if (std::abs(filmAspect / imageAspect - 1.0) > 0.01)
+        throw film->error("film aspect ratio " + formatNumber(filmAspect) +
+                          " differs from the resolution's " + formatNumber(imageAspect));
+    } else {
+      height = positive(*film, "film_size", " mm");
+    }
+    camera.verticalFovDegrees = static_cast<float>(2.0 * degrees(std::atan(0.5 * height / f)));
+  }
+  return camera;
+}
+
+RenderSettings parseRender(const json::Value& value) {
+  json::ObjectReader r(value, "render");
+  RenderSettings s;
+  s.spp = r.integer("spp", s.spp, 1, 1 << 24);
+  s.maxDepth = r.integer("max_depth", s.maxDepth, 1, 1024);
+  s.rouletteDepth = r.integer("roulette_depth", s.rouletteDepth, 0, 1024);
+  if (const json::Value* seed = r.optional("seed")) {
+    double x = seed->asNumber();
+    // Doubles hold whole numbers exactly only up to 2^53.
+    if (x != std::floor(x) || x < 0.0 || x > 9007199254740992.0)
+      throw seed->error("seed " + formatNumber(x) + " must be a whole number in [0, 2^53]");
+    s.seed = static_cast<uint64_t>(x);
+  }
+  if (const json::Value* rep = r.optional("representation")) {
+    s.representation = rep->asString();
+    try {
+      RepresentationSpec::parse(s.representation);
+    } catch (const Error& e) {
+      throw rep->error(e.what());
+    }
+  }
+  r.finish();
+  return s;
+}
+
+}  // namespace prisme

@@ -1,0 +1,117 @@
+#include "scene/light_value.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "scene/json_reader.h"
+#include "scene/spectrum_value.h"
+
+namespace prisme {
+namespace {
+
+std::string formatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// The spectrum under `key` times "scale".
+CurvePtr scaledSpectrum(json::ObjectReader& r, const char* key) {
+  CurvePtr curve = parseSpectrum(r.required(key), SpectrumRole::Emission);
+  double scale = r.number("scale", 1.0);
+  if (!(scale >= 0.0 && std::isfinite(scale)))
+    throw r.object().find("scale")->error("light scale " + formatNumber(scale) + " must be >= 0");
+  return scale == 1.0 ? curve : std::make_shared<ScaledCurve>(curve, scale);
+}
+
+Vec3 unitDirection(json::ObjectReader& r, const char* key) {
+  Vec3 d = r.vec3(key, Vec3(0.0f));
+  if (!(glm::length(d) > 0.0f))
+    throw r.object().find(key)->error(std::string("'") + key + "' must not be zero");
+  return glm::normalize(d);
+}
+
+double angle(json::ObjectReader& r, const char* key, double fallback, double max) {
+  double a = r.number(key, fallback);
+  if (!(a >= 0.0 && a <= max))
+    throw r.object().find(key)->error(std::string(key) + " " + formatNumber(a) +
+                                      " degrees must be in [0, " + formatNumber(max) + "]");
+  return a;
+}
+
+void parseSpot(json::ObjectReader& r, LightDescription& light) {
+  const json::Value& v = r.object();
+  const json::Value* lookAt = r.optional("look_at");
+  const json::Value* direction = r.optional("direction");
+  if (lookAt && direction)
+    throw v.keyError("direction", "give the spot light either 'look_at' or 'direction', not both");
+  if (!lookAt && !direction)
+    throw v.error("a spot light needs 'look_at' or 'direction' to know where it points");
+  if (lookAt) {
+    Vec3 target = r.vec3("look_at", Vec3(0.0f));
+    if (target == light.position) throw lookAt->error("the spot light looks at its own position");
+    light.direction = glm::normalize(target - light.position);
+  } else {
+    light.direction = unitDirection(r, "direction");
+  }
+  double cone = angle(r, "cone_angle", 30.0, 180.0);
+  if (const json::Value* c = v.find("cone_angle"); c && cone == 0.0)
+    throw c->error("cone_angle must be positive (it is the half angle of the light cone)");
+  // Without a falloff the edge of the cone is hard, which is what a user who gives only a
+  // cone angle asks for.
+  double falloff = angle(r, "falloff_angle", cone, 180.0);
+  if (falloff > cone)
+    throw v.find("falloff_angle")
+        ->error("falloff_angle " + formatNumber(falloff) + " exceeds cone_angle " +
+                formatNumber(cone) + ": full intensity must end inside the cone");
+  light.cosTotalWidth = static_cast<float>(std::cos(glm::radians(cone)));
+  light.cosFalloffStart = static_cast<float>(std::cos(glm::radians(falloff)));
+}
+
+}  // namespace
+
+LightDescription parseLight(const json::Value& value, size_t index) {
+  const json::Value* peek = value.isObject() ? value.find("type") : nullptr;
+  std::string what = "light " + std::to_string(index);
+  if (peek && peek->isString()) what += " (" + peek->asString() + ")";
+
+  json::ObjectReader r(value, what);
+  const json::Value& typeValue = r.required("type");
+  std::string type = r.requiredString("type");
+  LightDescription light;
+  light.where =
+      SourceLocation{value.doc() ? value.doc()->fileName() : "", value.line(), value.column()};
+  if (type == "point")
+    declareKeys(r, {"position", "intensity", "scale"});
+  else if (type == "spot")
+    declareKeys(r, {"position", "look_at", "direction", "intensity", "scale", "cone_angle",
+                    "falloff_angle"});
+  else if (type == "directional")
+    declareKeys(r, {"direction", "irradiance", "scale"});
+  else if (type == "environment")
+    declareKeys(r, {"radiance", "scale"});
+  else
+    throw typeValue.error("unknown light type '" + type +
+                          "'; known types: point, spot, directional, environment");
+
+  if (type == "point" || type == "spot") {
+    light.kind = type == "point" ? LightDescription::Kind::Point : LightDescription::Kind::Spot;
+    r.required("position");
+    light.position = r.vec3("position", Vec3(0.0f));
+    light.spectrum = scaledSpectrum(r, "intensity");
+    if (light.kind == LightDescription::Kind::Spot) parseSpot(r, light);
+  } else if (type == "directional") {
+    light.kind = LightDescription::Kind::Directional;
+    r.required("direction");
+    light.direction = unitDirection(r, "direction");
+    light.spectrum = scaledSpectrum(r, "irradiance");
+  } else {
+    light.kind = LightDescription::Kind::Environment;
+    light.spectrum = scaledSpectrum(r, "radiance");
+  }
+  return light;
+}
+
+}  // namespace prisme

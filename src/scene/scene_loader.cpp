@@ -1,0 +1,74 @@
+#include "scene/scene_loader.h"
+
+#include <memory>
+
+#include "scene/camera_value.h"
+#include "scene/json_reader.h"
+#include "scene/light_value.h"
+#include "scene/material_value.h"
+#include "scene/shape_value.h"
+
+namespace prisme {
+namespace {
+
+// Fraction of the 300-830 nm power below 360 nm above which an emitter counts as a UV
+// light. Daylight has some UV too: D65 puts 4.1% of its power there, D55 4.8%, the F
+// lamps (held constant below their 380 nm tables) at most 3.7%. Those must keep the
+// default 360-830 nm range, where every representation is compared; the black light
+// (11.5%, most of its output being the 365 nm line) must not. A flat spectrum (11.3%)
+// counts as UV, which it physically is.
+constexpr double kUvPowerFraction = 0.08;
+
+SceneDescription build(const json::Document& doc) {
+  const json::Value& root = doc.root();
+  json::ObjectReader r(root, "the scene");
+  // Unknown keys are checked before missing ones: "camrea" should be reported as a typo,
+  // not as a missing camera.
+  const json::Value* camera = r.optional("camera");
+  const json::Value* render = r.optional("render");
+  const json::Value* materials = r.optional("materials");
+  const json::Value* shapes = r.optional("shapes");
+  const json::Value* lights = r.optional("lights");
+  r.finish();
+  if (!camera) r.required("camera");
+
+  SceneDescription scene;
+  scene.file = doc.fileName();
+  scene.camera = parseCamera(*camera);
+  if (render) scene.render = parseRender(*render);
+  // Materials before shapes: shapes name them.
+  if (materials) scene.materials = parseMaterials(*materials);
+  if (shapes)
+    for (size_t i = 0; i < shapes->items().size(); ++i)
+      scene.shapes.push_back(parseShape((*shapes)[i], i, scene.materials));
+  if (lights)
+    for (size_t i = 0; i < lights->items().size(); ++i)
+      scene.lights.push_back(parseLight((*lights)[i], i));
+
+  for (const ShapeDescription& s : scene.shapes)
+    if (s.emission && hasUvPower(*s.emission->radiance)) scene.hasUvLight = true;
+  for (const LightDescription& l : scene.lights)
+    if (hasUvPower(*l.spectrum)) scene.hasUvLight = true;
+  return scene;
+}
+
+}  // namespace
+
+bool hasUvPower(const SpectralCurve& emission) {
+  const ConstantCurve one(1.0);
+  double total = integrateProduct(emission, one, kLambdaMinUv, kLambdaMax);
+  double uv = integrateProduct(emission, one, kLambdaMinUv, kLambdaMin);
+  return total > 0.0 && uv > kUvPowerFraction * total;
+}
+
+SceneDescription loadScene(const std::string& path) {
+  std::unique_ptr<json::Document> doc = json::Document::load(path);
+  return build(*doc);
+}
+
+SceneDescription parseScene(std::string text, const std::string& fileName) {
+  std::unique_ptr<json::Document> doc = json::Document::parse(std::move(text), fileName);
+  return build(*doc);
+}
+
+}  // namespace prisme

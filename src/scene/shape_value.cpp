@@ -1,0 +1,223 @@
+#include "scene/shape_value.h"
+
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+#include "geometry/obj_loader.h"
+#include "geometry/shapes.h"
+#include "scene/json_reader.h"
+#include "scene/spectrum_value.h"
+#include "scene/transform_value.h"
+
+namespace prisme {
+namespace {
+
+std::string formatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+SourceLocation locationOf(const json::Value& v) {
+  return SourceLocation{v.doc() ? v.doc()->fileName() : "", v.line(), v.column()};
+}
+
+std::vector<Vec3> parseVec3List(const json::Value& list, const std::string& what) {
+  if (!list.isArray() || list.size() == 0)
+    throw list.error("expected a non-empty array of [x, y, z] points for " + what);
+  std::vector<Vec3> points;
+  points.reserve(list.size());
+  for (size_t i = 0; i < list.size(); ++i)
+    points.push_back(parseVec3(list[i], what + "[" + std::to_string(i) + "]"));
+  return points;
+}
+
+TriangleMesh parseQuad(json::ObjectReader& r) {
+  const json::Value& v = r.required("vertices");
+  if (!v.isArray() || v.size() != 4)
+    throw v.error("a quad needs exactly 4 vertices, counter-clockwise seen from its front");
+  std::vector<Vec3> p = parseVec3List(v, "vertices");
+  TriangleMesh mesh = makeQuad(p[0], p[1], p[2], p[3]);
+  // A zero-area quad would be an invisible material and an emitter that cannot be sampled.
+  if (mesh.report.degenerateTriangles == mesh.triangleCount())
+    throw v.error("the quad has zero area (its vertices are collinear or coincide)");
+  return mesh;
+}
+
+TriangleMesh parseTriangles(json::ObjectReader& r) {
+  std::vector<Vec3> positions = parseVec3List(r.required("positions"), "positions");
+  const json::Value& idx = r.required("indices");
+  if (!idx.isArray() || idx.size() == 0)
+    throw idx.error("expected a non-empty array of [i, j, k] vertex indices (from 0)");
+  std::vector<glm::uvec3> indices;
+  for (const json::Value& tri : idx.items()) {
+    if (!tri.isArray() || tri.size() != 3)
+      throw tri.error("expected a triangle as [i, j, k] vertex indices (from 0)");
+    glm::uvec3 t;
+    for (int k = 0; k < 3; ++k) {
+      const json::Value& e = tri[k];
+      double x = e.asNumber();
+      if (x != std::floor(x) || x < 0.0 || x >= static_cast<double>(positions.size()))
+        throw e.error("vertex index " + formatNumber(x) + " is out of range: there are " +
+                      std::to_string(positions.size()) + " positions, indexed from 0");
+      t[k] = static_cast<unsigned>(x);
+    }
+    indices.push_back(t);
+  }
+  TriangleMesh mesh = makeTriangleList(std::move(positions), std::move(indices));
+  if (const json::Value* n = r.optional("normals")) {
+    mesh.normals = parseVec3List(*n, "normals");
+    if (mesh.normals.size() != mesh.positions.size())
+      throw n->error("expected one normal per position: " + std::to_string(mesh.positions.size()) +
+                     " positions, " + std::to_string(mesh.normals.size()) + " normals");
+    mesh.report = repairNormals(mesh);
+    mesh.shading = ShadingMode::Phong;
+  }
+  return mesh;
+}
+
+TriangleMesh parseObjShape(json::ObjectReader& r) {
+  const json::Value& fileValue = r.required("file");
+  std::string file = r.requiredString("file");
+  std::filesystem::path path = resolveScenePath(fileValue, file);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw fileValue.error("OBJ file '" + file + "' not found (resolved to " + displayPath(path) +
+                          ")");
+  if (std::filesystem::is_directory(path, ec))
+    throw fileValue.error("OBJ file '" + file + "' is a directory (resolved to " +
+                          displayPath(path) + ")");
+  try {
+    return loadObj(path.string());
+  } catch (const Error& e) {
+    throw referencedFrom(e, fileValue);
+  }
+}
+
+int materialIndex(const json::Value& v, const std::vector<MaterialDescription>& materials) {
+  const std::string& name = v.asString();
+  for (size_t i = 0; i < materials.size(); ++i)
+    if (materials[i].name == name) return static_cast<int>(i);
+  std::string defined;
+  for (const MaterialDescription& m : materials) defined += (defined.empty() ? "" : ", ") + m.name;
+  throw v.error(
+      "unknown material '" + name + "'; " +
+      (defined.empty() ? "the scene defines no materials" : "defined materials: " + defined));
+}
+
+void applyShading(json::ObjectReader& r, TriangleMesh& mesh) {
+  const json::Value* v = r.optional("shading");
+  if (!v) return;
+  std::string mode = r.string("shading", "");
+  if (mode == "flat") {
+    mesh.shading = ShadingMode::Flat;
+  } else if (mode == "phong") {
+    mesh.shading = ShadingMode::Phong;
+    if (mesh.normals.empty()) mesh.report = computeAngleWeightedNormals(mesh);
+  } else {
+    throw v->error("unknown shading '" + mode + "'; expected \"flat\" or \"phong\"");
+  }
+}
+
+}  // namespace
+
+EmissionDescription parseEmission(const json::Value& value) {
+  json::ObjectReader r(value, "emission");
+  declareKeys(r, {"spectrum", "scale", "two_sided"});
+  EmissionDescription e;
+  e.radiance = parseSpectrum(r.required("spectrum"), SpectrumRole::Emission);
+  double scale = r.number("scale", 1.0);
+  if (!(scale >= 0.0 && std::isfinite(scale)))
+    throw value.find("scale")->error("emission scale " + formatNumber(scale) + " must be >= 0");
+  if (scale != 1.0) e.radiance = std::make_shared<ScaledCurve>(e.radiance, scale);
+  e.twoSided = r.boolean("two_sided", false);
+  return e;
+}
+
+ShapeDescription parseShape(const json::Value& value, size_t index,
+                            const std::vector<MaterialDescription>& materials) {
+  // The type goes into every message about this shape, so it is peeked before reading.
+  const json::Value* peek = value.isObject() ? value.find("type") : nullptr;
+  std::string what = "shape " + std::to_string(index);
+  if (peek && peek->isString()) what += " (" + peek->asString() + ")";
+
+  json::ObjectReader r(value, what);
+  const json::Value& typeValue = r.required("type");
+  std::string type = r.requiredString("type");
+  ShapeDescription shape;
+  shape.where = locationOf(value);
+  auto allow = [&r](std::initializer_list<std::string_view> keys) {
+    for (std::string_view key : keys) r.optional(key);
+  };
+  if (type == "quad")
+    allow({"vertices"});
+  else if (type == "triangles")
+    allow({"positions", "indices", "normals"});
+  else if (type == "obj")
+    allow({"file"});
+  else if (type == "sphere")
+    allow({"center", "radius"});
+  else
+    throw typeValue.error("unknown shape type '" + type +
+                          "'; known types: quad, triangles, sphere, obj");
+  // Analytic spheres have exact normals, so "shading" is not a key they take.
+  if (type == "sphere")
+    declareKeys(r, {"material", "emission", "transform"});
+  else
+    declareKeys(r, {"material", "emission", "transform", "shading"});
+
+  if (type == "quad") {
+    shape.mesh = parseQuad(r);
+  } else if (type == "triangles") {
+    shape.mesh = parseTriangles(r);
+  } else if (type == "obj") {
+    shape.mesh = parseObjShape(r);
+  } else if (type == "sphere") {
+    shape.kind = ShapeDescription::Kind::Sphere;
+    shape.center = r.vec3("center", Vec3(0.0f));
+    double radius = r.requiredNumber("radius");
+    if (!(radius > 0.0 && radius <= FLT_MAX))
+      throw value.find("radius")->error("sphere radius " + formatNumber(radius) +
+                                        " must be positive");
+    shape.radius = static_cast<float>(radius);
+  }
+  if (shape.kind == ShapeDescription::Kind::Mesh) {
+    applyShading(r, shape.mesh);
+    shape.mesh.name = what;
+  }
+
+  if (const json::Value* t = r.optional("transform")) {
+    Mat4 m = parseTransform(*t);
+    if (shape.kind == ShapeDescription::Kind::Sphere) {
+      float s = similarityScale(m);
+      if (s == 0.0f)
+        throw t->error(
+            "a sphere's transform may only rotate, translate and scale uniformly; "
+            "use an OBJ mesh for an ellipsoid");
+      shape.center = Vec3(m * Vec4(shape.center, 1.0f));
+      shape.radius *= s;
+    } else {
+      try {
+        transformMesh(shape.mesh, m);
+      } catch (const Error& e) {
+        throw t->error(e.what());
+      }
+    }
+  }
+
+  const json::Value* material = r.optional("material");
+  if (material) shape.material = materialIndex(*material, materials);
+  if (const json::Value* e = r.optional("emission")) shape.emission = parseEmission(*e);
+  if (!material && !shape.emission)
+    throw value.error(what +
+                      " has neither 'material' nor 'emission'; give it a material, or an "
+                      "emission to make it a light");
+  return shape;
+}
+
+}  // namespace prisme
