@@ -30,6 +30,8 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
     img.channels.emplace_back(n, 0.0f);
     return img.channels.back();
   };
+  // References into img.channels would dangle when it grows: reserve first.
+  img.channels.reserve(6 + film.spectralChannels());
   Mat3d m = toWorking(o.workingSpace);
   std::vector<float>& R = plane("R");
   std::vector<float>& G = plane("G");
@@ -37,8 +39,6 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
   std::vector<float>* X = nullptr;
   std::vector<float>* Y = nullptr;
   std::vector<float>* Z = nullptr;
-  // References into img.channels would dangle when it grows: reserve first.
-  img.channels.reserve(6 + film.spectralChannels());
   if (o.xyzChannels) {
     X = &plane("X");
     Y = &plane("Y");

@@ -33,6 +33,13 @@ std::string trim(std::string_view s) {
   return b == std::string_view::npos ? std::string() : std::string(s.substr(b, e - b + 1));
 }
 
+// GCC 12 warns falsely (-Wrestrict) on "'" + std::string(...); a stream avoids it.
+std::string quoted(std::string_view before, std::string_view text, std::string_view after) {
+  std::ostringstream s;
+  s << before << '\'' << text << '\'' << after;
+  return s.str();
+}
+
 }  // namespace
 
 const std::vector<double>& SpectrumTable::column(std::string_view name) const {
@@ -81,8 +88,8 @@ SpectrumTable parseSpectrumTable(std::string_view text, const std::string& fileN
       double v = 0.0;
       auto [end, ec] = std::from_chars(f.text.data(), f.text.data() + f.text.size(), v);
       if (ec != std::errc() || end != f.text.data() + f.text.size())
-        fail(f.column, "'" + std::string(f.text) + "' is not a number");
-      if (!std::isfinite(v)) fail(f.column, "value '" + std::string(f.text) + "' is not finite");
+        fail(f.column, quoted("", f.text, " is not a number"));
+      if (!std::isfinite(v)) fail(f.column, quoted("value ", f.text, " is not finite"));
       numbers.push_back(v);
     }
     if (numbers.size() < 2) fail(static_cast<int>(line.size()) + 1, "missing value after the wavelength");
