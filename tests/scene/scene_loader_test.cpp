@@ -125,7 +125,8 @@ TEST(SceneCornellBox, MaterialsAreTheMeasuredSpectraHeldConstantOutside) {
   EXPECT_DOUBLE_EQ(white.kd->eval(750.0), 0.737);
   EXPECT_DOUBLE_EQ(s.materials[1].kd->eval(700.0), 0.642);  // red
   EXPECT_DOUBLE_EQ(s.materials[2].kd->eval(500.0), 0.285);  // green: 500 nm is entry 26
-  EXPECT_DOUBLE_EQ(s.shapes.back().emission->radiance->eval(600.0), 15.6);
+  // The measured relative curve (15.6 at 600 nm) times the scene's scale of 2.5.
+  EXPECT_DOUBLE_EQ(s.shapes.back().emission->radiance->eval(600.0), 15.6 * 2.5);
   EXPECT_FALSE(s.hasUvLight);
 }
 
