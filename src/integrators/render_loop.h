@@ -15,12 +15,12 @@
 
 namespace prisme {
 
-template <class R>
-RenderResult renderWith(const R& repr, const SceneDescription& scene, const SceneGeometry& geometry,
-                        const RenderOptions& options) {
-  auto start = std::chrono::steady_clock::now();
-  PreparedScene<R> prepared(repr, scene, geometry);
-  PathTracer<R> tracer(prepared);
+// A tracer follows one camera path for one set of wavelengths (PathTracer; later the
+// local model and Whitted ray tracing); this loop owns the image.
+template <class R, class Tracer>
+RenderResult renderImage(const R& repr, const SceneDescription& scene, const SceneGeometry& geometry,
+                         const RenderOptions& options, const Tracer& tracer,
+                         std::chrono::steady_clock::time_point start) {
   Camera camera(scene.camera);
   const int width = camera.width(), height = camera.height();
   const int spp = options.spp.value_or(scene.render.spp);
@@ -77,6 +77,16 @@ RenderResult renderWith(const R& repr, const SceneDescription& scene, const Scen
   film.scale(1.0 / spp);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+template <class R>
+RenderResult renderWith(const R& repr, const SceneDescription& scene, const SceneGeometry& geometry,
+                        const RenderOptions& options) {
+  auto start = std::chrono::steady_clock::now();  // scene preparation counts as render time
+  PreparedScene<R> prepared(repr, scene, geometry);
+  if (scene.render.integrator != "path")
+    throw Error("unknown integrator '" + scene.render.integrator + "'");
+  return renderImage(repr, scene, geometry, options, PathTracer<R>(prepared), start);
 }
 
 }  // namespace prisme

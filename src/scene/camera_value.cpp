@@ -130,6 +130,11 @@ RenderSettings parseRender(const json::Value& value) {
       throw seed->error("seed " + formatNumber(x) + " must be a whole number in [0, 2^53]");
     s.seed = static_cast<uint64_t>(x);
   }
+  if (const json::Value* integrator = r.optional("integrator")) {
+    s.integrator = integrator->asString();
+    if (s.integrator != "path")
+      throw integrator->error("unknown integrator '" + s.integrator + "'; available: path");
+  }
   if (const json::Value* rep = r.optional("representation")) {
     s.representation = rep->asString();
     try {

@@ -66,6 +66,9 @@ struct RenderSettings {
   int rouletteDepth = 3;         // Russian roulette starts after this many bounces
   uint64_t seed = 0;
   std::string representation = "full:5";
+  // The light transport algorithm; [illumination] adds the seed's local model and
+  // Whitted ray tracing beside the path tracer.
+  std::string integrator = "path";
 };
 
 struct SceneDescription {

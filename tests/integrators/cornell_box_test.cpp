@@ -1,6 +1,8 @@
 // The measured Cornell box: full:5 and hero:4 estimate the same image; rgb does not.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "integrators/render.h"
 #include "integrators/scene_geometry.h"
 #include "scene/scene_loader.h"
@@ -89,6 +91,33 @@ TEST_F(CornellBox, RgbDiffersMeasurablyFromFullSpectral) {
   std::cout << "Cornell box, rgb vs full:5: largest regional difference " << worstZ
             << " standard errors; dE2000 of the image means " << de << "\n";
   EXPECT_GT(worstZ, 6.0) << "rgb should differ from the spectral render beyond noise";
+}
+
+TEST_F(CornellBox, ScenesAtMillimetreAndKilometreScaleRenderTheSameImage) {
+  // Radiance does not depend on the unit of length, so scaling the whole scene must not
+  // change the image: self-intersection (acne) would darken it, leaks would brighten it.
+  RenderResult reference = renderAs("rgb", 10);
+  for (float scale : {1e-3f, 1e5f}) {
+    SceneDescription scaled = *scene_;
+    Mat4 m = glm::scale(Mat4(1.0f), Vec3(scale));
+    for (ShapeDescription& shape : scaled.shapes) transformMesh(shape.mesh, m);
+    scaled.camera.position *= scale;
+    scaled.camera.lookAt *= scale;
+    SceneGeometry geometry(scaled);
+    RenderOptions o;
+    o.representation = "rgb";
+    o.spp = 256;
+    o.seed = 11;
+    RenderResult r = render(scaled, geometry, o);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+    for (int q = 0; q < 4; ++q) {
+      int x0 = (q % 2) * 24, y0 = (q / 2) * 24;
+      RegionDifference d = difference(reference.film, r.film, x0, y0, x0 + 24, y0 + 24);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_LT(std::abs(d.mean[c]), 4.5 * d.stderror[c] + 1e-6)
+            << "scale " << scale << " quadrant " << q << " channel " << c;
+    }
+  }
 }
 
 }  // namespace
