@@ -207,7 +207,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "found 'x'"},
         ErrorCase{"[1] /* no end", "scene.json:1:5: error: unterminated comment; missing '*/'"},
         ErrorCase{"{\n  \"a\": 1,\n  \"a\": 2\n}",
-                  "scene.json:3:3: error: duplicate key 'a'; first defined at line 2, column 3"}));
+                  "scene.json:3:3: error: duplicate key 'a'; first defined at line 2, column 3"}),
+    // Stable test names for ctest: gtest would otherwise print the struct's bytes.
+    [](const testing::TestParamInfo<ErrorCase>& p) { return "case" + std::to_string(p.index); });
 
 TEST(JsonParseError, DeepNestingIsAnErrorNotACrash) {
   EXPECT_EQ(headline(parseError(std::string(100000, '['))),
