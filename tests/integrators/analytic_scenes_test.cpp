@@ -144,6 +144,51 @@ TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
   EXPECT_LT(worst, 0.015);
 }
 
+// A plane seen from above under one delta light; returns the mean Y of the centre pixels.
+double litPlaneCentre(const LightDescription& light) {
+  SceneDescription s;
+  s.camera.position = Vec3(0, 3, 0);
+  s.camera.lookAt = Vec3(0, 0, 0);
+  s.camera.up = Vec3(0, 0, 1);
+  s.camera.verticalFovDegrees = 2.0f;  // a small patch around the origin
+  s.camera.width = s.camera.height = 8;
+  MaterialDescription m;
+  m.kd = std::make_shared<ConstantCurve>(0.5);
+  s.materials.push_back(m);
+  ShapeDescription plane;
+  plane.mesh = makeQuad(Vec3(-10, 0, -10), Vec3(10, 0, -10), Vec3(10, 0, 10), Vec3(-10, 0, 10));
+  plane.material = 0;
+  s.shapes.push_back(plane);
+  s.lights.push_back(light);
+  s.render.spp = 4;
+  s.render.maxDepth = 1;
+  RenderOptions o;
+  o.representation = "rgb";
+  return render(s, o).film.meanXyz().y;
+}
+
+TEST(DirectionalLight, DiffusePlaneReceivesIrradianceTimesCosine) {
+  LightDescription light;
+  light.kind = LightDescription::Kind::Directional;
+  light.direction = glm::normalize(Vec3(1, -2, 0));  // cos = 2/sqrt(5) on the plane
+  light.spectrum = std::make_shared<ConstantCurve>(3.0);
+  EXPECT_NEAR(litPlaneCentre(light), 0.5 / kPi * 3.0 * 2.0 / std::sqrt(5.0), 1e-4);
+}
+
+TEST(SpotLight, IsAPointLightInsideItsConeAndDarkOutside) {
+  LightDescription light;
+  light.kind = LightDescription::Kind::Spot;
+  light.position = Vec3(0, 2, 0);
+  light.spectrum = std::make_shared<ConstantCurve>(4.0);
+  light.cosTotalWidth = std::cos(glm::radians(30.0f));
+  light.cosFalloffStart = std::cos(glm::radians(20.0f));
+  light.direction = Vec3(0, -1, 0);
+  // Straight below: full intensity, E = I / d^2 (the 0.1 m patch varies by < 0.1%).
+  EXPECT_NEAR(litPlaneCentre(light), 0.5 / kPi * 4.0 / 4.0, 0.5 / kPi * 1e-3);
+  light.direction = glm::normalize(Vec3(1, -1, 0));  // 45 degrees away: outside the cone
+  EXPECT_EQ(litPlaneCentre(light), 0.0);
+}
+
 TEST(Determinism, SameSeedGivesBitIdenticalImagesWithOneAndTwoThreads) {
   SceneDescription s = furnace(0.7f);
   s.camera.width = 40;
