@@ -90,11 +90,11 @@ class PathTracer {
         const Light<R>& light = s_.lights[s_.pickLight(rng.nextFloat(), pmf)];
         Vec2 u(rng.nextFloat(), rng.nextFloat());
         float uc = rng.nextFloat();
-        if (auto ls = light.sample(repr, wl, si.p, u, uc)) {
+        auto ls = light.sample(repr, wl, si.p, u, uc);
+        // Reflection needs wi on the viewer's geometric side, else it is a leak.
+        if (ls && glm::dot(ls->wi, ng) > 0.0f) {
           Vec3 wiLocal = frame.toLocal(ls->wi);
           Spectrum f = bsdf.evalCos(woLocal, wiLocal);
-          // Reflection needs wi on the viewer's geometric side, else it is a leak.
-          if (glm::dot(ls->wi, ng) <= 0.0f) f = Spectrum(0.0f);
           if (!f.isZero() && unoccluded(si, ng, *ls, stats)) {
             float w = ls->delta ? 1.0f
                                 : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));

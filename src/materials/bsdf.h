@@ -40,9 +40,14 @@ class Bsdf {
  public:
   using Spectrum = SampledSpectrum<N>;
 
-  Bsdf(const Spectrum& kd, const Spectrum& ks, float exponent) : kd_(kd), ks_(ks), n_(exponent) {
+  // specularProbability: the share of samples given to the glossy lobe; materials
+  // compute it once where their values do not change between paths.
+  Bsdf(const Spectrum& kd, const Spectrum& ks, float exponent, float specularProbability)
+      : kd_(kd), ks_(ks), n_(exponent), specularProbability_(specularProbability) {}
+
+  static float specularProbabilityOf(const Spectrum& kd, const Spectrum& ks) {
     float d = kd.maxValue(), s = ks.maxValue();
-    specularProbability_ = (d + s) > 0.0f ? s / (d + s) : 0.0f;
+    return (d + s) > 0.0f ? s / (d + s) : 0.0f;
   }
 
   uint32_t lobes() const {
@@ -68,6 +73,16 @@ class Bsdf {
 
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
     if (wo.z <= 0.0f || !hasNonDeltaLobes()) return std::nullopt;
+    if (specularProbability_ == 0.0f) {
+      // Pure Lambert with cosine sampling: f·cos/pdf is exactly kd, no need to evaluate.
+      BsdfSample<N> s;
+      s.wi = lobes::lambertSample(u);
+      s.pdf = lobes::lambertPdf(s.wi);
+      if (!(s.pdf > 0.0f)) return std::nullopt;
+      s.weight = kd_;
+      s.lobe = kLobeReflection | kLobeDiffuse;
+      return s;
+    }
     Vec3 wi = uLobe < specularProbability_ ? lobes::phongSample(wo, u, n_)
                                            : lobes::lambertSample(u);
     if (wi.z <= 0.0f) return std::nullopt;

@@ -47,15 +47,25 @@ struct SampledSpectrum {
     return r;
   }
 
+  // Reductions are written branch-free with four partial results so that GCC vectorises
+  // them (a scalar max/early-exit loop was a visible cost for 96-channel spectra).
   bool isZero() const {
-    for (float v : c)
-      if (v != 0.0f) return false;
-    return true;
+    bool nonZero = false;
+    for (int i = 0; i < N; ++i) nonZero |= (c[i] != 0.0f);
+    return !nonZero;
   }
   float maxValue() const {
-    float m = c[0];
-    for (float v : c) m = v > m ? v : m;
-    return m;
+    if constexpr (N % 4 == 0) {
+      float m[4] = {c[0], c[1], c[2], c[3]};
+      for (int i = 4; i < N; i += 4)
+        for (int k = 0; k < 4; ++k) m[k] = m[k] > c[i + k] ? m[k] : c[i + k];
+      float a = m[0] > m[1] ? m[0] : m[1], b = m[2] > m[3] ? m[2] : m[3];
+      return a > b ? a : b;
+    } else {
+      float m = c[0];
+      for (float v : c) m = v > m ? v : m;
+      return m;
+    }
   }
   float sum() const {
     float s = 0.0f;

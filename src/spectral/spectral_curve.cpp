@@ -74,6 +74,22 @@ std::optional<Vec3d> ScaledCurve::sourceRgb() const {
   return std::nullopt;
 }
 
+GridCurve::GridCurve(CurvePtr base) : base_(std::move(base)) {
+  int n = static_cast<int>(std::lround((kLambdaMax - kLambdaMinUv) / kStep));
+  values_.resize(static_cast<size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) values_[i] = static_cast<float>(base_->eval(kLambdaMinUv + kStep * i));
+}
+
+CurvePtr makeFastCurve(const CurvePtr& curve) {
+  auto knots = curve->linearKnots();
+  if (!knots || knots->size() < 4) return curve;  // constants and short tables are cheap
+  for (double k : *knots) {
+    double f = (k - kLambdaMinUv) / GridCurve::kStep;
+    if (std::abs(f - std::round(f)) > 1e-9) return curve;  // a knot off the grid
+  }
+  return std::make_shared<GridCurve>(curve);
+}
+
 double integrateProduct(const SpectralCurve& a, const SpectralCurve& b, double lo, double hi,
                         double step) {
   int n = static_cast<int>(std::round((hi - lo) / step));

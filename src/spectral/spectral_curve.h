@@ -28,6 +28,10 @@ class SpectralCurve {
   virtual std::optional<Vec3d> sourceRgb() const { return std::nullopt; }
   // Upper bound of eval over all wavelengths (for checks such as "reflectance <= 1").
   virtual double maxValue() const = 0;
+  // When the curve is linear between known wavelengths (a table, a constant: no knots),
+  // those wavelengths; nullopt for smooth analytic curves. Lets a dense resampling know
+  // whether it is exact (TabulatedCurveCache).
+  virtual std::optional<std::vector<double>> linearKnots() const { return std::nullopt; }
 };
 
 using CurvePtr = std::shared_ptr<const SpectralCurve>;
@@ -38,6 +42,9 @@ class ConstantCurve final : public SpectralCurve {
   double eval(double) const override { return value_; }
   std::string describe() const override;
   double maxValue() const override { return value_; }
+  std::optional<std::vector<double>> linearKnots() const override {
+    return std::vector<double>{};
+  }
 
  private:
   double value_;
@@ -50,6 +57,7 @@ class PiecewiseLinearCurve final : public SpectralCurve {
   double eval(double nm) const override;
   std::string describe() const override;
   double maxValue() const override;
+  std::optional<std::vector<double>> linearKnots() const override { return nm_; }
   const std::vector<double>& wavelengths() const { return nm_; }
   const std::vector<double>& values() const { return values_; }
 
@@ -78,11 +86,39 @@ class ScaledCurve final : public SpectralCurve {
   std::string describe() const override;
   std::optional<Vec3d> sourceRgb() const override;
   double maxValue() const override { return scale_ * base_->maxValue(); }
+  std::optional<std::vector<double>> linearKnots() const override { return base_->linearKnots(); }
 
  private:
   CurvePtr base_;
   double scale_;
 };
+
+// A curve resampled every 0.5 nm over 300-830 nm, for hero, which evaluates curves at
+// random wavelengths on every hit: one multiply and one lerp instead of a binary search.
+// Only built where it is exact: curves linear between knots that all lie on the grid
+// (every table in spectra/ does); see makeFastCurve.
+class GridCurve final : public SpectralCurve {
+ public:
+  static constexpr double kStep = 0.5;
+  explicit GridCurve(CurvePtr base);
+  double eval(double nm) const override {
+    double f = (nm - kLambdaMinUv) * (1.0 / kStep);
+    if (!(f >= 0.0) || f >= static_cast<double>(values_.size() - 1)) return base_->eval(nm);
+    size_t i = static_cast<size_t>(f);
+    float t = static_cast<float>(f - static_cast<double>(i));
+    return values_[i] + t * (values_[i + 1] - values_[i]);
+  }
+  std::string describe() const override { return base_->describe(); }
+  std::optional<Vec3d> sourceRgb() const override { return base_->sourceRgb(); }
+  double maxValue() const override { return base_->maxValue(); }
+
+ private:
+  CurvePtr base_;
+  std::vector<float> values_;
+};
+
+// The curve itself, or an exact GridCurve of it when that is faster to evaluate.
+CurvePtr makeFastCurve(const CurvePtr& curve);
 
 // Integral of a(λ)·b(λ) over [lo, hi] by the trapezoid rule on a `step` nm grid.
 double integrateProduct(const SpectralCurve& a, const SpectralCurve& b, double lo, double hi,

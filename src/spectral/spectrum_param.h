@@ -16,6 +16,8 @@ class SpectrumParam {
       : curve_(std::move(curve)), role_(role) {
     if constexpr (R::kFixedWavelengths) {
       if (curve_) cached_ = repr.project(*curve_, role_, repr.sampleWavelengths(0.5f));
+    } else {
+      if (curve_) curve_ = makeFastCurve(curve_);
     }
   }
 
