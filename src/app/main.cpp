@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/compare_command.h"
+#include "app/diff_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "core/error.h"
@@ -12,6 +14,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("prisme ") + PRISME_VERSION);
   prisme::app::addRenderCommand(app);
   prisme::app::addSpectrumCommand(app);
+  prisme::app::addCompareCommand(app);
+  prisme::app::addDiffCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,160 @@
+#include "analysis/compare.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/compare_outputs.h"
+#include "analysis/compare_render.h"
+#include "core/error.h"
+#include "scene/scene_loader.h"
+
+namespace fs = std::filesystem;
+
+namespace prisme::analysis {
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read scene '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Reference halves from the cache, or rendered (and cached).
+void obtainReference(const CompareOptions& o, const RenderContext& ctx,
+                     const std::string& sceneText, const std::string& dir, SceneComparison& c,
+                     HalfPair& halves, std::ostream& log) {
+  int spp =
+      o.referenceSpp
+          ? *o.referenceSpp
+          : (o.timeBudget ? 256
+                          : std::max(64, 4 * powerOfTwoSpp(o.spp.value_or(ctx.scene.render.spp))));
+  spp = std::max(2, spp / 2 * 2);
+  ReferenceKey key{sceneText, o.reference, spp, ctx.seed, c.width, c.height};
+  c.reference.representation = o.reference;
+  c.reference.spp = spp;
+  std::string path = referenceCachePath(
+      o.cacheDir.empty() ? (fs::path(dir) / ".cache").string() : o.cacheDir, key);
+  std::optional<CachedReference> ref;
+  if (!o.noCache) ref = loadReference(path, key);
+  if (ref) {
+    c.reference.cached = true;
+    log << "  reference " << o.reference << " at " << spp << " spp from " << path << "\n";
+  } else {
+    log << "  reference " << o.reference << " at " << spp << " spp: rendering\n";
+    ref = renderReference(ctx, o.reference, spp);
+    if (!o.noCache) storeReference(path, key, *ref);
+  }
+  if (!o.noCache) c.reference.cacheFile = path;
+  c.reference.seconds = ref->seconds;
+  halves = std::move(ref->halves);
+}
+
+SceneComparison compareScene(const CompareOptions& o, const std::string& scenePath,
+                             const std::string& dir, std::ostream& log) {
+  std::string text = readText(scenePath);
+  SceneDescription scene = parseScene(text, scenePath);
+  if (o.width) {
+    double aspect = static_cast<double>(scene.camera.height) / scene.camera.width;
+    scene.camera.width = *o.width;
+    scene.camera.height = std::max(1, static_cast<int>(std::lround(*o.width * aspect)));
+  }
+  SceneComparison c;
+  c.scenePath = scenePath;
+  c.name = fs::path(scenePath).stem().string();
+  c.width = scene.camera.width;
+  c.height = scene.camera.height;
+  c.seed = o.seed.value_or(scene.render.seed);
+  c.timeBudget = o.timeBudget;
+  log << c.name << " (" << c.width << "x" << c.height << ")\n";
+
+  SceneGeometry geometry(scene);
+  RenderContext ctx{scene, geometry, c.seed, o.threads};
+  HalfPair refHalves;
+  if (!o.referenceExr.empty()) {
+    c.referenceImage = readXyzExr(o.referenceExr);
+    if (c.referenceImage.width != c.width || c.referenceImage.height != c.height)
+      throw Error("reference '" + o.referenceExr + "' is " +
+                  std::to_string(c.referenceImage.width) + "x" +
+                  std::to_string(c.referenceImage.height) + ", the scene renders at " +
+                  std::to_string(c.width) + "x" + std::to_string(c.height));
+    c.reference.representation = o.referenceExr;
+    c.reference.fromFile = true;
+  } else {
+    obtainReference(o, ctx, text, dir, c, refHalves, log);
+    c.referenceImage = refHalves.mean();
+  }
+  c.whiteGiven = o.whiteY.has_value();
+  c.whiteY = o.whiteY ? *o.whiteY : whiteLuminance(c.referenceImage);
+  Vec3d white = labWhite(c.whiteY);
+  if (!c.reference.fromFile) c.reference.noiseRms = pairNoiseRms(refHalves, white);
+
+  SweepTarget target;
+  if (o.timeBudget)
+    target.timeBudget = o.timeBudget;
+  else
+    target.spp = powerOfTwoSpp(o.spp.value_or(scene.render.spp));
+  for (const std::string& r : o.representations)
+    c.reprs.push_back(
+        renderSweep(ctx, r, target, c.referenceImage, c.reference.noiseRms, white, log));
+  writeSceneOutputs(c, dir, o);
+  return c;
+}
+
+}  // namespace
+
+std::string fileSafe(const std::string& name) {
+  std::string s;
+  for (char ch : name)
+    s += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.') ? ch : '_';
+  return s;
+}
+
+std::optional<double> errorAtTime(const ReprComparison& r, double t) {
+  const auto& s = r.sweep;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (std::abs(s[i].seconds - t) <= 1e-9 * t) return s[i].error.total.mean;
+    if (i + 1 < s.size() && s[i].seconds < t && t < s[i + 1].seconds) {
+      double f = std::log(t / s[i].seconds) / std::log(s[i + 1].seconds / s[i].seconds);
+      double a = std::max(s[i].error.total.mean, 1e-9),
+             b = std::max(s[i + 1].error.total.mean, 1e-9);
+      return std::exp(std::log(a) + f * (std::log(b) - std::log(a)));
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<double> equalTimePoint(const SceneComparison& c) {
+  if (c.reprs.empty()) return std::nullopt;
+  if (c.timeBudget) return *c.timeBudget;
+  // The smallest time every sweep has reached, if no sweep ends before it.
+  double start = 0.0, end = 1e300;
+  for (const ReprComparison& r : c.reprs) {
+    start = std::max(start, r.sweep.front().seconds);
+    end = std::min(end, r.last().seconds);
+  }
+  return start <= end ? std::optional<double>(end) : std::nullopt;
+}
+
+std::vector<SceneComparison> runCompare(const CompareOptions& o, std::ostream& log) {
+  if (o.scenes.empty()) throw Error("compare: no scene given");
+  if (o.representations.empty()) throw Error("compare: no representation given");
+  std::vector<SceneComparison> all;
+  fs::create_directories(o.outputDir);
+  for (const std::string& scene : o.scenes) {
+    std::string dir = o.scenes.size() == 1
+                          ? o.outputDir
+                          : (fs::path(o.outputDir) / fs::path(scene).stem()).string();
+    fs::create_directories(dir);
+    all.push_back(compareScene(o, scene, dir, log));
+  }
+  if (all.size() > 1) writeSummaryOutputs(all, o.outputDir);
+  log << "wrote " << o.outputDir << "\n";
+  return all;
+}
+
+}  // namespace prisme::analysis

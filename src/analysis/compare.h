@@ -1,0 +1,90 @@
+#pragma once
+// `prisme compare`: renders a scene once per representation, and a reference, and
+// measures what each representation's accuracy costs in time.
+//
+// Every representation is rendered progressively in independent chunks of 1, 1, 2, 4, ...
+// samples per pixel (chunk i with seed base + i: the same seeds for every representation;
+// the reference gets disjoint ones). After chunk k the chunks so far form an image with
+// 2^k spp whose two halves (chunks < k, chunk k) are independent renders with equal spp:
+// each level of the sweep gets its time, its error and the noise/bias split of
+// error_split.h at no extra rendering cost.
+#include <iosfwd>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/error_split.h"
+
+namespace prisme::analysis {
+
+struct CompareOptions {
+  std::vector<std::string> scenes;
+  std::vector<std::string> representations{"rgb", "meyer", "hero:4", "full:10", "full:5"};
+  std::string reference = "full:1";
+  std::string referenceExr;          // use this image instead of rendering a reference
+  std::optional<int> spp;            // per representation (a power of two >= 2)
+  std::optional<double> timeBudget;  // seconds per representation, instead of spp
+  std::optional<int> referenceSpp;   // default: 4x spp (at least 64), 256 with a time budget
+  std::optional<uint64_t> seed;      // default: the scene's
+  std::optional<int> width;          // override the resolution, keeping the aspect ratio
+  std::optional<double> whiteY;      // Lab white luminance; default: reference Y, 99th pct
+  double heatmapMax = 10.0;
+  int threads = 0;
+  std::string outputDir = "compare";
+  std::string cacheDir;  // default: outputDir/.cache
+  bool noCache = false;
+  bool saveExr = false;  // also write every final image as EXR
+};
+
+struct SweepPoint {
+  int spp = 0;
+  double seconds = 0.0;  // cumulated render time of the chunks
+  ErrorSplit error;
+};
+
+struct ReprComparison {
+  std::string name;  // canonical ("full:5")
+  int wavelengthSamples = 0;
+  std::vector<SweepPoint> sweep;  // increasing spp; back() is the final image
+  XyzImage image;                 // final mean image
+  DeltaEMap map;                  // final dE2000 map
+  const SweepPoint& last() const { return sweep.back(); }
+};
+
+struct ReferenceInfo {
+  std::string representation;  // or the EXR's path
+  bool fromFile = false;
+  int spp = 0;
+  double seconds = 0.0;
+  bool cached = false;
+  std::string cacheFile;
+  double noiseRms = 0.0;
+};
+
+struct SceneComparison {
+  std::string scenePath, name;
+  int width = 0, height = 0;
+  uint64_t seed = 0;
+  double whiteY = 1.0;
+  bool whiteGiven = false;
+  std::optional<double> timeBudget;
+  ReferenceInfo reference;
+  XyzImage referenceImage;
+  std::vector<ReprComparison> reprs;
+  std::map<std::string, std::string> files;  // role -> file name inside the output dir
+};
+
+// Renders and writes everything; one scene writes into outputDir, several into
+// outputDir/<scene name>/ plus a combined summary. Returns the comparisons.
+std::vector<SceneComparison> runCompare(const CompareOptions& options, std::ostream& log);
+
+// Mean dE2000 at time t by log-log interpolation of the sweep; nullopt outside it.
+std::optional<double> errorAtTime(const ReprComparison& r, double t);
+// The time at which every representation's sweep has a point (the budget if one was set).
+std::optional<double> equalTimePoint(const SceneComparison& c);
+
+// "full:5" -> "full_5": safe in file names on every system.
+std::string fileSafe(const std::string& name);
+
+}  // namespace prisme::analysis

@@ -1,0 +1,109 @@
+#include "analysis/compare_outputs.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "analysis/compare_plots.h"
+#include "analysis/contact_sheet.h"
+#include "analysis/heatmap.h"
+#include "analysis/report_writers.h"
+#include "core/error.h"
+#include "image/display.h"
+
+namespace fs = std::filesystem;
+
+namespace prisme::analysis {
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  // Written beside and renamed, so a reader (a script polling the directory) never sees
+  // half a table.
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw Error("cannot write '" + path + "'");
+  }
+  fs::rename(tmp, path);
+}
+
+namespace {
+
+SheetCell displayCell(const XyzImage& img, const DisplayTransform& ocio,
+                      std::vector<std::string> caption) {
+  std::vector<float> rgb = toLinearRec709(img);
+  std::string display = ocio.defaultDisplay();
+  SheetCell cell;
+  cell.rgb = ocio.toDisplay8(rgb.data(), img.width, img.height, "Linear Rec.709 (sRGB)", display,
+                             ocio.defaultView(display));
+  cell.width = img.width;
+  cell.height = img.height;
+  cell.caption = std::move(caption);
+  return cell;
+}
+
+std::map<std::string, std::string> pngText(const SceneComparison& c) {
+  return {{"Software", "prisme " PRISME_VERSION}, {"Source", c.scenePath}};
+}
+
+}  // namespace
+
+void writeSceneOutputs(SceneComparison& c, const std::string& dir, const CompareOptions& o) {
+  auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  for (const ReprComparison& r : c.reprs) {
+    std::string name = "heatmap_" + fileSafe(r.name) + ".png";
+    HeatmapStyle style;
+    style.maxDeltaE = o.heatmapMax;
+    style.title = r.name + "  DE2000 MEAN " + fixed(r.last().error.total.mean, 2) + "  P95 " +
+                  fixed(r.last().error.total.p95, 2);
+    drawHeatmap(r.map, style).writePng(path(name), pngText(c));
+    c.files["heatmap:" + r.name] = name;
+    if (o.saveExr) {
+      std::string exr = fileSafe(r.name) + ".exr";
+      writeExr(path(exr), toExr(r.image));
+      c.files["exr:" + r.name] = exr;
+    }
+  }
+  if (o.saveExr) {
+    writeExr(path("reference.exr"), toExr(c.referenceImage));
+    c.files["exr:reference"] = "reference.exr";
+  }
+
+  DisplayTransform ocio = DisplayTransform::builtIn();
+  std::vector<SheetCell> cells;
+  cells.push_back(displayCell(
+      c.referenceImage, ocio,
+      {"REFERENCE", c.reference.fromFile ? "EXR FILE"
+                                         : c.reference.representation + " " +
+                                               std::to_string(c.reference.spp) + " SPP"}));
+  for (const ReprComparison& r : c.reprs)
+    cells.push_back(displayCell(
+        r.image, ocio,
+        {r.name + " " + std::to_string(r.last().spp) + " SPP",
+         "DE " + fixed(r.last().error.total.mean, 2) + "  " + sig(r.last().seconds) + " S"}));
+  drawContactSheet(cells).writePng(path("contact_sheet.png"), pngText(c));
+  c.files["contact_sheet"] = "contact_sheet.png";
+
+  writeTextFile(path("error_vs_time.svg"), renderSvg(errorVsTimePlot(c)));
+  c.files["error_vs_time"] = "error_vs_time.svg";
+  writeTextFile(path("error_vs_samples.svg"), renderSvg(errorVsSamplesPlot({&c})));
+  c.files["error_vs_samples"] = "error_vs_samples.svg";
+  c.files["table_md"] = "table.md";
+  c.files["table_csv"] = "table.csv";
+  c.files["sweep_csv"] = "sweep.csv";
+  c.files["json"] = "compare.json";
+  writeTextFile(path("table.md"), markdownTable(c));
+  writeTextFile(path("table.csv"), csvTable(c));
+  writeTextFile(path("sweep.csv"), sweepCsv(c));
+  writeTextFile(path("compare.json"), comparisonJson(c));
+}
+
+void writeSummaryOutputs(const std::vector<SceneComparison>& all, const std::string& dir) {
+  auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  std::vector<const SceneComparison*> scenes;
+  for (const SceneComparison& c : all) scenes.push_back(&c);
+  writeTextFile(path("error_vs_samples.svg"), renderSvg(errorVsSamplesPlot(scenes)));
+  writeTextFile(path("summary.md"), summaryMarkdown(all));
+  writeTextFile(path("summary.json"), summaryJson(all));
+}
+
+}  // namespace prisme::analysis

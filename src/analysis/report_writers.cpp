@@ -1,0 +1,192 @@
+#include "analysis/report_writers.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace prisme::analysis {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string sig(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+namespace {
+
+double samplesPerSecond(const SceneComparison& c, const SweepPoint& p) {
+  return p.seconds > 0.0 ? static_cast<double>(c.width) * c.height * p.spp / p.seconds : 0.0;
+}
+
+std::string whiteSource(const SceneComparison& c) {
+  return c.whiteGiven ? "given with --white" : "99th percentile of the reference's Y";
+}
+
+}  // namespace
+
+std::optional<EqualTime> equalTime(const SceneComparison& c) {
+  std::optional<double> t = equalTimePoint(c);
+  if (!t) return std::nullopt;
+  EqualTime e;
+  e.seconds = *t;
+  double best = 1e300;
+  for (const ReprComparison& r : c.reprs) {
+    std::optional<double> err =
+        c.timeBudget ? std::optional<double>(r.last().error.total.mean) : errorAtTime(r, *t);
+    e.errors.emplace_back(r.name, err);
+    if (err && *err < best) best = *err, e.closest = r.name;
+  }
+  return e;
+}
+
+std::string markdownTable(const SceneComparison& c) {
+  std::ostringstream o;
+  o << "| representation | λ samples | spp | time (s) | samples/s | dE2000 mean | p95 | max | "
+       "noise rms | bias rms |\n";
+  o << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const ReprComparison& r : c.reprs) {
+    const SweepPoint& p = r.last();
+    const ErrorSplit& e = p.error;
+    o << "| " << r.name << " | " << r.wavelengthSamples << " | " << p.spp << " | " << sig(p.seconds)
+      << " | " << sig(samplesPerSecond(c, p)) << " | " << fixed(e.total.mean, 2) << " | "
+      << fixed(e.total.p95, 2) << " | " << fixed(e.total.max, 2) << " | " << fixed(e.noiseRms, 2)
+      << " | " << fixed(e.biasRms, 2) << " |\n";
+  }
+  o << "\nReference: ";
+  if (c.reference.fromFile) {
+    o << "`" << c.reference.representation << "` (noise unknown, taken as 0)";
+  } else {
+    o << c.reference.representation << " at " << c.reference.spp << " spp ("
+      << sig(c.reference.seconds) << " s" << (c.reference.cached ? ", from the cache" : "")
+      << "), noise rms " << fixed(c.reference.noiseRms, 3);
+  }
+  o << ". Lab white: D65 at Y = " << sig(c.whiteY, 4) << " (" << whiteSource(c) << "). " << c.width
+    << "x" << c.height << " pixels, seed " << c.seed << ".\n";
+  if (std::optional<EqualTime> e = equalTime(c)) {
+    o << "\nEqual time (" << (c.timeBudget ? "budget " : "") << sig(e->seconds) << " s): ";
+    bool first = true;
+    for (const auto& [name, err] : e->errors) {
+      o << (first ? "" : ", ") << name << " " << (err ? fixed(*err, 2) : std::string("n/a"));
+      first = false;
+    }
+    if (!e->closest.empty()) o << " — closest: **" << e->closest << "**";
+    o << ".\n";
+  }
+  return o.str();
+}
+
+std::string csvTable(const SceneComparison& c) {
+  std::ostringstream o;
+  o << "representation,wavelength_samples,spp,seconds,samples_per_second,de_mean,de_p95,de_max,"
+       "de_rms,noise_rms,bias_rms\n";
+  for (const ReprComparison& r : c.reprs) {
+    const SweepPoint& p = r.last();
+    const ErrorSplit& e = p.error;
+    o << r.name << "," << r.wavelengthSamples << "," << p.spp << "," << sig(p.seconds, 6) << ","
+      << sig(samplesPerSecond(c, p), 6) << "," << sig(e.total.mean, 6) << "," << sig(e.total.p95, 6)
+      << "," << sig(e.total.max, 6) << "," << sig(e.total.rms, 6) << "," << sig(e.noiseRms, 6)
+      << "," << sig(e.biasRms, 6) << "\n";
+  }
+  return o.str();
+}
+
+std::string sweepCsv(const SceneComparison& c) {
+  std::ostringstream o;
+  o << "representation,spp,seconds,de_mean,de_p95,de_max,de_rms,noise_rms,bias_rms\n";
+  for (const ReprComparison& r : c.reprs)
+    for (const SweepPoint& p : r.sweep)
+      o << r.name << "," << p.spp << "," << sig(p.seconds, 6) << "," << sig(p.error.total.mean, 6)
+        << "," << sig(p.error.total.p95, 6) << "," << sig(p.error.total.max, 6) << ","
+        << sig(p.error.total.rms, 6) << "," << sig(p.error.noiseRms, 6) << ","
+        << sig(p.error.biasRms, 6) << "\n";
+  return o.str();
+}
+
+namespace {
+
+void writeStats(JsonWriter& w, const ErrorStats& s) {
+  w.beginObject().field("mean", s.mean).field("p95", s.p95).field("max", s.max).field("rms", s.rms);
+  w.endObject();
+}
+
+}  // namespace
+
+void writeComparison(JsonWriter& w, const SceneComparison& c) {
+  w.beginObject();
+  w.field("scene", c.scenePath).field("name", c.name);
+  w.key("resolution").beginArray().value(c.width).value(c.height).endArray();
+  w.field("seed", c.seed);
+  w.key("time_budget");
+  c.timeBudget ? w.value(*c.timeBudget) : w.null();
+  w.key("white").beginObject().field("Y", c.whiteY).field("chromaticity", "D65");
+  w.field("source", whiteSource(c)).endObject();
+  w.key("reference").beginObject();
+  w.field("representation", c.reference.representation).field("from_file", c.reference.fromFile);
+  w.field("spp", c.reference.spp).field("seconds", c.reference.seconds);
+  w.field("cached", c.reference.cached).field("noise_rms", c.reference.noiseRms);
+  w.field("cache_file", c.reference.cacheFile).endObject();
+  w.key("representations").beginArray();
+  for (const ReprComparison& r : c.reprs) {
+    const SweepPoint& p = r.last();
+    w.beginObject().field("name", r.name).field("wavelength_samples", r.wavelengthSamples);
+    w.field("spp", p.spp).field("seconds", p.seconds);
+    w.field("samples_per_second", samplesPerSecond(c, p));
+    w.key("de2000");
+    writeStats(w, p.error.total);
+    w.field("noise_rms", p.error.noiseRms).field("bias_rms", p.error.biasRms);
+    auto heat = c.files.find("heatmap:" + r.name);
+    w.field("heatmap", heat != c.files.end() ? heat->second : std::string());
+    w.key("sweep").beginArray();
+    for (const SweepPoint& q : r.sweep) {
+      w.beginObject().field("spp", q.spp).field("seconds", q.seconds);
+      w.key("de2000");
+      writeStats(w, q.error.total);
+      w.field("noise_rms", q.error.noiseRms).field("bias_rms", q.error.biasRms).endObject();
+    }
+    w.endArray().endObject();
+  }
+  w.endArray();
+  w.key("equal_time");
+  if (std::optional<EqualTime> e = equalTime(c)) {
+    w.beginObject().field("seconds", e->seconds).field("closest", e->closest);
+    w.key("mean_de2000").beginObject();
+    for (const auto& [name, err] : e->errors) {
+      w.key(name);
+      err ? w.value(*err) : w.null();
+    }
+    w.endObject().endObject();
+  } else {
+    w.null();
+  }
+  w.key("files").beginObject();
+  for (const auto& [role, file] : c.files) w.field(role, file);
+  w.endObject().endObject();
+}
+
+std::string comparisonJson(const SceneComparison& c) {
+  JsonWriter w;
+  writeComparison(w, c);
+  return w.str();
+}
+
+std::string summaryMarkdown(const std::vector<SceneComparison>& all) {
+  std::ostringstream o;
+  for (const SceneComparison& c : all)
+    o << "### " << c.name << "\n\n`" << c.scenePath << "`\n\n" << markdownTable(c) << "\n";
+  return o.str();
+}
+
+std::string summaryJson(const std::vector<SceneComparison>& all) {
+  JsonWriter w;
+  w.beginObject().key("scenes").beginArray();
+  for (const SceneComparison& c : all) writeComparison(w, c);
+  w.endArray().endObject();
+  return w.str();
+}
+
+}  // namespace prisme::analysis

@@ -1,0 +1,85 @@
+#include "app/compare_command.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "analysis/compare.h"
+#include "spectral/representation_dispatch.h"
+
+namespace prisme::app {
+namespace {
+
+struct Options {
+  analysis::CompareOptions compare;
+  bool sharedCache = false;
+  bool quiet = false;
+};
+
+std::string sharedCacheDir() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return std::string(xdg) + "/prisme";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::string(home) + "/.cache/prisme";
+  throw Error("--shared-cache: neither XDG_CACHE_HOME nor HOME is set");
+}
+
+void run(Options& o) {
+  // Fail on a misspelt representation before minutes of rendering, not after.
+  for (const std::string& r : o.compare.representations) RepresentationSpec::parse(r);
+  if (o.compare.referenceExr.empty()) RepresentationSpec::parse(o.compare.reference);
+  if (o.sharedCache) o.compare.cacheDir = sharedCacheDir();
+  std::ostringstream sink;
+  analysis::runCompare(o.compare, o.quiet ? static_cast<std::ostream&>(sink) : std::cout);
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  analysis::CompareOptions& c = o->compare;
+  CLI::App* cmd = app.add_subcommand(
+      "compare",
+      "Render a scene in several representations and measure their error against a reference");
+  cmd->add_option("scenes", c.scenes, "scene JSON files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-r,--repr", c.representations, "representations, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--reference", c.reference, "representation of the reference render")
+      ->capture_default_str();
+  cmd->add_option("--reference-exr", c.referenceExr, "use this EXR as the reference instead")
+      ->check(CLI::ExistingFile);
+  cmd->add_option(
+         "--reference-spp", c.referenceSpp,
+         "reference samples per pixel (default: 4x --spp, at least 64; 256 with --time-budget)")
+      ->check(CLI::Range(2, 1 << 20));
+  CLI::Option* spp =
+      cmd->add_option("--spp", c.spp,
+                      "samples per pixel per representation, rounded to a power of two "
+                      "(default: the scene's)")
+          ->check(CLI::Range(2, 1 << 16));
+  cmd->add_option("--time-budget", c.timeBudget,
+                  "seconds per representation: the largest power-of-two spp that fits")
+      ->check(CLI::PositiveNumber)
+      ->excludes(spp);
+  cmd->add_option("-o,--output", c.outputDir, "output directory")->capture_default_str();
+  cmd->add_option("--seed", c.seed, "base seed (default: the scene's)");
+  cmd->add_option("--width", c.width, "render width in pixels, keeping the aspect ratio")
+      ->check(CLI::Range(1, 65536));
+  cmd->add_option("--white", c.whiteY,
+                  "luminance Y of the Lab white (default: 99th percentile of the reference's Y)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--heatmap-max", c.heatmapMax, "dE2000 at the top of the heat-map scale")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("-t,--threads", c.threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--cache-dir", c.cacheDir, "reference cache (default: OUTPUT/.cache)");
+  cmd->add_flag("--shared-cache", o->sharedCache, "cache references in $XDG_CACHE_HOME/prisme");
+  cmd->add_flag("--no-cache", c.noCache, "always render the reference, store nothing");
+  cmd->add_flag("--save-exr", c.saveExr, "also write each final image and the reference as EXR");
+  cmd->add_flag("-q,--quiet", o->quiet, "print nothing");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace prisme::app
