@@ -1,0 +1,128 @@
+#pragma once
+// Cook-Torrance (Cook & Torrance 1982, "A reflectance model for computer graphics"), in the
+// modern normalisation: f = kd/π + ks F(wo·h) D(h) G / (4 cos θi cos θo), with D the
+// Beckmann distribution normalised so that ∫ D cos θh dω = 1 (the 1982 paper divides by π
+// and uses an unnormalised D; that form is not used here). F is exact Fresnel for a
+// dielectric (eta) or a conductor (n + ik), or 1. G is either Torrance-Sparrow's V-cavity
+// term or Smith's height-correlated term with the Beckmann Λ (materials/microfacet.h).
+// Reciprocal for either G; with F <= 1 and kd + ks <= 1 the albedo is <= 1.
+//
+// Sampling: h with density D(h) cos θh (microfacet.h), wi = reflect(wo, h), so pdf(wi) =
+// D(h) cos θh / (4 wo·h) (Walter et al. 2007), mixed with cosine-weighted diffuse. Visible
+// normals are not sampled. Below kSpecularRoughnessThreshold on both axes the lobe is its
+// delta limit: a mirror with weight ks F(cos θo) (G → 1 as α → 0 for both G).
+#include "core/warp.h"
+#include "materials/fresnel.h"
+#include "materials/microfacet.h"
+#include "materials/models/common.h"
+
+namespace prisme::models {
+
+enum class MicrofacetG { Smith, TorranceSparrow };
+
+// The Fresnel factor of a microfacet lobe, evaluated at the microfacet's cos(wo·h).
+template <int N>
+struct FresnelTerm {
+  enum class Kind { One, Dielectric, Conductor };
+  Kind kind = Kind::One;
+  float eta = 1.5f;                     // Dielectric: η_inside / η_outside
+  SampledSpectrum<N> n{1.0f}, k{0.0f};  // Conductor: complex index n + ik
+
+  static FresnelTerm one() { return {}; }
+  static FresnelTerm dielectric(float e) { return {Kind::Dielectric, e, {}, {}}; }
+  static FresnelTerm conductor(const SampledSpectrum<N>& n_, const SampledSpectrum<N>& k_) {
+    return {Kind::Conductor, 1.0f, n_, k_};
+  }
+
+  SampledSpectrum<N> operator()(float cosTheta) const {
+    switch (kind) {
+      case Kind::Dielectric:
+        return SampledSpectrum<N>(fresnelDielectric(cosTheta, eta));
+      case Kind::Conductor:
+        return fresnelConductor(cosTheta, n, k);
+      case Kind::One:
+        break;
+    }
+    return SampledSpectrum<N>(1.0f);
+  }
+};
+
+template <int N>
+struct CookTorrance {
+  using Spectrum = SampledSpectrum<N>;
+  Spectrum kd{0.0f}, ks{1.0f};
+  float alphaX = 0.3f, alphaY = 0.3f;  // Beckmann RMS slopes along local x and y
+  FresnelTerm<N> fresnel{};
+  MicrofacetG g = MicrofacetG::Smith;
+
+  bool isSpecular() const { return std::max(alphaX, alphaY) < kSpecularRoughnessThreshold; }
+
+  uint32_t lobes() const {
+    uint32_t f = kLobeNone;
+    if (!kd.isZero()) f |= kLobeReflection | kLobeDiffuse;
+    if (!ks.isZero()) f |= kLobeReflection | (isSpecular() ? kLobeSpecular : kLobeGlossy);
+    return f;
+  }
+
+  Spectrum evalCos(const Vec3& wo, const Vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return Spectrum(0.0f);
+    auto h = halfVector(wo, wi);
+    return evalCosWith(wo, wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
+  }
+
+  float pdf(const Vec3& wo, const Vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
+    auto h = halfVector(wo, wi);
+    return pdfWith(wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
+  }
+
+  std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
+    if (wo.z <= 0.0f || lobes() == kLobeNone) return std::nullopt;
+    float ps = specularSelectProbability(kd, ks);
+    if (uLobe >= ps) {
+      Vec3 wi = warp::squareToCosineHemisphere(u);
+      return makeSample<N>(wi, evalCos(wo, wi), pdf(wo, wi), kLobeReflection | kLobeDiffuse);
+    }
+    if (isSpecular())
+      return makeDeltaSample<N>(reflectZ(wo), ks * fresnel(wo.z) / ps, ps, kLobeReflection);
+    Vec3 h = distribution().sampleNormal(u);
+    if (glm::dot(wo, h) <= 0.0f) return std::nullopt;
+    Vec3 wi = reflectAbout(wo, h);
+    if (wi.z <= 0.0f) return std::nullopt;
+    // With the sampled h rather than one rebuilt from wo + wi (see BlinnPhong::sample).
+    HalfVector hv{h, glm::dot(wo, h)};
+    return makeSample<N>(wi, evalCosWith(wo, wi, hv), pdfWith(wi, hv),
+                         kLobeReflection | kLobeGlossy);
+  }
+
+ private:
+  Beckmann distribution() const {
+    // One axis below the threshold while the other is rough: floor it (models/common.h).
+    return Beckmann(std::max(alphaX, kSpecularRoughnessThreshold),
+                    std::max(alphaY, kSpecularRoughnessThreshold));
+  }
+
+  Spectrum evalCosWith(const Vec3& wo, const Vec3& wi, const HalfVector& hv) const {
+    const Vec3& h = hv.h;
+    Spectrum f = kd * (kInvPi * wi.z);
+    float oh = hv.cosOH;
+    if (isSpecular() || oh <= 0.0f || h.z <= 0.0f) return f;
+    Beckmann d = distribution();
+    float G = g == MicrofacetG::Smith ? d.G(wo, wi) : torranceSparrowG(wo.z, wi.z, h.z, oh);
+    // F D G / (4 cos θo cos θi) · cos θi: the cos θi cancels, so grazing wi costs nothing.
+    float s = d.D(h) * G / (4.0f * wo.z);
+    return f + ks * fresnel(oh) * s;
+  }
+
+  float pdfWith(const Vec3& wi, const HalfVector& hv) const {
+    const Vec3& h = hv.h;
+    float ps = specularSelectProbability(kd, ks);
+    float p = (1.0f - ps) * wi.z * kInvPi;
+    float oh = hv.cosOH;
+    if (!isSpecular() && oh > 0.0f && h.z > 0.0f)
+      p += ps * distribution().normalPdf(h) / (4.0f * oh);
+    return p;
+  }
+};
+
+}  // namespace prisme::models

@@ -1,0 +1,33 @@
+#pragma once
+// Lambert 1760 diffuse reflection: f = kd / π, cosine-weighted sampling (Malley's method).
+// Reciprocal; albedo = kd, so kd <= 1 keeps it energy conserving.
+#include "core/warp.h"
+#include "materials/models/common.h"
+
+namespace prisme::models {
+
+template <int N>
+struct Lambert {
+  using Spectrum = SampledSpectrum<N>;
+  Spectrum kd{};
+
+  uint32_t lobes() const { return kd.isZero() ? kLobeNone : (kLobeReflection | kLobeDiffuse); }
+
+  Spectrum evalCos(const Vec3& wo, const Vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return Spectrum(0.0f);
+    return kd * (kInvPi * wi.z);
+  }
+
+  float pdf(const Vec3& wo, const Vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
+    return wi.z * kInvPi;
+  }
+
+  std::optional<BsdfSample<N>> sample(const Vec3& wo, float /*uLobe*/, Vec2 u) const {
+    if (wo.z <= 0.0f || kd.isZero()) return std::nullopt;
+    Vec3 wi = warp::squareToCosineHemisphere(u);
+    return makeSample<N>(wi, evalCos(wo, wi), pdf(wo, wi), kLobeReflection | kLobeDiffuse);
+  }
+};
+
+}  // namespace prisme::models
