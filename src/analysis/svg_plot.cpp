@@ -79,7 +79,7 @@ std::vector<double> axisTicks(double lo, double hi, bool log) {
   if (log) {
     int a = static_cast<int>(std::floor(std::log10(lo))),
         b = static_cast<int>(std::ceil(std::log10(hi)));
-    bool fine = b - a <= 2;
+    bool fine = std::log10(hi / lo) <= 2.5;  // 2 and 5 too, unless they would crowd the axis
     for (int e = a; e <= b; ++e)
       for (double m : {1.0, 2.0, 5.0}) {
         if (m != 1.0 && !fine) continue;

@@ -1,0 +1,198 @@
+// `prisme compare` and `prisme diff` end to end on tiny renders: every output file, the
+// JSON's keys, the reference cache, an EXR reference, several scenes, and the reduced
+// accuracy study (benchmarks/accuracy_study.sh --smoke) with sanity checks on its numbers.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "scene/json.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CommandResult {
+  int exitCode;
+  std::string output;
+};
+
+CommandResult runShell(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+CommandResult prisme(const std::string& args) {
+  return runShell(std::string(PRISME_BINARY) + " " + args);
+}
+
+const std::string kScenes = std::string(PRISME_SOURCE_DIR) + "/scenes/accuracy/";
+const std::string kTiny = " --width 32 --spp 4 --reference-spp 8 -q";
+
+class CompareCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("prisme_compare_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+const prisme::json::Value& member(const prisme::json::Value& v, const char* key) {
+  const prisme::json::Value* m = v.find(key);
+  if (!m) throw std::runtime_error(std::string("missing key ") + key);
+  return *m;
+}
+
+// One representation's figures must be present and sane.
+void checkRepresentation(const prisme::json::Value& r) {
+  EXPECT_FALSE(member(r, "name").asString().empty());
+  EXPECT_GT(member(r, "wavelength_samples").asNumber(), 0);
+  EXPECT_GE(member(r, "spp").asNumber(), 2);
+  EXPECT_GT(member(r, "seconds").asNumber(), 0.0);
+  EXPECT_GT(member(r, "samples_per_second").asNumber(), 0.0);
+  const auto& de = member(r, "de2000");
+  for (const char* k : {"mean", "p95", "max", "rms"}) EXPECT_GE(member(de, k).asNumber(), 0.0) << k;
+  EXPECT_LE(member(de, "mean").asNumber(), member(de, "max").asNumber());
+  EXPECT_GE(member(r, "noise_rms").asNumber(), 0.0);
+  EXPECT_GE(member(r, "bias_rms").asNumber(), 0.0);
+  EXPECT_GE(member(r, "sweep").size(), 1u);
+  EXPECT_FALSE(member(r, "heatmap").asString().empty());
+}
+
+double meanError(const prisme::json::Value& root, const std::string& name) {
+  for (const auto& r : member(root, "representations").items())
+    if (member(r, "name").asString() == name) return member(member(r, "de2000"), "mean").asNumber();
+  ADD_FAILURE() << "no representation " << name;
+  return 0.0;
+}
+
+TEST_F(CompareCli, WritesEveryOutputAndJsonWithTheExpectedKeys) {
+  CommandResult r = prisme("compare " + kScenes + "tcs_a.json --repr rgb,full:5" + kTiny + " -o " +
+                           path("out") + " --save-exr");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* f : {"table.md", "table.csv", "sweep.csv", "compare.json", "heatmap_rgb.png",
+                        "heatmap_full_5.png", "contact_sheet.png", "error_vs_time.svg",
+                        "error_vs_samples.svg", "rgb.exr", "full_5.exr", "reference.exr"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  auto doc = prisme::json::Document::load(path("out/compare.json"));
+  const auto& root = doc->root();
+  for (const char* k : {"scene", "resolution", "seed", "white", "reference", "representations",
+                        "equal_time", "files"})
+    EXPECT_NE(root.find(k), nullptr) << k;
+  EXPECT_EQ(member(root, "resolution")[0].asNumber(), 32);
+  EXPECT_GT(member(member(root, "white"), "Y").asNumber(), 0.0);
+  const auto& ref = member(root, "reference");
+  EXPECT_EQ(member(ref, "representation").asString(), "full:1");
+  EXPECT_EQ(member(ref, "spp").asNumber(), 8);
+  EXPECT_FALSE(member(ref, "cached").asBool());
+  ASSERT_EQ(member(root, "representations").size(), 2u);
+  for (const auto& rep : member(root, "representations").items()) checkRepresentation(rep);
+  // Under A, white-balanced rgb reflectances are wrong; 5 nm bins are not.
+  EXPECT_LT(meanError(root, "full:5"), meanError(root, "rgb"));
+}
+
+TEST_F(CompareCli, SecondRunTakesTheReferenceFromTheCacheAndAgrees) {
+  std::string args = "compare " + kScenes + "metamer_a.json --repr rgb,hero:2" + kTiny + " -o ";
+  ASSERT_EQ(prisme(args + path("one")).exitCode, 0);
+  ASSERT_EQ(prisme(args + path("two") + " --cache-dir " + path("one/.cache")).exitCode, 0);
+  auto one = prisme::json::Document::load(path("one/compare.json"));
+  auto two = prisme::json::Document::load(path("two/compare.json"));
+  EXPECT_FALSE(member(member(one->root(), "reference"), "cached").asBool());
+  EXPECT_TRUE(member(member(two->root(), "reference"), "cached").asBool());
+  for (const char* name : {"rgb", "hero:2"})  // same seeds: the same images and errors
+    EXPECT_DOUBLE_EQ(meanError(one->root(), name), meanError(two->root(), name)) << name;
+  // Other settings, other reference.
+  ASSERT_EQ(prisme(args + path("three") + " --seed 5 --cache-dir " + path("one/.cache")).exitCode,
+            0);
+  auto three = prisme::json::Document::load(path("three/compare.json"));
+  EXPECT_FALSE(member(member(three->root(), "reference"), "cached").asBool());
+}
+
+TEST_F(CompareCli, ExrReferenceAndDiff) {
+  ASSERT_EQ(prisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny + " --save-exr -o " +
+                   path("a"))
+                .exitCode,
+            0);
+  CommandResult r = prisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny +
+                           " --reference-exr " + path("a/reference.exr") + " -o " + path("b"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto a = prisme::json::Document::load(path("a/compare.json"));
+  auto b = prisme::json::Document::load(path("b/compare.json"));
+  EXPECT_TRUE(member(member(b->root(), "reference"), "from_file").asBool());
+  EXPECT_NEAR(meanError(a->root(), "rgb"), meanError(b->root(), "rgb"), 1e-4);
+
+  CommandResult same = prisme("diff " + path("a/rgb.exr") + " " + path("a/rgb.exr"));
+  ASSERT_EQ(same.exitCode, 0) << same.output;
+  EXPECT_NE(same.output.find("mean 0.0000  p95 0.0000  max 0.0000"), std::string::npos)
+      << same.output;
+  CommandResult d = prisme("diff " + path("a/reference.exr") + " " + path("a/rgb.exr") +
+                           " --heatmap " + path("diff.png"));
+  ASSERT_EQ(d.exitCode, 0) << d.output;
+  EXPECT_NE(d.output.find("p95"), std::string::npos);
+  EXPECT_TRUE(fs::exists(path("diff.png")));
+  CommandResult bad = prisme("diff " + path("a/rgb.exr") + " " + path("a/heatmap_rgb.png"));
+  EXPECT_NE(bad.exitCode, 0);
+}
+
+TEST_F(CompareCli, SeveralScenesGetTheirOwnDirectoriesAndASummary) {
+  CommandResult r =
+      prisme("compare " + kScenes + "tcs_a.json " + kScenes +
+             "metamer_a.json --repr meyer,full:10 --width 24 --spp 2 --reference-spp 4 -q -o " +
+             path("many"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* f : {"summary.md", "summary.json", "error_vs_samples.svg", "tcs_a/compare.json",
+                        "metamer_a/table.md"})
+    EXPECT_TRUE(fs::exists(dir_ / "many" / f)) << f;
+  auto doc = prisme::json::Document::load(path("many/summary.json"));
+  EXPECT_EQ(member(doc->root(), "scenes").size(), 2u);
+}
+
+TEST_F(CompareCli, MisspeltRepresentationFailsBeforeRendering) {
+  CommandResult r = prisme("compare " + kScenes + "tcs_a.json --repr rgb,fulll:5 -o " + path("x"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("fulll"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+// The reduced study: the report and every scene's figures, with numbers that make sense.
+TEST_F(CompareCli, AccuracyStudySmokeRunProducesASaneReport) {
+  CommandResult r = runShell("bash " + std::string(PRISME_SOURCE_DIR) +
+                             "/benchmarks/accuracy_study.sh --smoke --out " + path("study") +
+                             " --prisme " + PRISME_BINARY);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_TRUE(fs::exists(dir_ / "study/REPORT.md"));
+  std::string report;
+  {
+    FILE* f = std::fopen(path("study/REPORT.md").c_str(), "r");
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, f)) report.append(buf, n);
+    std::fclose(f);
+  }
+  for (const char* s : {"## Machine", "## Commands", "### Cornell box", "### TCS01-14 under A",
+                        "### Metameric pair under A", "### Samples needed", "error_vs_samples.svg"})
+    EXPECT_NE(report.find(s), std::string::npos) << s;
+  for (const char* scene :
+       {"cornell_box", "tcs_d65", "tcs_a", "tcs_f11", "metamer_d65", "metamer_a"}) {
+    auto doc = prisme::json::Document::load(path("study/") + scene + "/compare.json");
+    for (const auto& rep : member(doc->root(), "representations").items()) checkRepresentation(rep);
+    EXPECT_GT(member(member(doc->root(), "reference"), "seconds").asNumber(), 0.0) << scene;
+  }
+  auto a = prisme::json::Document::load(path("study/tcs_a/compare.json"));
+  EXPECT_LT(meanError(a->root(), "full:5"), meanError(a->root(), "rgb"));
+  auto samples = prisme::json::Document::load(path("study/samples/summary.json"));
+  EXPECT_EQ(member(samples->root(), "scenes").size(), 2u);
+}
+
+}  // namespace
