@@ -1,5 +1,6 @@
 #include "analysis/compare.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>

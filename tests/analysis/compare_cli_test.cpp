@@ -159,6 +159,28 @@ TEST_F(CompareCli, SeveralScenesGetTheirOwnDirectoriesAndASummary) {
   EXPECT_EQ(member(doc->root(), "scenes").size(), 2u);
 }
 
+TEST_F(CompareCli, TimeBudgetPicksThePowerOfTwoSppThatFits) {
+  CommandResult r = prisme("compare " + kScenes +
+                           "tcs_d65.json --repr rgb,full:5 --width 32 "
+                           "--time-budget 0.05 --reference-spp 8 -q -o " +
+                           path("budget"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto doc = prisme::json::Document::load(path("budget/compare.json"));
+  const auto& root = doc->root();
+  EXPECT_EQ(member(root, "time_budget").asNumber(), 0.05);
+  for (const auto& rep : member(root, "representations").items()) {
+    checkRepresentation(rep);
+    const auto& sweep = member(rep, "sweep");
+    // Each level doubles the spp; the sweep stops when the next level would not fit (the
+    // first level, 2 spp, is always rendered).
+    for (size_t i = 1; i < sweep.size(); ++i) {
+      EXPECT_EQ(member(sweep[i], "spp").asNumber(), 2 * member(sweep[i - 1], "spp").asNumber());
+      EXPECT_LE(member(sweep[i - 1], "seconds").asNumber() * 2, 0.05);
+    }
+  }
+  EXPECT_FALSE(member(member(root, "equal_time"), "closest").asString().empty());
+}
+
 TEST_F(CompareCli, MisspeltRepresentationFailsBeforeRendering) {
   CommandResult r = prisme("compare " + kScenes + "tcs_a.json --repr rgb,fulll:5 -o " + path("x"));
   EXPECT_NE(r.exitCode, 0);
