@@ -58,7 +58,7 @@ void evalCos(benchmark::State& state, R repr) {
   auto wl = repr.sampleWavelengths(0.5f);
   auto kd = repr.project(*namedSpectrum("tcs05"), CurveRole::Reflectance, wl);
   auto ks = repr.project(ConstantCurve(0.2), CurveRole::Reflectance, wl);
-  B bsdf(kd, ks, 20.0f, B::specularProbabilityOf(kd, ks));
+  B bsdf(models::PhongNormalised<R::kCapacity>{kd, ks, 20.0f});
   Rng rng(3, 2);
   std::vector<std::pair<Vec3, Vec3>> dirs;
   auto upper = [&] {

@@ -38,12 +38,14 @@ class PathTracer {
 
   explicit PathTracer(const PreparedScene<R>& scene) : s_(scene) {}
 
-  Spectrum radiance(Ray ray, const Wl& wl, Rng& rng, PathStats& stats) const {
+  // `wl` may change: a dispersive refraction keeps one wavelength (terminateSecondary),
+  // and the caller converts the result to XYZ with the updated wavelengths.
+  Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats) const {
     const R& repr = s_.repr;
     const EmbreeScene& embree = s_.geometry.embree;
     Spectrum L(0.0f), beta(1.0f);
     bool specularBounce = true;  // the camera ray counts as specular: no MIS on direct hits
-    float prevPdf = 0.0f;
+    float prevPdf = 0.0f, etaScale = 1.0f;
     Vec3 prevP(0.0f);
     ++stats.cameraRays;
     for (int depth = 0;; ++depth) {
@@ -78,12 +80,21 @@ class PathTracer {
       int materialIndex = s_.shapeMaterial[si.shapeId];
       if (materialIndex < 0 || depth >= s_.desc.render.maxDepth) break;
 
-      // Two-sided shading: the frame faces the viewer; ng keeps light from leaking through.
-      Vec3 ns = glm::dot(si.ns, wo) < 0.0f ? -si.ns : si.ns;
+      const Material<R>& material = s_.materials[materialIndex];
+      if (material.dispersive() && wl.keptChannel < 0) {
+        // Each wavelength refracts its own way: continue with one of them (unbiased).
+        float scale = repr.terminateSecondary(wl, rng.nextFloat());
+        for (int c = 0; c < R::kCapacity; ++c) beta[c] = c == wl.keptChannel ? beta[c] * scale : 0.0f;
+      }
+      auto bsdf = material.bsdf(repr, wl, wl.keptChannel);
+      // One-sided models see the side the viewer is on: the shading frame is turned towards
+      // it. Transmissive ones (glass) need to know inside from outside: the frame follows
+      // the geometric normal. A shading normal that puts the viewer or the light below the
+      // shading horizon while above the geometric one gives black, never a leak.
       Vec3 ng = si.ngFacing(wo);
+      Vec3 ns = bsdf.isTwoSided() ? si.ns : (glm::dot(si.ns, ng) < 0.0f ? -si.ns : si.ns);
       Frame frame(ns, si.dpdu);
       Vec3 woLocal = frame.toLocal(wo);
-      auto bsdf = s_.materials[materialIndex].bsdf(repr, wl);
 
       if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {
         float pmf = 0.0f;
@@ -107,13 +118,18 @@ class PathTracer {
       auto bs = bsdf.sample(woLocal, rng.nextFloat(), u);
       if (!bs) break;
       Vec3 wi = frame.toWorld(bs->wi);
-      if (glm::dot(wi, ng) <= 0.0f) break;
+      // The sampled side must agree with the geometry: reflection stays on the viewer's
+      // side of the true surface, transmission crosses it.
+      if ((glm::dot(wi, ng) > 0.0f) == bs->isTransmission()) break;
       beta *= bs->weight;
       specularBounce = bs->isDelta();
       prevPdf = bs->pdf;
       prevP = si.p;
+      // Radiance is scaled by 1/η² through glass and back by η² on leaving: roulette
+      // decides on the throughput without that factor (pbrt-v4's etaScale).
+      etaScale *= sqr(bs->eta);
       if (depth + 1 >= s_.desc.render.rouletteDepth) {
-        float q = std::max(0.05f, 1.0f - beta.maxValue());
+        float q = std::max(0.05f, 1.0f - beta.maxValue() * etaScale);
         if (rng.nextFloat() < q) break;
         beta /= (1.0f - q);
       }

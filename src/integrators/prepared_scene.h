@@ -25,7 +25,8 @@ struct PreparedScene {
 
   PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g)
       : repr(r), desc(d), geometry(g) {
-    for (const MaterialDescription& m : d.materials) materials.emplace_back(r, m);
+    for (size_t i = 0; i < d.materials.size(); ++i)
+      materials.emplace_back(r, d.materials, static_cast<int>(i));
     std::vector<double> power;
     for (size_t i = 0; i < d.shapes.size(); ++i) {
       const ShapeDescription& s = d.shapes[i];

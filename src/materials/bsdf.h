@@ -1,105 +1,163 @@
 #pragma once
 // The one BSDF interface every integrator uses, in the local shading frame (z = shading
-// normal, wo on the +z side). evalCos includes the cosine factor |cos θi|; sample returns
-// the weight f·|cos θi|/pdf directly so integrators never divide by a delta pdf. Delta
-// lobes are flagged and give 0 from evalCos and pdf (only sample() reaches them).
+// normal). evalCos includes the cosine factor |cos θi|; sample returns the weight
+// f·|cos θi|/pdf directly so integrators never divide by a delta pdf. Delta lobes are
+// flagged and give 0 from evalCos and pdf (only sample() reaches them).
 //
 // A Bsdf is built per hit by its material, with the parameters already turned into the
-// representation's channel values, so the reflection maths never sees wavelengths.
-#include <cstdint>
+// representation's channel values, so the reflection maths never sees wavelengths. It is a
+// weighted sum of up to four models (a mix, possibly nested, is flattened): the seed's
+// "sum of terms" is one material.
+#include <array>
 #include <optional>
+#include <variant>
 
-#include "core/frame.h"
-#include "materials/lobes.h"
-#include "spectral/sampled_spectrum.h"
+#include "materials/bsdf_sample.h"
+#include "materials/models/blinn_phong.h"
+#include "materials/models/conductor.h"
+#include "materials/models/cook_torrance.h"
+#include "materials/models/dielectric.h"
+#include "materials/models/lambert.h"
+#include "materials/models/mirror.h"
+#include "materials/models/phong_classic.h"
+#include "materials/models/phong_normalised.h"
+#include "materials/models/ward.h"
 
 namespace prisme {
 
-enum LobeFlags : uint32_t {
-  kLobeNone = 0,
-  kLobeReflection = 1u << 0,
-  kLobeTransmission = 1u << 1,
-  kLobeDiffuse = 1u << 2,
-  kLobeGlossy = 1u << 3,
-  kLobeSpecular = 1u << 4,  // delta
-};
-
 template <int N>
-struct BsdfSample {
-  Vec3 wi{0.0f};  // local frame
-  SampledSpectrum<N> weight{};  // f·|cos θi| / pdf
-  float pdf = 0.0f;             // solid angle; meaningless for delta lobes
-  uint32_t lobe = kLobeNone;
-  bool isDelta() const { return (lobe & kLobeSpecular) != 0; }
-};
+using BsdfModel =
+    std::variant<std::monostate, models::Lambert<N>, models::PhongNormalised<N>,
+                 models::PhongClassic<N>, models::BlinnPhong<N>, models::Mirror<N>,
+                 models::Dielectric<N>, models::Conductor<N>, models::CookTorrance<N>,
+                 models::Ward<N>>;
 
-// Lambert + normalised Phong, the materials of the first renderer; [materials] extends
-// this closure with the other models behind the same four calls.
 template <int N>
 class Bsdf {
  public:
   using Spectrum = SampledSpectrum<N>;
+  static constexpr int kMaxComponents = 4;
 
-  // specularProbability: the share of samples given to the glossy lobe; materials
-  // compute it once where their values do not change between paths.
-  Bsdf(const Spectrum& kd, const Spectrum& ks, float exponent, float specularProbability)
-      : kd_(kd), ks_(ks), n_(exponent), specularProbability_(specularProbability) {}
-
-  static float specularProbabilityOf(const Spectrum& kd, const Spectrum& ks) {
-    float d = kd.maxValue(), s = ks.maxValue();
-    return (d + s) > 0.0f ? s / (d + s) : 0.0f;
+  Bsdf() = default;
+  template <class Model>
+  explicit Bsdf(const Model& m) {
+    add(m, 1.0f);
   }
 
-  uint32_t lobes() const {
-    uint32_t f = kLobeNone;
-    if (specularProbability_ < 1.0f) f |= kLobeReflection | kLobeDiffuse;
-    if (specularProbability_ > 0.0f) f |= kLobeReflection | kLobeGlossy;
-    return f;
+  template <class Model>
+  void add(const Model& m, float weight) {
+    if (Model* slot = emplace<Model>(weight)) *slot = m;
+    updateLobes();
   }
-  bool hasNonDeltaLobes() const { return lobes() != kLobeNone; }
+  // Constructs a component in place (no copy of its spectra), or returns nullptr when full
+  // or the weight is zero; call updateLobes() once the components are filled in.
+  template <class Model>
+  Model* emplace(float weight) {
+    if (count_ == kMaxComponents || !(weight > 0.0f)) return nullptr;
+    weights_[count_] = weight;
+    return &components_[count_++].template emplace<Model>();
+  }
+  void updateLobes() {
+    lobes_ = kLobeNone;
+    for (int i = 0; i < count_; ++i)
+      std::visit(
+          [&](const auto& m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+              lobes_ |= m.lobes();
+          },
+          components_[i]);
+  }
+  // Appends another BSDF's components scaled by `weight` (mixes).
+  void addAll(const Bsdf& other, float weight) {
+    for (int i = 0; i < other.count_; ++i)
+      std::visit(
+          [&](const auto& m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+              add(m, weight * other.weights_[i]);
+          },
+          other.components_[i]);
+  }
+
+  uint32_t lobes() const { return lobes_; }
+  bool hasNonDeltaLobes() const { return (lobes_ & (kLobeDiffuse | kLobeGlossy)) != 0; }
+  // Transmissive BSDFs see both sides of the surface; the others are one-sided and the
+  // integrator turns the shading frame towards the viewer.
+  bool isTwoSided() const { return (lobes_ & kLobeTransmission) != 0; }
 
   Spectrum evalCos(const Vec3& wo, const Vec3& wi) const {
-    if (wo.z <= 0.0f || wi.z <= 0.0f) return Spectrum(0.0f);
-    Spectrum f = kd_ * lobes::lambertEval();
-    if (specularProbability_ > 0.0f) f += ks_ * lobes::phongEval(wo, wi, n_);
-    return f * wi.z;
+    Spectrum f(0.0f);
+    for (int i = 0; i < count_; ++i)
+      std::visit(
+          [&](const auto& m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+              f += m.evalCos(wo, wi) * weights_[i];
+          },
+          components_[i]);
+    return f;
   }
 
   float pdf(const Vec3& wo, const Vec3& wi) const {
-    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
-    return (1.0f - specularProbability_) * lobes::lambertPdf(wi) +
-           specularProbability_ * lobes::phongPdf(wo, wi, n_);
+    float p = 0.0f, total = 0.0f;
+    for (int i = 0; i < count_; ++i) total += weights_[i];
+    for (int i = 0; i < count_; ++i)
+      std::visit(
+          [&](const auto& m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+              p += m.pdf(wo, wi) * (weights_[i] / total);
+          },
+          components_[i]);
+    return p;
   }
 
+  // A component is chosen with probability proportional to its weight; `uLobe` is reused
+  // (rescaled) for the component's own lobe choice.
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
-    if (wo.z <= 0.0f || !hasNonDeltaLobes()) return std::nullopt;
-    if (specularProbability_ == 0.0f) {
-      // Pure Lambert with cosine sampling: f·cos/pdf is exactly kd, no need to evaluate.
-      BsdfSample<N> s;
-      s.wi = lobes::lambertSample(u);
-      s.pdf = lobes::lambertPdf(s.wi);
-      if (!(s.pdf > 0.0f)) return std::nullopt;
-      s.weight = kd_;
-      s.lobe = kLobeReflection | kLobeDiffuse;
+    if (count_ == 0) return std::nullopt;
+    if (count_ == 1) return sampleOne(0, wo, uLobe, u);
+    float total = 0.0f;
+    for (int i = 0; i < count_; ++i) total += weights_[i];
+    float x = uLobe * total;
+    int c = 0;
+    while (c + 1 < count_ && x >= weights_[c]) x -= weights_[c++];
+    float select = weights_[c] / total;
+    auto s = sampleOne(c, wo, std::min(x / weights_[c], 0x1.fffffep-1f), u);
+    if (!s) return std::nullopt;
+    if (s->isDelta()) {
+      // The other components have no density at a delta direction: weight / selection.
+      s->weight = s->weight / select;  // already carries weights_[c]
+      s->pdf *= select;
       return s;
     }
-    Vec3 wi = uLobe < specularProbability_ ? lobes::phongSample(wo, u, n_)
-                                           : lobes::lambertSample(u);
-    if (wi.z <= 0.0f) return std::nullopt;
-    float p = pdf(wo, wi);
-    if (!(p > 0.0f)) return std::nullopt;
-    BsdfSample<N> s;
-    s.wi = wi;
-    s.pdf = p;
-    s.weight = evalCos(wo, wi) / p;
-    s.lobe = kLobeReflection | (uLobe < specularProbability_ ? kLobeGlossy : kLobeDiffuse);
+    // A non-delta direction may also be produced by the other components: full MIS sum.
+    s->pdf = pdf(wo, s->wi);
+    if (!(s->pdf > 0.0f)) return std::nullopt;
+    s->weight = evalCos(wo, s->wi) / s->pdf;
     return s;
   }
 
  private:
-  Spectrum kd_, ks_;
-  float n_;
-  float specularProbability_;
+  std::optional<BsdfSample<N>> sampleOne(int i, const Vec3& wo, float uLobe, Vec2 u) const {
+    return std::visit(
+        [&](const auto& m) -> std::optional<BsdfSample<N>> {
+          if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
+            return std::nullopt;
+          } else {
+            auto s = m.sample(wo, uLobe, u);
+            if (s) {
+              s->weight *= weights_[i];
+              if constexpr (std::is_same_v<std::decay_t<decltype(m)>, models::Dielectric<N>>)
+                s->eta = m.etaRatio(wo, s->wi);
+            }
+            return s;
+          }
+        },
+        components_[i]);
+  }
+
+  std::array<BsdfModel<N>, kMaxComponents> components_{};
+  std::array<float, kMaxComponents> weights_{};
+  int count_ = 0;
+  uint32_t lobes_ = kLobeNone;
 };
 
 }  // namespace prisme

@@ -76,9 +76,11 @@ class BinsRepresentation {
                  (z[0] + z[1]) + (z[2] + z[3]));
   }
 
-  // Deterministic bins keep every wavelength: a dispersive path is followed along one
-  // direction for all bins, which is the documented approximation of full:STEP.
-  void terminateSecondary(Wavelengths<N>& wl) const { wl.secondaryTerminated = true; }
+  // A dispersive path continues in one bin chosen uniformly (scaled by the bin count):
+  // unbiased, and every bin refracts with its own index.
+  float terminateSecondary(Wavelengths<N>& wl, float u) const {
+    return keepOneChannelUniformly(wl, u);
+  }
 
   std::optional<ChannelMatrix<N>> projectReradiation(const BispectralFunction& f,
                                                      std::string&) const {

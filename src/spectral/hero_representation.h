@@ -57,11 +57,12 @@ class HeroRepresentation {
   }
 
   // Dispersion: only the hero continues, as a single-wavelength estimator.
-  void terminateSecondary(Wavelengths<N>& wl) const {
-    if (wl.secondaryTerminated) return;
-    wl.secondaryTerminated = true;
+  float terminateSecondary(Wavelengths<N>& wl, float) const {
+    if (wl.keptChannel >= 0) return 1.0f;
+    wl.keptChannel = 0;
     wl.weight[0] = 1.0f / visibleWavelengthPdf(wl.nm[0]);
     for (int j = 1; j < N; ++j) wl.weight[j] = 0.0f;
+    return 1.0f;
   }
 
   std::optional<ChannelMatrix<N>> projectReradiation(const BispectralFunction&,

@@ -35,7 +35,9 @@ class MeyerRepresentation {
   Wavelengths<4> sampleWavelengths(float) const;
   Spectrum project(const SpectralCurve& curve, CurveRole role, const Wavelengths<4>& wl) const;
   Vec3d toXyz(const Spectrum& s, const Wavelengths<4>& wl) const;
-  void terminateSecondary(Wavelengths<4>& wl) const { wl.secondaryTerminated = true; }
+  float terminateSecondary(Wavelengths<4>& wl, float u) const {
+    return keepOneChannelUniformly(wl, u);
+  }
   std::optional<ChannelMatrix<4>> projectReradiation(const BispectralFunction&,
                                                      std::string& why) const;
 };

@@ -3,7 +3,11 @@
 //  - which wavelengths a path carries (sampleWavelengths),
 //  - how a spectral curve becomes channel values (project),
 //  - how channel values become XYZ (toXyz),
-//  - what happens when only one wavelength may continue (terminateSecondary, dispersion),
+//  - what happens when only one wavelength may continue (terminateSecondary, dispersion):
+//    hero keeps its hero wavelength as a single-wavelength estimator; the fixed
+//    representations pick one channel uniformly and scale it by the channel count, an
+//    unbiased choice that lets rgb and meyer approximate dispersion with their nominal
+//    wavelengths and lets full:STEP render it exactly per bin,
 //  - whether it can carry a reradiation (fluorescence) matrix (projectReradiation).
 // The renderer is a template over this contract, instantiated once per representation and
 // chosen by name in representation_dispatch.h only.
@@ -29,7 +33,7 @@ struct Wavelengths {
   std::array<float, N> nm{};      // wavelength of each channel (nominal for rgb)
   std::array<float, N> weight{};  // per-channel estimator weight (hero); 0 = channel unused
   int count = N;                  // channels in use; the rest stay zero
-  bool secondaryTerminated = false;
+  int keptChannel = -1;           // after terminateSecondary: the one channel that continues
 };
 
 // A bispectral reradiation function M(emission, excitation) (fluorescence); the diagonal
@@ -55,6 +59,14 @@ struct ChannelMatrix {
   }
 };
 
+// The fixed representations' terminateSecondary: one channel uniformly at random.
+template <int N>
+float keepOneChannelUniformly(Wavelengths<N>& wl, float u) {
+  if (wl.keptChannel >= 0) return 1.0f;  // already terminated
+  wl.keptChannel = std::min(wl.count - 1, static_cast<int>(u * static_cast<float>(wl.count)));
+  return static_cast<float>(wl.count);
+}
+
 template <class R>
 concept Representation = requires(const R r, const SpectralCurve& curve,
                                   Wavelengths<R::kCapacity>& wl, const typename R::Spectrum& s,
@@ -68,7 +80,9 @@ concept Representation = requires(const R r, const SpectralCurve& curve,
   { r.sampleWavelengths(0.5f) } -> std::same_as<Wavelengths<R::kCapacity>>;
   { r.project(curve, CurveRole::Reflectance, wl) } -> std::same_as<typename R::Spectrum>;
   { r.toXyz(s, wl) } -> std::same_as<Vec3d>;
-  r.terminateSecondary(wl);
+  // Dispersion: keeps one channel (wl.keptChannel) and returns the factor the path's
+  // throughput in that channel must be multiplied by; the tracer zeroes the others.
+  { r.terminateSecondary(wl, 0.5f) } -> std::convertible_to<float>;
   // nullopt with `why` filled in when the representation cannot carry reradiation.
   { r.projectReradiation(bispectral, std::declval<std::string&>()) }
       -> std::same_as<std::optional<ChannelMatrix<R::kCapacity>>>;

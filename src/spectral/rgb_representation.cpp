@@ -36,12 +36,6 @@ Vec3d RgbRepresentation::toXyz(const Spectrum& s, const Wavelengths<3>&) const {
   return color::linearSrgbToXyz() * Vec3d(s[0], s[1], s[2]);
 }
 
-void RgbRepresentation::terminateSecondary(Wavelengths<3>& wl) const {
-  // Each channel follows its own nominal wavelength; a dispersive event keeps the three
-  // channels together, which is the approximation rgb makes (documented in README).
-  wl.secondaryTerminated = true;
-}
-
 std::optional<ChannelMatrix<3>> RgbRepresentation::projectReradiation(const BispectralFunction&,
                                                                       std::string& why) const {
   why =

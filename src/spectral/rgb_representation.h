@@ -21,7 +21,9 @@ class RgbRepresentation {
   Wavelengths<3> sampleWavelengths(float) const;
   Spectrum project(const SpectralCurve& curve, CurveRole role, const Wavelengths<3>& wl) const;
   Vec3d toXyz(const Spectrum& s, const Wavelengths<3>& wl) const;
-  void terminateSecondary(Wavelengths<3>& wl) const;
+  float terminateSecondary(Wavelengths<3>& wl, float u) const {
+    return keepOneChannelUniformly(wl, u);
+  }
   std::optional<ChannelMatrix<3>> projectReradiation(const BispectralFunction&,
                                                      std::string& why) const;
 };

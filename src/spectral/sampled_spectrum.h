@@ -72,10 +72,12 @@ struct SampledSpectrum {
     for (float v : c) s += v;
     return s;
   }
+  // x - x is 0 for every finite x and NaN for NaN and ±Inf; written this way the check
+  // vectorises (std::isfinite in a loop does not).
   bool allFinite() const {
-    for (float v : c)
-      if (!std::isfinite(v)) return false;
-    return true;
+    bool ok = true;
+    for (int i = 0; i < N; ++i) ok &= (c[i] - c[i] == 0.0f);
+    return ok;
   }
 };
 

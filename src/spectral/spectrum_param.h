@@ -24,11 +24,12 @@ class SpectrumParam {
   bool valid() const { return curve_ != nullptr; }
   const SpectralCurve* curve() const { return curve_.get(); }
 
-  Spectrum operator()(const R& repr, const Wavelengths<R::kCapacity>& wl) const {
+  // A reference to the cached values where they are fixed (no copy), a value for hero.
+  decltype(auto) operator()(const R& repr, const Wavelengths<R::kCapacity>& wl) const {
     if constexpr (R::kFixedWavelengths) {
       (void)repr;
       (void)wl;
-      return cached_;
+      return static_cast<const Spectrum&>(cached_);
     } else {
       return curve_ ? repr.project(*curve_, role_, wl) : Spectrum(0.0f);
     }

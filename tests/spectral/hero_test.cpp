@@ -59,7 +59,8 @@ TEST(Hero, TerminatedSecondaryWavelengthsLeaveAnUnbiasedSingleWavelengthEstimato
   const int n = 400000;
   for (int i = 0; i < n; ++i) {
     auto wl = hero.sampleWavelengths(rng.nextFloat());
-    hero.terminateSecondary(wl);
+    EXPECT_EQ(hero.terminateSecondary(wl, 0.3f), 1.0f);
+    EXPECT_EQ(wl.keptChannel, 0);
     EXPECT_EQ(wl.weight[1], 0.0f);
     sum += hero.toXyz(hero.project(*d65, CurveRole::Emission, wl), wl);
   }

@@ -8,7 +8,7 @@
 
 #include "core/frame.h"
 #include "core/math.h"
-#include "materials/bsdf.h"
+#include "materials/bsdf_sample.h"
 
 namespace prisme::models {
 

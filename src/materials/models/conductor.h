@@ -12,12 +12,13 @@ template <int N>
 struct Conductor {
   using Spectrum = SampledSpectrum<N>;
   Spectrum n{1.0f}, k{0.0f};
+  Spectrum tint{1.0f};  // artistic scale of the reflectance (1 = the measured metal)
 
   uint32_t lobes() const { return kLobeReflection | kLobeSpecular; }
   Spectrum evalCos(const Vec3&, const Vec3&) const { return Spectrum(0.0f); }
   float pdf(const Vec3&, const Vec3&) const { return 0.0f; }
 
-  Spectrum reflectance(float cosTheta) const { return fresnelConductor(cosTheta, n, k); }
+  Spectrum reflectance(float cosTheta) const { return fresnelConductor(cosTheta, n, k) * tint; }
 
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float /*uLobe*/, Vec2 /*u*/) const {
     if (wo.z <= 0.0f) return std::nullopt;

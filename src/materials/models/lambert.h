@@ -26,7 +26,15 @@ struct Lambert {
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float /*uLobe*/, Vec2 u) const {
     if (wo.z <= 0.0f || kd.isZero()) return std::nullopt;
     Vec3 wi = warp::squareToCosineHemisphere(u);
-    return makeSample<N>(wi, evalCos(wo, wi), pdf(wo, wi), kLobeReflection | kLobeDiffuse);
+    float p = pdf(wo, wi);
+    if (!(p > 0.0f)) return std::nullopt;
+    // f·cos/pdf is exactly kd for cosine sampling: no division, no rounding.
+    BsdfSample<N> s;
+    s.wi = wi;
+    s.pdf = p;
+    s.weight = kd;
+    s.lobe = kLobeReflection | kLobeDiffuse;
+    return s;
   }
 };
 
