@@ -80,7 +80,10 @@ section() {  # name, title, description
   echo
   echo "![error against time]($d/error_vs_time.svg)"
   echo
-  for h in "$out/$d"/heatmap_*.png; do printf '![%s](%s/%s) ' "$(basename "$h" .png)" "$d" "$(basename "$h")"; done
+  # In the table's order; file names as compare writes them (':' becomes '_').
+  for r in $(tail -n +2 "$out/$d/table.csv" | cut -d, -f1); do
+    printf '![%s heat map](%s/heatmap_%s.png) ' "$r" "$d" "${r//:/_}"
+  done
   echo
   echo
 }
