@@ -1,8 +1,11 @@
 #pragma once
-// The "materials" object of a scene file: named lambert and phong materials, checked for
-// energy conservation when loaded so that a bad value is reported at the value, not
-// discovered as a too-bright render.
+// The "materials" object of a scene file: named materials of every reflection model
+// (docs/scene_format.md), checked against the parameter domains of the models in
+// materials/models/ when loaded, so that a bad value is reported at the value (file:line:col,
+// the line and a caret) instead of being discovered as a too-bright or NaN render.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/json.h"
@@ -10,10 +13,28 @@
 
 namespace prisme {
 
-// One material; `name` is its key in "materials". Throws a located Error.
+// One material; `name` is its key in "materials". Throws a located Error. A mix names its
+// two materials; those names can only be resolved against the whole "materials" object, so
+// here mixA and mixB stay -1 (parseMaterials fills them in).
+//
+// `dispersive` is set for dielectrics only: it tells the integrator that a refracted path
+// must keep one wavelength. A wavelength-dependent eta in a reflection-only Fresnel term
+// (cook_torrance) splits nothing, and every measured conductor varies with wavelength.
 MaterialDescription parseMaterial(const std::string& name, const json::Value& value);
 
-// All of them, in file order (shapes refer to them by index into this list).
+// All of them, in file order: shapes and mixes refer to them by index into this list. Mix
+// references are resolved once every material is parsed, so a mix may name a material
+// defined after it. An unknown name (the message lists the defined ones) and a mix that
+// contains itself, directly or through other mixes, are located errors.
 std::vector<MaterialDescription> parseMaterials(const json::Value& materials);
+
+// The measured complex index n + ik of a metal named in a scene ("gold" or "au", "silver" or
+// "ag", "copper" or "cu", "aluminium", "aluminum" or "al"; case-insensitive), from the
+// embedded tables spectra/metal_*.spd; nullopt for any other name.
+struct MetalIndex {
+  std::string table;  // embedded table name, e.g. "metal_au"
+  CurvePtr eta, k;
+};
+std::optional<MetalIndex> metalIndex(std::string_view name);
 
 }  // namespace prisme
