@@ -4,6 +4,7 @@
 
 #include "app/compare_command.h"
 #include "app/diff_command.h"
+#include "app/montage_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "core/error.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   prisme::app::addSpectrumCommand(app);
   prisme::app::addCompareCommand(app);
   prisme::app::addDiffCommand(app);
+  prisme::app::addMontageCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,47 @@
+#include "app/montage_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "analysis/contact_sheet.h"
+#include "image/png_io.h"
+
+namespace prisme::app {
+namespace {
+
+struct Options {
+  std::vector<std::string> inputs;
+  std::string output;
+  int columns = 1;
+};
+
+void run(const Options& o) {
+  std::vector<analysis::SheetCell> cells;
+  for (const std::string& path : o.inputs) {
+    analysis::SheetCell c;
+    c.rgb = readPng8(path, c.width, c.height);
+    c.caption = {std::filesystem::path(path).stem().string()};
+    cells.push_back(std::move(c));
+  }
+  // A target of 1 pixel keeps every image at zoom 1: the renders are already the size they
+  // are meant to be seen at, and a sheet of nine is large enough.
+  analysis::drawContactSheet(cells, o.columns, 1)
+      .writePng(o.output, {{"Software", "prisme " PRISME_VERSION}});
+  std::cout << "wrote " << o.output << " (" << cells.size() << " images)\n";
+}
+
+}  // namespace
+
+void addMontageCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("montage", "PNG images in a grid, each captioned with its file name");
+  cmd->add_option("images", o->inputs, "PNG files, in order")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
+  cmd->add_option("--columns", o->columns, "images per row")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace prisme::app
