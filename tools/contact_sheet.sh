@@ -44,7 +44,7 @@ pngs=()
 for scene in "${scenes[@]}"; do
   name="$(basename "$scene" .json)"
   echo "rendering $name"
-  "$prisme" render "$scene" -o "$tmp/$name.exr" --png "$tmp/$name.png" -q "${spp[@]}"
+  "$prisme" render "$scene" -o "$tmp/$name.exr" --png "$tmp/$name.png" -q "${spp[@]}" >/dev/null
   pngs+=("$tmp/$name.png")
 done
 
