@@ -43,6 +43,7 @@ class PathTracer {
   Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats) const {
     const R& repr = s_.repr;
     const EmbreeScene& embree = s_.geometry.embree;
+    EmissionCache emission(s_, wl);
     Spectrum L(0.0f), beta(1.0f);
     bool specularBounce = true;  // the camera ray counts as specular: no MIS on direct hits
     float prevPdf = 0.0f, etaScale = 1.0f;
@@ -52,13 +53,12 @@ class PathTracer {
       Hit hit;
       if (!embree.intersect(ray, hit)) {
         if (s_.environment >= 0) {
-          const Light<R>& env = s_.lights[s_.environment];
           float w = 1.0f;
           if (!specularBounce) {
             float lightPdf = s_.lightPmf[s_.environment] * warp::uniformSpherePdf();
             w = powerHeuristic(prevPdf, lightPdf);
           }
-          L += beta * env.spectrum(repr, wl) * w;
+          L += beta * emission(s_.environment) * w;
         }
         break;
       }
@@ -67,8 +67,8 @@ class PathTracer {
       int lightIndex = s_.shapeLight[si.shapeId];
       if (lightIndex >= 0) {
         const Light<R>& light = s_.lights[lightIndex];
-        Spectrum le = light.emitted(repr, wl, si.ng, ray.direction);
-        if (!le.isZero()) {
+        if (light.emitsTowards(si.ng, ray.direction)) {
+          decltype(auto) le = emission(lightIndex);
           float w = 1.0f;
           if (!specularBounce) {
             float lightPdf = s_.lightPmf[lightIndex] * light.pdfArea(prevP, si.p, si.ng);
@@ -98,10 +98,11 @@ class PathTracer {
 
       if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {
         float pmf = 0.0f;
-        const Light<R>& light = s_.lights[s_.pickLight(rng.nextFloat(), pmf)];
+        int picked = s_.pickLight(rng.nextFloat(), pmf);
+        const Light<R>& light = s_.lights[picked];
         Vec2 u(rng.nextFloat(), rng.nextFloat());
         float uc = rng.nextFloat();
-        auto ls = light.sample(repr, wl, si.p, u, uc);
+        auto ls = light.sample(emission(picked), si.p, u, uc);
         // Reflection needs wi on the viewer's geometric side, else it is a leak.
         if (ls && glm::dot(ls->wi, ng) > 0.0f) {
           Vec3 wiLocal = frame.toLocal(ls->wi);
@@ -109,7 +110,7 @@ class PathTracer {
           if (!f.isZero() && unoccluded(si, ng, *ls, stats)) {
             float w = ls->delta ? 1.0f
                                 : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));
-            L += beta * f * ls->radiance * (w / (pmf * ls->pdf));
+            L.addProduct(beta, f, ls->radiance, w / (pmf * ls->pdf));
           }
         }
       }
@@ -140,6 +141,34 @@ class PathTracer {
   }
 
  private:
+  // Light spectra at the path's wavelengths. Fixed representations hand out the values
+  // cached in the scene; hero evaluates each light at most once per path, since a path's
+  // wavelengths do not change (a terminated path keeps the same values).
+  class EmissionCache {
+   public:
+    EmissionCache(const PreparedScene<R>& s, const Wl& wl) : s_(s), wl_(wl) {}
+    decltype(auto) operator()(int light) {
+      if constexpr (R::kFixedWavelengths) {
+        return s_.lights[light].spectrum(s_.repr, wl_);
+      } else {
+        if (light >= kSlots) return static_cast<const Spectrum&>(scratch_ = s_.lights[light].spectrum(s_.repr, wl_));
+        if (!(filled_ & (1u << light))) {
+          slots_[light] = s_.lights[light].spectrum(s_.repr, wl_);
+          filled_ |= 1u << light;
+        }
+        return static_cast<const Spectrum&>(slots_[light]);
+      }
+    }
+
+   private:
+    static constexpr int kSlots = 8;
+    const PreparedScene<R>& s_;
+    const Wl& wl_;
+    std::array<Spectrum, R::kFixedWavelengths ? 1 : kSlots> slots_;
+    Spectrum scratch_;
+    uint32_t filled_ = 0;
+  };
+
   bool unoccluded(const SurfaceInteraction& si, const Vec3& ng,
                   const LightSample<R::kCapacity>& ls, PathStats& stats) const {
     ++stats.shadowRays;

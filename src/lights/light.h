@@ -41,10 +41,9 @@ struct Light {
   uint32_t shapeId = 0;
   bool twoSided = false;
 
-  // Radiance leaving an area light's surface point towards -w (w = ray direction).
-  Spectrum emitted(const R& repr, const Wl& wl, const Vec3& n, const Vec3& w) const {
-    if (!twoSided && glm::dot(n, w) >= 0.0f) return Spectrum(0.0f);
-    return spectrum(repr, wl);
+  // Whether an area light's surface point emits towards -w (w = ray direction).
+  bool emitsTowards(const Vec3& n, const Vec3& w) const {
+    return twoSided || glm::dot(n, w) < 0.0f;
   }
 
   float spotFalloff(const Vec3& wFromLight) const {
@@ -55,7 +54,9 @@ struct Light {
     return t * t * (3.0f - 2.0f * t);  // smoothstep, as pbrt-v4
   }
 
-  std::optional<LightSample<R::kCapacity>> sample(const R& repr, const Wl& wl, const Vec3& ref,
+  // `emission` is this light's spectrum at the path's wavelengths (spectrum(repr, wl)),
+  // which the tracer evaluates once per path.
+  std::optional<LightSample<R::kCapacity>> sample(const Spectrum& emission, const Vec3& ref,
                                                   Vec2 u, float uComponent) const {
     LightSample<R::kCapacity> s;
     switch (kind) {
@@ -69,7 +70,7 @@ struct Light {
         s.p = position;
         float falloff = kind == LightKind::Spot ? spotFalloff(-s.wi) : 1.0f;
         if (falloff == 0.0f) return std::nullopt;
-        s.radiance = spectrum(repr, wl) * (falloff / d2);
+        s.radiance = emission * (falloff / d2);
         s.pdf = 1.0f;
         s.delta = true;
         return s;
@@ -77,14 +78,14 @@ struct Light {
       case LightKind::Directional:
         s.wi = -direction;
         s.distance = std::numeric_limits<float>::infinity();
-        s.radiance = spectrum(repr, wl);
+        s.radiance = emission;
         s.pdf = 1.0f;
         s.delta = true;
         return s;
       case LightKind::Environment: {
         s.wi = warp::squareToUniformSphere(u);
         s.distance = std::numeric_limits<float>::infinity();
-        s.radiance = spectrum(repr, wl);
+        s.radiance = emission;
         s.pdf = warp::uniformSpherePdf();
         return s;
       }
@@ -109,8 +110,9 @@ struct Light {
           if (cosLight < 1e-7f) return std::nullopt;
           s.pdf = ps.pdfArea * d2 / cosLight;
         }
-        s.radiance = emitted(repr, wl, s.n, s.wi);
-        if (s.radiance.isZero() || !(s.pdf > 0.0f) || !std::isfinite(s.pdf)) return std::nullopt;
+        if (!emitsTowards(s.n, s.wi) || !(s.pdf > 0.0f) || !std::isfinite(s.pdf))
+          return std::nullopt;
+        s.radiance = emission;
         return s;
       }
     }

@@ -85,6 +85,17 @@ class Bsdf {
   bool isTwoSided() const { return (lobes_ & kLobeTransmission) != 0; }
 
   Spectrum evalCos(const Vec3& wo, const Vec3& wi) const {
+    if (count_ == 1 && weights_[0] == 1.0f) {
+      // The common single-model material: no accumulation pass over the channels.
+      return std::visit(
+          [&](const auto& m) -> Spectrum {
+            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+              return Spectrum(0.0f);
+            else
+              return m.evalCos(wo, wi);
+          },
+          components_[0]);
+    }
     Spectrum f(0.0f);
     for (int i = 0; i < count_; ++i)
       std::visit(
@@ -144,7 +155,7 @@ class Bsdf {
           } else {
             auto s = m.sample(wo, uLobe, u);
             if (s) {
-              s->weight *= weights_[i];
+              if (weights_[i] != 1.0f) s->weight *= weights_[i];
               if constexpr (std::is_same_v<std::decay_t<decltype(m)>, models::Dielectric<N>>)
                 s->eta = m.etaRatio(wo, s->wi);
             }

@@ -40,6 +40,12 @@ struct SampledSpectrum {
   SampledSpectrum& operator/=(float s) { return *this *= (1.0f / s); }
   friend SampledSpectrum operator/(SampledSpectrum a, float s) { return a /= s; }
 
+  // this += a * b * c * s in one pass (the next-event estimation update of a path).
+  void addProduct(const SampledSpectrum& a, const SampledSpectrum& b, const SampledSpectrum& d,
+                  float s) {
+    for (int i = 0; i < N; ++i) c[i] += a.c[i] * b.c[i] * d.c[i] * s;
+  }
+
   // Channel-wise a / b that yields 0 where b is 0 (padding channels, zero pdfs).
   friend SampledSpectrum safeDiv(const SampledSpectrum& a, const SampledSpectrum& b) {
     SampledSpectrum r;

@@ -101,11 +101,14 @@ class GridCurve final : public SpectralCurve {
  public:
   static constexpr double kStep = 0.5;
   explicit GridCurve(CurvePtr base);
-  double eval(double nm) const override {
-    double f = (nm - kLambdaMinUv) * (1.0 / kStep);
-    if (!(f >= 0.0) || f >= static_cast<double>(values_.size() - 1)) return base_->eval(nm);
+  double eval(double nm) const override { return lookup(static_cast<float>(nm)); }
+  // Non-virtual, inlined by callers that know they hold a GridCurve (SpectrumParam).
+  float lookup(float nm) const {
+    float f = (nm - static_cast<float>(kLambdaMinUv)) * static_cast<float>(1.0 / kStep);
+    if (!(f >= 0.0f) || f >= static_cast<float>(values_.size() - 1))
+      return static_cast<float>(base_->eval(nm));
     size_t i = static_cast<size_t>(f);
-    float t = static_cast<float>(f - static_cast<double>(i));
+    float t = f - static_cast<float>(i);
     return values_[i] + t * (values_[i + 1] - values_[i]);
   }
   std::string describe() const override { return base_->describe(); }

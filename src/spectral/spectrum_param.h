@@ -18,6 +18,7 @@ class SpectrumParam {
       if (curve_) cached_ = repr.project(*curve_, role_, repr.sampleWavelengths(0.5f));
     } else {
       if (curve_) curve_ = makeFastCurve(curve_);
+      grid_ = dynamic_cast<const GridCurve*>(curve_.get());
     }
   }
 
@@ -31,12 +32,19 @@ class SpectrumParam {
       (void)wl;
       return static_cast<const Spectrum&>(cached_);
     } else {
+      if (grid_) {
+        // Hero point-samples every role: the exact grid lookup, without virtual calls.
+        Spectrum out;
+        for (int j = 0; j < wl.count; ++j) out[j] = grid_->lookup(wl.nm[j]);
+        return out;
+      }
       return curve_ ? repr.project(*curve_, role_, wl) : Spectrum(0.0f);
     }
   }
 
  private:
   CurvePtr curve_;
+  const GridCurve* grid_ = nullptr;  // curve_ itself when it is a grid (hero only)
   CurveRole role_ = CurveRole::Reflectance;
   Spectrum cached_{};
 };
