@@ -227,8 +227,8 @@ RawRays makeRawRays(const SceneDescription& scene, const SceneGeometry& geometry
 }
 
 // Wall-clock time, which is what rays/s means, and this process's CPU time: on a shared
-// machine other jobs steal cores from both sides of a ratio unevenly, and the CPU-time
-// ratio, which they barely touch, shows how far to trust the wall-clock one.
+// machine other jobs time-slice the two sides of a ratio unevenly; that does not enter the
+// CPU-time ratio, so a gap between the two flags a disturbed run.
 struct Span {
   double wall = 0.0, cpu = 0.0;
 };
