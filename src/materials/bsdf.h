@@ -9,6 +9,8 @@
 // weighted sum of up to four models (a mix, possibly nested, is flattened): the seed's
 // "sum of terms" is one material.
 #include <array>
+#include <new>
+#include <type_traits>
 #include <optional>
 #include <variant>
 
@@ -55,7 +57,8 @@ class Bsdf {
   Model* emplace(float weight) {
     if (count_ == kMaxComponents || !(weight > 0.0f)) return nullptr;
     weights_[count_] = weight;
-    return &components_[count_++].template emplace<Model>();
+    BsdfModel<N>* slot = new (&components_[count_++].model) BsdfModel<N>(std::in_place_type<Model>);
+    return std::get_if<Model>(slot);
   }
   void updateLobes() {
     lobes_ = kLobeNone;
@@ -65,7 +68,7 @@ class Bsdf {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
               lobes_ |= m.lobes();
           },
-          components_[i]);
+          components_[i].model);
   }
   // Appends another BSDF's components scaled by `weight` (mixes).
   void addAll(const Bsdf& other, float weight) {
@@ -75,7 +78,7 @@ class Bsdf {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
               add(m, weight * other.weights_[i]);
           },
-          other.components_[i]);
+          other.components_[i].model);
   }
 
   uint32_t lobes() const { return lobes_; }
@@ -94,7 +97,7 @@ class Bsdf {
             else
               return m.evalCos(wo, wi);
           },
-          components_[0]);
+          components_[0].model);
     }
     Spectrum f(0.0f);
     for (int i = 0; i < count_; ++i)
@@ -103,7 +106,7 @@ class Bsdf {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
               f += m.evalCos(wo, wi) * weights_[i];
           },
-          components_[i]);
+          components_[i].model);
     return f;
   }
 
@@ -116,7 +119,7 @@ class Bsdf {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
               p += m.pdf(wo, wi) * (weights_[i] / total);
           },
-          components_[i]);
+          components_[i].model);
     return p;
   }
 
@@ -162,10 +165,22 @@ class Bsdf {
             return s;
           }
         },
-        components_[i]);
+        components_[i].model);
   }
 
-  std::array<BsdfModel<N>, kMaxComponents> components_{};
+  // Uninitialised storage: a Bsdf<96> is ~6 KB and zero-filling it on every hit was a
+  // measurable share of full:5's time. Only the first count_ slots are ever read.
+  struct Slot {
+    Slot() {}
+    union {
+      BsdfModel<N> model;
+    };
+    const BsdfModel<N>& get() const { return model; }
+    operator const BsdfModel<N>&() const { return model; }
+  };
+  static_assert(std::is_trivially_copyable_v<BsdfModel<N>> &&
+                std::is_trivially_destructible_v<BsdfModel<N>>);
+  std::array<Slot, kMaxComponents> components_;
   std::array<float, kMaxComponents> weights_{};
   int count_ = 0;
   uint32_t lobes_ = kLobeNone;

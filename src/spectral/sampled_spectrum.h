@@ -4,7 +4,9 @@
 // constant so the arithmetic vectorises; a representation may use fewer channels and
 // keeps the rest at zero.
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace prisme {
 
@@ -55,10 +57,12 @@ struct SampledSpectrum {
 
   // Reductions are written branch-free with four partial results so that GCC vectorises
   // them (a scalar max/early-exit loop was a visible cost for 96-channel spectra).
+  // Integer forms (GCC 12 does not vectorise the float comparisons): |x| bits all zero,
+  // for +0 and -0 alike; NaN is not zero.
   bool isZero() const {
-    bool nonZero = false;
-    for (int i = 0; i < N; ++i) nonZero |= (c[i] != 0.0f);
-    return !nonZero;
+    uint32_t bits = 0;
+    for (int i = 0; i < N; ++i) bits |= std::bit_cast<uint32_t>(c[i]) & 0x7fffffffu;
+    return bits == 0;
   }
   float maxValue() const {
     if constexpr (N % 4 == 0) {
@@ -78,12 +82,13 @@ struct SampledSpectrum {
     for (float v : c) s += v;
     return s;
   }
-  // x - x is 0 for every finite x and NaN for NaN and ±Inf; written this way the check
-  // vectorises (std::isfinite in a loop does not).
+  // An exponent field of all ones (Inf, NaN) carries into the sign bit after adding one
+  // exponent step; branch-free over integer bits, so it vectorises.
   bool allFinite() const {
-    bool ok = true;
-    for (int i = 0; i < N; ++i) ok &= (c[i] - c[i] == 0.0f);
-    return ok;
+    uint32_t bad = 0;
+    for (int i = 0; i < N; ++i)
+      bad |= ((std::bit_cast<uint32_t>(c[i]) & 0x7f800000u) + 0x00800000u) & 0x80000000u;
+    return bad == 0;
   }
 };
 
