@@ -20,6 +20,7 @@ ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
     total += 0.5 * glm::length(glm::cross(Vec3d(b - a), Vec3d(c - a)));
     triangles_.push_back(static_cast<uint32_t>(f));
     cdf_.push_back(total);
+    normals_.push_back(glm::normalize(glm::cross(b - a, c - a)));
   }
   if (!(total > 0.0)) throw Error("emitting mesh '" + mesh.name + "' has no area to sample");
   area_ = static_cast<float>(total);
@@ -40,14 +41,17 @@ ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
     return s;
   }
   double target = static_cast<double>(uComponent) * cdf_.back();
-  size_t i = static_cast<size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin());
+  // Most emitters are a quad: two triangles need no search.
+  size_t i = cdf_.size() <= 2 ? (target < cdf_[0] ? 0 : 1)
+                              : static_cast<size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), target) -
+                                                    cdf_.begin());
   i = std::min(i, cdf_.size() - 1);  // uComponent == 1 or rounding at the top end
   s.primId = triangles_[i];
   const glm::uvec3& t = mesh_->indices[s.primId];
   const Vec3 &a = mesh_->positions[t.x], &b = mesh_->positions[t.y], &c = mesh_->positions[t.z];
   Vec2 bary = warp::squareToUniformTriangle(u);
   s.p = bary.x * a + bary.y * b + (1.0f - bary.x - bary.y) * c;
-  s.n = glm::normalize(glm::cross(b - a, c - a));
+  s.n = normals_[i];  // precomputed: the same expression, once per triangle
   return s;
 }
 

@@ -50,6 +50,7 @@ class ShapeSampler {
   const TriangleMesh* mesh_ = nullptr;
   std::vector<uint32_t> triangles_;  // non-degenerate triangles, in CDF order
   std::vector<double> cdf_;          // inclusive cumulative area
+  std::vector<Vec3> normals_;        // unit normal of each triangle, in CDF order
   Vec3 center_{0.0f};
   float radius_ = 0.0f;
   float area_ = 0.0f;

@@ -93,7 +93,7 @@ class PathTracer {
       // shading horizon while above the geometric one gives black, never a leak.
       Vec3 ng = si.ngFacing(wo);
       Vec3 ns = bsdf.isTwoSided() ? si.ns : (glm::dot(si.ns, ng) < 0.0f ? -si.ns : si.ns);
-      Frame frame(ns, si.dpdu);
+      Frame frame = material.anisotropic() ? Frame(ns, si.dpdu) : Frame(ns);
       Vec3 woLocal = frame.toLocal(wo);
 
       if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {

@@ -26,6 +26,9 @@ class Material {
   // True when the material refracts with a wavelength-dependent index: only one
   // wavelength (channel) may continue the path (see PathTracer).
   bool dispersive() const { return dispersive_; }
+  // True when a lobe depends on the tangent direction (anisotropic roughness): only then
+  // does the shading frame need to follow dpdu.
+  bool anisotropic() const { return anisotropic_; }
 
   // `channel`: the wavelength channel a dispersive path has kept (-1: none), whose index
   // of refraction then applies to all channels.
@@ -71,6 +74,9 @@ class Material {
     bind(c.eta, d.eta, CurveRole::Unbounded);
     bind(c.k, d.k, CurveRole::Unbounded);
     if (d.type == MaterialType::Dielectric && d.dispersive) dispersive_ = true;
+    if ((d.type == MaterialType::CookTorrance || d.type == MaterialType::Ward) &&
+        d.alphaX != d.alphaY)
+      anisotropic_ = true;
     components_.push_back(std::move(c));
   }
 
@@ -174,6 +180,7 @@ class Material {
   std::vector<Component> components_;
   SpectrumParam<R> ka_;
   bool dispersive_ = false;
+  bool anisotropic_ = false;
 };
 
 }  // namespace prisme
