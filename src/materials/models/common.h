@@ -107,4 +107,33 @@ std::optional<BsdfSample<N>> makeDeltaSample(const Vec3& wi, const SampledSpectr
   return s;
 }
 
+// The shared face of the two-lobe half-vector models (Cook-Torrance, Ward): a diffuse
+// lobe kd plus a glossy lobe ks around the half vector. The model provides kd, ks,
+// isSpecular(), evalCosWith(wo, wi, h) and pdfWith(wi, h); this adds lobes, evalCos and pdf.
+template <class Model, int N>
+struct DiffuseAndHalfVectorLobes {
+  uint32_t lobes() const {
+    const Model& m = self();
+    uint32_t f = kLobeNone;
+    if (!m.kd.isZero()) f |= kLobeReflection | kLobeDiffuse;
+    if (!m.ks.isZero()) f |= kLobeReflection | (m.isSpecular() ? kLobeSpecular : kLobeGlossy);
+    return f;
+  }
+
+  SampledSpectrum<N> evalCos(const Vec3& wo, const Vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return SampledSpectrum<N>(0.0f);
+    auto h = halfVector(wo, wi);
+    return self().evalCosWith(wo, wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
+  }
+
+  float pdf(const Vec3& wo, const Vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
+    auto h = halfVector(wo, wi);
+    return self().pdfWith(wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
+  }
+
+ private:
+  const Model& self() const { return static_cast<const Model&>(*this); }
+};
+
 }  // namespace prisme::models

@@ -48,7 +48,7 @@ struct FresnelTerm {
 };
 
 template <int N>
-struct CookTorrance {
+struct CookTorrance : DiffuseAndHalfVectorLobes<CookTorrance<N>, N> {
   using Spectrum = SampledSpectrum<N>;
   Spectrum kd{0.0f}, ks{1.0f};
   float alphaX = 0.3f, alphaY = 0.3f;  // Beckmann RMS slopes along local x and y
@@ -57,24 +57,9 @@ struct CookTorrance {
 
   bool isSpecular() const { return std::max(alphaX, alphaY) < kSpecularRoughnessThreshold; }
 
-  uint32_t lobes() const {
-    uint32_t f = kLobeNone;
-    if (!kd.isZero()) f |= kLobeReflection | kLobeDiffuse;
-    if (!ks.isZero()) f |= kLobeReflection | (isSpecular() ? kLobeSpecular : kLobeGlossy);
-    return f;
-  }
-
-  Spectrum evalCos(const Vec3& wo, const Vec3& wi) const {
-    if (wo.z <= 0.0f || wi.z <= 0.0f) return Spectrum(0.0f);
-    auto h = halfVector(wo, wi);
-    return evalCosWith(wo, wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
-  }
-
-  float pdf(const Vec3& wo, const Vec3& wi) const {
-    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
-    auto h = halfVector(wo, wi);
-    return pdfWith(wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
-  }
+  using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::lobes;
+  using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::evalCos;
+  using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::pdf;
 
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
     if (wo.z <= 0.0f || lobes() == kLobeNone) return std::nullopt;
@@ -96,6 +81,7 @@ struct CookTorrance {
   }
 
  private:
+  friend struct DiffuseAndHalfVectorLobes<CookTorrance<N>, N>;
   Beckmann distribution() const {
     // One axis below the threshold while the other is rough: floor it (models/common.h).
     return Beckmann(std::max(alphaX, kSpecularRoughnessThreshold),
