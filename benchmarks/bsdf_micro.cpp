@@ -17,11 +17,16 @@ template <int N>
 Bsdf<N> makeModel(int model) {
   using S = SampledSpectrum<N>;
   switch (model) {
-    case 0: return Bsdf<N>(models::Lambert<N>{S(0.5f)});
-    case 1: return Bsdf<N>(models::PhongNormalised<N>{S(0.4f), S(0.4f), 40.0f});
-    case 2: return Bsdf<N>(models::PhongClassic<N>{S(0.4f), S(0.4f), 40.0f});
-    case 3: return Bsdf<N>(models::BlinnPhong<N>{S(0.4f), S(0.4f), 40.0f});
-    case 4: return Bsdf<N>(models::Mirror<N>{S(0.9f)});
+    case 0:
+      return Bsdf<N>(models::Lambert<N>{S(0.5f)});
+    case 1:
+      return Bsdf<N>(models::PhongNormalised<N>{S(0.4f), S(0.4f), 40.0f});
+    case 2:
+      return Bsdf<N>(models::PhongClassic<N>{S(0.4f), S(0.4f), 40.0f});
+    case 3:
+      return Bsdf<N>(models::BlinnPhong<N>{S(0.4f), S(0.4f), 40.0f});
+    case 4:
+      return Bsdf<N>(models::Mirror<N>{S(0.9f)});
     case 5: {
       models::Dielectric<N> d;
       d.eta = 1.5f;
@@ -52,7 +57,7 @@ Bsdf<N> makeModel(int model) {
   }
 }
 
-const char* kModelNames[] = {"lambert", "phong", "phong_classic", "blinn_phong", "mirror",
+const char* kModelNames[] = {"lambert",    "phong",     "phong_classic", "blinn_phong", "mirror",
                              "dielectric", "conductor", "cook_torrance", "ward"};
 
 template <int N>
@@ -63,8 +68,10 @@ void evalAndSample(benchmark::State& state) {
   std::vector<Vec3> wo(kInputs), wi(kInputs);
   std::vector<Vec2> u(kInputs);
   for (int k = 0; k < kInputs; ++k) {
-    wo[k] = glm::normalize(Vec3(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() + 0.05f));
-    wi[k] = glm::normalize(Vec3(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() + 0.05f));
+    wo[k] = glm::normalize(
+        Vec3(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() + 0.05f));
+    wi[k] = glm::normalize(
+        Vec3(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() + 0.05f));
     u[k] = Vec2(rng.nextFloat(), rng.nextFloat());
   }
   size_t i = 0;

@@ -37,11 +37,10 @@ void run(const Options& o) {
   out.exposure = o.exposure;
   out.display = o.display;
   out.view = o.view;
-  std::string exrPath = o.output.empty()
-                            ? std::filesystem::path(o.scene).stem().string() + ".exr"
-                            : o.output;
-  std::string pngPath = o.png.empty() ? std::filesystem::path(exrPath).replace_extension(".png").string()
-                                      : o.png;
+  std::string exrPath =
+      o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".exr" : o.output;
+  std::string pngPath =
+      o.png.empty() ? std::filesystem::path(exrPath).replace_extension(".png").string() : o.png;
   // Check the display set-up before spending time on the render.
   DisplayTransform ocio = DisplayTransform::fromEnvironmentOr(o.ocioConfig);
   if (!o.noPng) {
@@ -76,13 +75,15 @@ void run(const Options& o) {
   }
   uint64_t samples = static_cast<uint64_t>(r.film.width()) * r.film.height() * r.spp;
   std::cout << "rendered " << scene.file << " (" << r.film.width() << "x" << r.film.height() << ", "
-            << r.spp << " spp, " << r.representation << ") in " << r.seconds << " s: "
-            << samples / r.seconds << " samples/s, " << r.stats.rays() / r.seconds << " rays/s\n";
+            << r.spp << " spp, " << r.representation << ") in " << r.seconds
+            << " s: " << samples / r.seconds << " samples/s, " << r.stats.rays() / r.seconds
+            << " rays/s\n";
   std::cout << "wrote " << exrPath << (o.noPng ? "" : " and " + pngPath) << "\n";
   if (r.stats.nonFiniteSamples > 0)
     std::cerr << "prisme: warning: " << r.stats.nonFiniteSamples
               << " samples were NaN or infinite and were dropped\n";
-  if (!r.meshReport.clean()) std::cerr << "prisme: note: meshes: " << r.meshReport.summary() << "\n";
+  if (!r.meshReport.clean())
+    std::cerr << "prisme: note: meshes: " << r.meshReport.summary() << "\n";
 }
 
 }  // namespace
@@ -94,16 +95,20 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "EXR file (default: <scene name>.exr)");
   cmd->add_option("--png", o->png, "PNG file (default: the EXR name with .png)");
   cmd->add_flag("--no-png", o->noPng, "write no PNG");
-  cmd->add_option("-r,--repr", o->representation, "rgb, meyer, hero:N or full:STEP (default: the scene's)");
-  cmd->add_option("--spp", o->spp, "samples per pixel (default: the scene's)")->check(CLI::PositiveNumber);
+  cmd->add_option("-r,--repr", o->representation,
+                  "rgb, meyer, hero:N or full:STEP (default: the scene's)");
+  cmd->add_option("--spp", o->spp, "samples per pixel (default: the scene's)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "random seed (default: the scene's)");
-  cmd->add_option("-t,--threads", o->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("-t,--threads", o->threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--xyz", o->xyz, "add X, Y, Z channels to the EXR");
   cmd->add_flag("--spectral", o->spectral, "add spectral channels S0.<nm> (full:STEP only)");
   cmd->add_option("--working-space", o->workingSpace, "EXR RGB primaries: rec709 or acescg")
       ->check(CLI::IsMember({"rec709", "acescg"}))
       ->capture_default_str();
-  cmd->add_option("--ocio-config", o->ocioConfig, "OpenColorIO config (default: $OCIO, else built in)");
+  cmd->add_option("--ocio-config", o->ocioConfig,
+                  "OpenColorIO config (default: $OCIO, else built in)");
   cmd->add_option("--display", o->display, "OCIO display for the PNG");
   cmd->add_option("--view", o->view, "OCIO view for the PNG");
   cmd->add_option("--exposure", o->exposure, "exposure in stops for the PNG");

@@ -44,8 +44,9 @@ void run(const SpectrumOptions& o) {
     if constexpr (std::decay_t<decltype(repr)>::kFixedWavelengths) {
       auto e = repr.project(*light, CurveRole::Emission, wl);
       double white = repr.toXyz(e, wl).y;
-      if (emitter) return repr.toXyz(repr.project(*curve, CurveRole::Emission, wl), wl) /
-                          repr.toXyz(repr.project(*curve, CurveRole::Emission, wl), wl).y;
+      if (emitter)
+        return repr.toXyz(repr.project(*curve, CurveRole::Emission, wl), wl) /
+               repr.toXyz(repr.project(*curve, CurveRole::Emission, wl), wl).y;
       return repr.toXyz(repr.project(*curve, CurveRole::Reflectance, wl) * e, wl) / white;
     } else {
       // Stochastic: average many independent wavelength sets (stratified u).
@@ -74,8 +75,8 @@ void run(const SpectrumOptions& o) {
   std::cout << "representation " << spec.name() << "\n";
   std::cout << "XYZ           " << xyz.x << " " << xyz.y << " " << xyz.z << "\n";
   std::cout << "xyY           " << xyy.x << " " << xyy.y << " " << xyy.Y << "\n";
-  std::cout << "CIELAB        " << lab.x << " " << lab.y << " " << lab.z << "  (white: "
-            << (emitter ? "itself" : "the illuminant") << ")\n";
+  std::cout << "CIELAB        " << lab.x << " " << lab.y << " " << lab.z
+            << "  (white: " << (emitter ? "itself" : "the illuminant") << ")\n";
   std::cout << "linear sRGB   " << rgb.x << " " << rgb.y << " " << rgb.z
             << "  (Rec.709 primaries, D65 white, no adaptation)\n";
   std::cout << "sRGB 8-bit    " << static_cast<int>(std::lround(encoded.x * 255)) << " "

@@ -25,13 +25,19 @@ constexpr T sqr(T x) {
 }
 
 // sqrt that never turns a tiny negative rounding error into NaN.
-inline float safeSqrt(float x) { return std::sqrt(std::max(0.0f, x)); }
-inline double safeSqrt(double x) { return std::sqrt(std::max(0.0, x)); }
+inline float safeSqrt(float x) {
+  return std::sqrt(std::max(0.0f, x));
+}
+inline double safeSqrt(double x) {
+  return std::sqrt(std::max(0.0, x));
+}
 
 inline bool isFinite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-inline float maxComponent(const Vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+inline float maxComponent(const Vec3& v) {
+  return std::max(v.x, std::max(v.y, v.z));
+}
 
 }  // namespace prisme

@@ -25,7 +25,9 @@ inline Vec3 squareToCosineHemisphere(Vec2 u) {
   float z = safeSqrt(1.0f - d.x * d.x - d.y * d.y);
   return {d.x, d.y, z};
 }
-inline float cosineHemispherePdf(const Vec3& v) { return v.z > 0.0f ? v.z * kInvPi : 0.0f; }
+inline float cosineHemispherePdf(const Vec3& v) {
+  return v.z > 0.0f ? v.z * kInvPi : 0.0f;
+}
 
 inline Vec3 squareToUniformSphere(Vec2 u) {
   float z = 1.0f - 2.0f * u.x;
@@ -33,7 +35,9 @@ inline Vec3 squareToUniformSphere(Vec2 u) {
   float phi = 2.0f * kPi * u.y;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
-inline constexpr float uniformSpherePdf() { return kInv4Pi; }
+inline constexpr float uniformSpherePdf() {
+  return kInv4Pi;
+}
 
 inline Vec3 squareToUniformHemisphere(Vec2 u) {
   float z = u.x;
@@ -41,7 +45,9 @@ inline Vec3 squareToUniformHemisphere(Vec2 u) {
   float phi = 2.0f * kPi * u.y;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
-inline constexpr float uniformHemispherePdf() { return kInv2Pi; }
+inline constexpr float uniformHemispherePdf() {
+  return kInv2Pi;
+}
 
 // Uniform direction inside a cone of half-angle acos(cosMax) around +z.
 inline Vec3 squareToUniformCone(Vec2 u, float cosMax) {
@@ -50,7 +56,9 @@ inline Vec3 squareToUniformCone(Vec2 u, float cosMax) {
   float phi = 2.0f * kPi * u.y;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
-inline float uniformConePdf(float cosMax) { return 1.0f / (2.0f * kPi * (1.0f - cosMax)); }
+inline float uniformConePdf(float cosMax) {
+  return 1.0f / (2.0f * kPi * (1.0f - cosMax));
+}
 
 // Barycentric coordinates (b1, b2) uniform over a triangle (Heitz 2019 low-distortion map).
 inline Vec2 squareToUniformTriangle(Vec2 u) {

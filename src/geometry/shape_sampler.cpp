@@ -42,9 +42,10 @@ ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
   }
   double target = static_cast<double>(uComponent) * cdf_.back();
   // Most emitters are a quad: two triangles need no search.
-  size_t i = cdf_.size() <= 2 ? (target < cdf_[0] ? 0 : 1)
-                              : static_cast<size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), target) -
-                                                    cdf_.begin());
+  size_t i =
+      cdf_.size() <= 2
+          ? (target < cdf_[0] ? 0 : 1)
+          : static_cast<size_t>(std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin());
   i = std::min(i, cdf_.size() - 1);  // uComponent == 1 or rounding at the top end
   s.primId = triangles_[i];
   const glm::uvec3& t = mesh_->indices[s.primId];

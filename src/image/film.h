@@ -12,7 +12,9 @@ namespace prisme {
 class Film {
  public:
   Film(int width, int height, int spectralChannels = 0)
-      : width_(width), height_(height), channels_(spectralChannels),
+      : width_(width),
+        height_(height),
+        channels_(spectralChannels),
         xyz_(static_cast<size_t>(width) * height, Vec3d(0.0)),
         spectral_(static_cast<size_t>(width) * height * spectralChannels, 0.0) {}
 

@@ -72,7 +72,8 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
   auto& a = img.stringAttributes;
   a["prisme:version"] = PRISME_VERSION;
   a["prisme:representation"] = r.representation;
-  a["prisme:wavelengths"] = r.representation.rfind("hero", 0) == 0 ? "stochastic (per path)" : wl.str();
+  a["prisme:wavelengths"] =
+      r.representation.rfind("hero", 0) == 0 ? "stochastic (per path)" : wl.str();
   a["prisme:spp"] = std::to_string(r.spp);
   a["prisme:seed"] = std::to_string(r.seed);
   a["prisme:renderSeconds"] = std::to_string(r.seconds);

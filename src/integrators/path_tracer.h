@@ -84,7 +84,8 @@ class PathTracer {
       if (material.dispersive() && wl.keptChannel < 0) {
         // Each wavelength refracts its own way: continue with one of them (unbiased).
         float scale = repr.terminateSecondary(wl, rng.nextFloat());
-        for (int c = 0; c < R::kCapacity; ++c) beta[c] = c == wl.keptChannel ? beta[c] * scale : 0.0f;
+        for (int c = 0; c < R::kCapacity; ++c)
+          beta[c] = c == wl.keptChannel ? beta[c] * scale : 0.0f;
       }
       auto bsdf = material.bsdf(repr, wl, wl.keptChannel);
       // One-sided models see the side the viewer is on: the shading frame is turned towards
@@ -108,8 +109,7 @@ class PathTracer {
           Vec3 wiLocal = frame.toLocal(ls->wi);
           Spectrum f = bsdf.evalCos(woLocal, wiLocal);
           if (!f.isZero() && unoccluded(si, ng, *ls, stats)) {
-            float w = ls->delta ? 1.0f
-                                : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));
+            float w = ls->delta ? 1.0f : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));
             L.addProduct(beta, f, ls->radiance, w / (pmf * ls->pdf));
           }
         }
@@ -151,7 +151,8 @@ class PathTracer {
       if constexpr (R::kFixedWavelengths) {
         return s_.lights[light].spectrum(s_.repr, wl_);
       } else {
-        if (light >= kSlots) return static_cast<const Spectrum&>(scratch_ = s_.lights[light].spectrum(s_.repr, wl_));
+        if (light >= kSlots)
+          return static_cast<const Spectrum&>(scratch_ = s_.lights[light].spectrum(s_.repr, wl_));
         if (!(filled_ & (1u << light))) {
           slots_[light] = s_.lights[light].spectrum(s_.repr, wl_);
           filled_ |= 1u << light;
@@ -169,8 +170,8 @@ class PathTracer {
     uint32_t filled_ = 0;
   };
 
-  bool unoccluded(const SurfaceInteraction& si, const Vec3& ng,
-                  const LightSample<R::kCapacity>& ls, PathStats& stats) const {
+  bool unoccluded(const SurfaceInteraction& si, const Vec3& ng, const LightSample<R::kCapacity>& ls,
+                  PathStats& stats) const {
     ++stats.shadowRays;
     Ray shadow;
     shadow.origin = offsetRayOrigin(si.p, ng, ls.wi);

@@ -16,10 +16,10 @@ struct PreparedScene {
   const SceneDescription& desc;
   const SceneGeometry& geometry;
   std::vector<Material<R>> materials;
-  std::vector<int> shapeMaterial;   // per shape, -1 = none (black emitter)
-  std::vector<int> shapeLight;      // per shape, index into lights or -1
+  std::vector<int> shapeMaterial;  // per shape, -1 = none (black emitter)
+  std::vector<int> shapeLight;     // per shape, index into lights or -1
   std::vector<Light<R>> lights;
-  std::vector<float> lightCdf;      // inclusive, normalised
+  std::vector<float> lightCdf;  // inclusive, normalised
   std::vector<float> lightPmf;
   int environment = -1;
 
@@ -100,7 +100,8 @@ struct PreparedScene {
   // Picks a light proportionally to power; returns its index (or -1) and probability.
   int pickLight(float u, float& pmf) const {
     if (lights.empty()) return -1;
-    size_t i = static_cast<size_t>(std::upper_bound(lightCdf.begin(), lightCdf.end(), u) - lightCdf.begin());
+    size_t i = static_cast<size_t>(std::upper_bound(lightCdf.begin(), lightCdf.end(), u) -
+                                   lightCdf.begin());
     i = std::min(i, lights.size() - 1);
     pmf = lightPmf[i];
     return static_cast<int>(i);

@@ -17,7 +17,8 @@ RenderResult render(const SceneDescription& scene, const SceneGeometry& geometry
   spec.uv = scene.hasUvLight;
   std::optional<tbb::global_control> limit;
   if (options.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(options.threads));
+    limit.emplace(tbb::global_control::max_allowed_parallelism,
+                  static_cast<size_t>(options.threads));
   return withRepresentation(
       spec, [&](const auto& repr) { return renderWith(repr, scene, geometry, options); });
 }

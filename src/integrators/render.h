@@ -12,22 +12,22 @@
 namespace prisme {
 
 struct RenderOptions {
-  std::string representation;      // empty: the scene's own
-  std::optional<int> spp;          // overrides the scene
-  std::optional<uint64_t> seed;    // overrides the scene
-  int threads = 0;                 // 0: all cores
-  bool progress = false;           // progress bar with ETA on stderr
-  bool spectralChannels = false;   // full:STEP: keep per-bin radiance for the EXR
+  std::string representation;     // empty: the scene's own
+  std::optional<int> spp;         // overrides the scene
+  std::optional<uint64_t> seed;   // overrides the scene
+  int threads = 0;                // 0: all cores
+  bool progress = false;          // progress bar with ETA on stderr
+  bool spectralChannels = false;  // full:STEP: keep per-bin radiance for the EXR
 };
 
 struct RenderResult {
   Film film{1, 1};
-  std::string representation;    // canonical name, e.g. "full:5"
+  std::string representation;      // canonical name, e.g. "full:5"
   std::vector<float> wavelengths;  // of the spectral channels (full) or of the channels
   PathStats stats;
   int spp = 0;
   uint64_t seed = 0;
-  double seconds = 0.0;          // wall time of the render loop (not of scene loading)
+  double seconds = 0.0;  // wall time of the render loop (not of scene loading)
   MeshReport meshReport;
 };
 

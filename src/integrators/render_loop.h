@@ -18,15 +18,15 @@ namespace prisme {
 // A tracer follows one camera path for one set of wavelengths (PathTracer; later the
 // local model and Whitted ray tracing); this loop owns the image.
 template <class R, class Tracer>
-RenderResult renderImage(const R& repr, const SceneDescription& scene, const SceneGeometry& geometry,
-                         const RenderOptions& options, const Tracer& tracer,
-                         std::chrono::steady_clock::time_point start) {
+RenderResult renderImage(const R& repr, const SceneDescription& scene,
+                         const SceneGeometry& geometry, const RenderOptions& options,
+                         const Tracer& tracer, std::chrono::steady_clock::time_point start) {
   Camera camera(scene.camera);
   const int width = camera.width(), height = camera.height();
   const int spp = options.spp.value_or(scene.render.spp);
   const uint64_t seed = options.seed.value_or(scene.render.seed);
-  const bool keepSpectral = options.spectralChannels && R::kFixedWavelengths &&
-                            repr.channelCount() > 4;
+  const bool keepSpectral =
+      options.spectralChannels && R::kFixedWavelengths && repr.channelCount() > 4;
 
   RenderResult result;
   result.representation = repr.name();
@@ -42,37 +42,37 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene, const Sce
   const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
   Progress progress(static_cast<size_t>(tilesX) * tilesY, options.progress);
   std::mutex statsMutex;
-  tbb::parallel_for(
-      tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
-      [&](const tbb::blocked_range2d<int>& tiles) {
-        PathStats local;
-        for (int ty = tiles.rows().begin(); ty < tiles.rows().end(); ++ty)
-          for (int tx = tiles.cols().begin(); tx < tiles.cols().end(); ++tx) {
-            for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-              for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
-                uint64_t pixel = static_cast<uint64_t>(y) * width + x;
-                Vec3d sum(0.0);
-                for (int s = 0; s < spp; ++s) {
-                  Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
-                  auto wl = repr.sampleWavelengths(rng.nextFloat());
-                  Ray ray = camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
-                  auto L = tracer.radiance(ray, wl, rng, local);
-                  if (!L.allFinite()) {
-                    ++local.nonFiniteSamples;
-                    continue;
-                  }
-                  sum += repr.toXyz(L, wl);
-                  if (keepSpectral)
-                    for (int c = 0; c < repr.channelCount(); ++c)
-                      film.addSpectral(x, y, c, L[c]);
-                }
-                film.add(x, y, sum);
-              }
-            progress.tick();
-          }
-        std::lock_guard<std::mutex> lock(statsMutex);
-        result.stats.add(local);
-      });
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+                    [&](const tbb::blocked_range2d<int>& tiles) {
+                      PathStats local;
+                      for (int ty = tiles.rows().begin(); ty < tiles.rows().end(); ++ty)
+                        for (int tx = tiles.cols().begin(); tx < tiles.cols().end(); ++tx) {
+                          for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
+                            for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
+                              uint64_t pixel = static_cast<uint64_t>(y) * width + x;
+                              Vec3d sum(0.0);
+                              for (int s = 0; s < spp; ++s) {
+                                Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
+                                auto wl = repr.sampleWavelengths(rng.nextFloat());
+                                Ray ray =
+                                    camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
+                                auto L = tracer.radiance(ray, wl, rng, local);
+                                if (!L.allFinite()) {
+                                  ++local.nonFiniteSamples;
+                                  continue;
+                                }
+                                sum += repr.toXyz(L, wl);
+                                if (keepSpectral)
+                                  for (int c = 0; c < repr.channelCount(); ++c)
+                                    film.addSpectral(x, y, c, L[c]);
+                              }
+                              film.add(x, y, sum);
+                            }
+                          progress.tick();
+                        }
+                      std::lock_guard<std::mutex> lock(statsMutex);
+                      result.stats.add(local);
+                    });
   progress.finish();
   film.scale(1.0 / spp);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

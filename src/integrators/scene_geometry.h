@@ -14,7 +14,7 @@ struct SceneGeometry {
   EmbreeScene embree;
   std::vector<std::shared_ptr<const ShapeSampler>> emitterSamplers;  // per shape; null if not
   Vec3 center{0.0f};
-  float radius = 1.0f;  // bounding sphere, for directional and environment lights
+  float radius = 1.0f;    // bounding sphere, for directional and environment lights
   MeshReport meshReport;  // summed over all meshes
 
   explicit SceneGeometry(const SceneDescription& scene);

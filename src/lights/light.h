@@ -15,12 +15,12 @@ namespace prisme {
 
 template <int N>
 struct LightSample {
-  Vec3 wi{0.0f};       // from the shading point towards the light
-  Vec3 p{0.0f};        // point on the light (area, point, spot)
-  Vec3 n{0.0f};        // light normal at p (area)
-  float distance = 0;  // infinity for directional and environment
+  Vec3 wi{0.0f};                  // from the shading point towards the light
+  Vec3 p{0.0f};                   // point on the light (area, point, spot)
+  Vec3 n{0.0f};                   // light normal at p (area)
+  float distance = 0;             // infinity for directional and environment
   SampledSpectrum<N> radiance{};  // arriving radiance (or intensity/d², irradiance)
-  float pdf = 0.0f;    // solid angle, excluding the light selection probability; 1 for delta
+  float pdf = 0.0f;  // solid angle, excluding the light selection probability; 1 for delta
   bool delta = false;
 };
 
@@ -56,8 +56,8 @@ struct Light {
 
   // `emission` is this light's spectrum at the path's wavelengths (spectrum(repr, wl)),
   // which the tracer evaluates once per path.
-  std::optional<LightSample<R::kCapacity>> sample(const Spectrum& emission, const Vec3& ref,
-                                                  Vec2 u, float uComponent) const {
+  std::optional<LightSample<R::kCapacity>> sample(const Spectrum& emission, const Vec3& ref, Vec2 u,
+                                                  float uComponent) const {
     LightSample<R::kCapacity> s;
     switch (kind) {
       case LightKind::Point:

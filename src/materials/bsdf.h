@@ -10,8 +10,8 @@
 // "sum of terms" is one material.
 #include <array>
 #include <new>
-#include <type_traits>
 #include <optional>
+#include <type_traits>
 #include <variant>
 
 #include "materials/bsdf_sample.h"
@@ -28,11 +28,10 @@
 namespace prisme {
 
 template <int N>
-using BsdfModel =
-    std::variant<std::monostate, models::Lambert<N>, models::PhongNormalised<N>,
-                 models::PhongClassic<N>, models::BlinnPhong<N>, models::Mirror<N>,
-                 models::Dielectric<N>, models::Conductor<N>, models::CookTorrance<N>,
-                 models::Ward<N>>;
+using BsdfModel = std::variant<std::monostate, models::Lambert<N>, models::PhongNormalised<N>,
+                               models::PhongClassic<N>, models::BlinnPhong<N>, models::Mirror<N>,
+                               models::Dielectric<N>, models::Conductor<N>, models::CookTorrance<N>,
+                               models::Ward<N>>;
 
 template <int N>
 class Bsdf {

@@ -51,8 +51,8 @@ class Material {
     SpectrumParam<R> kd, ks, r, eta, k;
   };
 
-  void flatten(const R& repr, const std::vector<MaterialDescription>& all, int index,
-               float weight, int depth) {
+  void flatten(const R& repr, const std::vector<MaterialDescription>& all, int index, float weight,
+               int depth) {
     const MaterialDescription& d = all[index];
     if (d.type == MaterialType::Mix) {
       if (depth > 16 || d.mixA < 0 || d.mixB < 0)
@@ -101,7 +101,8 @@ class Material {
     const MaterialDescription& d = *c.d;
     switch (d.type) {
       case MaterialType::Lambert:
-        if (auto* m = b.template emplace<models::Lambert<N>>(c.weight)) assign(m->kd, c.kd, repr, wl, 0.0f);
+        if (auto* m = b.template emplace<models::Lambert<N>>(c.weight))
+          assign(m->kd, c.kd, repr, wl, 0.0f);
         break;
       case MaterialType::Phong:
         fillPhong(b.template emplace<models::PhongNormalised<N>>(c.weight), c, repr, wl);
@@ -113,7 +114,8 @@ class Material {
         fillPhong(b.template emplace<models::BlinnPhong<N>>(c.weight), c, repr, wl);
         break;
       case MaterialType::Mirror:
-        if (auto* m = b.template emplace<models::Mirror<N>>(c.weight)) assign(m->r, c.r, repr, wl, 1.0f);
+        if (auto* m = b.template emplace<models::Mirror<N>>(c.weight))
+          assign(m->r, c.r, repr, wl, 1.0f);
         break;
       case MaterialType::Dielectric:
         if (auto* m = b.template emplace<models::Dielectric<N>>(c.weight))
@@ -142,8 +144,8 @@ class Material {
             case MaterialDescription::Fresnel::Dielectric:
               // The Fresnel factor's wavelength dependence is weak; one value (the kept or
               // first channel's) serves all channels.
-              m->fresnel =
-                  models::FresnelTerm<N>::dielectric(scalarAt(value(c.eta, repr, wl, 1.5f), channel));
+              m->fresnel = models::FresnelTerm<N>::dielectric(
+                  scalarAt(value(c.eta, repr, wl, 1.5f), channel));
               break;
             case MaterialDescription::Fresnel::Conductor:
               m->fresnel.kind = models::FresnelTerm<N>::Kind::Conductor;

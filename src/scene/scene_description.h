@@ -89,8 +89,8 @@ struct LightDescription {
 
 struct RenderSettings {
   int spp = 16;
-  int maxDepth = 8;              // path vertices after the camera
-  int rouletteDepth = 3;         // Russian roulette starts after this many bounces
+  int maxDepth = 8;       // path vertices after the camera
+  int rouletteDepth = 3;  // Russian roulette starts after this many bounces
   uint64_t seed = 0;
   std::string representation = "full:5";
   // The light transport algorithm; [illumination] adds the seed's local model and

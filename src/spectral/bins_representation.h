@@ -88,8 +88,8 @@ class BinsRepresentation {
     for (int i = 0; i < count_; ++i)
       for (int j = 0; j < count_; ++j)
         // Off-diagonal entries are densities per nm of excitation: a bin integrates STEP nm.
-        m.rows[i][j] = static_cast<float>(
-            f.eval(lo_ + step_ * i, lo_ + step_ * j) * (i == j ? 1.0 : step_));
+        m.rows[i][j] =
+            static_cast<float>(f.eval(lo_ + step_ * i, lo_ + step_ * j) * (i == j ? 1.0 : step_));
     return m;
   }
 

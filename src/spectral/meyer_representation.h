@@ -15,8 +15,8 @@ namespace prisme {
 
 struct MeyerWeights {
   std::array<double, 4> nm;
-  std::array<std::array<double, 4>, 3> toXyz;   // rows X, Y, Z (radiometric XYZ)
-  std::array<std::array<double, 4>, 3> toAc1c2; // Meyer's opponent space
+  std::array<std::array<double, 4>, 3> toXyz;    // rows X, Y, Z (radiometric XYZ)
+  std::array<std::array<double, 4>, 3> toAc1c2;  // Meyer's opponent space
   double rmsTrainingError;  // RMS of the XYZ error / Y over the training signals
 };
 

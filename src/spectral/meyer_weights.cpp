@@ -92,7 +92,8 @@ MeyerWeights derive() {
   // Meyer's opponent space as reported by R. Hall, "Illumination and Color in Computer
   // Generated Imagery" (1989), after Meyer 1988; a secondary source, used only to report
   // AC1C2 weights beside the XYZ ones.
-  const double t[3][3] = {{-0.0177, 1.0090, 0.0073}, {-1.5370, 1.0821, 0.3209}, {0.1946, -0.2045, 0.5264}};
+  const double t[3][3] = {
+      {-0.0177, 1.0090, 0.0073}, {-1.5370, 1.0821, 0.3209}, {0.1946, -0.2045, 0.5264}};
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 4; ++k)
       w.toAc1c2[r][k] = t[r][0] * w.toXyz[0][k] + t[r][1] * w.toXyz[1][k] + t[r][2] * w.toXyz[2][k];

@@ -84,8 +84,9 @@ concept Representation = requires(const R r, const SpectralCurve& curve,
   // throughput in that channel must be multiplied by; the tracer zeroes the others.
   { r.terminateSecondary(wl, 0.5f) } -> std::convertible_to<float>;
   // nullopt with `why` filled in when the representation cannot carry reradiation.
-  { r.projectReradiation(bispectral, std::declval<std::string&>()) }
-      -> std::same_as<std::optional<ChannelMatrix<R::kCapacity>>>;
+  {
+    r.projectReradiation(bispectral, std::declval<std::string&>())
+    } -> std::same_as<std::optional<ChannelMatrix<R::kCapacity>>>;
 };
 
 }  // namespace prisme

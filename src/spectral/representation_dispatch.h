@@ -15,9 +15,9 @@ namespace prisme {
 struct RepresentationSpec {
   enum class Kind { Rgb, Meyer, Hero, Full };
   Kind kind = Kind::Rgb;
-  int heroCount = 4;    // hero:N, 1..16
-  double step = 5.0;    // full:STEP in nm, 1..100
-  bool uv = false;      // full: start at 300 nm instead of 360 nm (scenes with UV light)
+  int heroCount = 4;  // hero:N, 1..16
+  double step = 5.0;  // full:STEP in nm, 1..100
+  bool uv = false;    // full: start at 300 nm instead of 360 nm (scenes with UV light)
 
   // "rgb", "meyer", "hero", "hero:N", "full", "full:STEP"; throws prisme::Error otherwise.
   static RepresentationSpec parse(std::string_view text);

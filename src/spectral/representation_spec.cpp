@@ -8,7 +8,8 @@ namespace prisme {
 RepresentationSpec RepresentationSpec::parse(std::string_view text) {
   RepresentationSpec spec;
   std::string_view head = text.substr(0, text.find(':'));
-  std::string_view arg = text.find(':') == text.npos ? std::string_view() : text.substr(text.find(':') + 1);
+  std::string_view arg =
+      text.find(':') == text.npos ? std::string_view() : text.substr(text.find(':') + 1);
   auto number = [&](double lo, double hi, const char* what) {
     double v = 0.0;
     auto [end, ec] = std::from_chars(arg.data(), arg.data() + arg.size(), v);
@@ -28,7 +29,8 @@ RepresentationSpec RepresentationSpec::parse(std::string_view text) {
     spec.kind = Kind::Hero;
     if (!arg.empty()) {
       double n = number(1, 16, "the wavelength count N of hero:N");
-      if (n != std::floor(n)) throw Error("representation '" + std::string(text) + "': N must be an integer");
+      if (n != std::floor(n))
+        throw Error("representation '" + std::string(text) + "': N must be an integer");
       spec.heroCount = static_cast<int>(n);
     }
   } else if (head == "full") {
@@ -44,10 +46,16 @@ RepresentationSpec RepresentationSpec::parse(std::string_view text) {
 std::string RepresentationSpec::name() const {
   std::ostringstream s;
   switch (kind) {
-    case Kind::Rgb: return "rgb";
-    case Kind::Meyer: return "meyer";
-    case Kind::Hero: s << "hero:" << heroCount; return s.str();
-    case Kind::Full: s << "full:" << step; return s.str();
+    case Kind::Rgb:
+      return "rgb";
+    case Kind::Meyer:
+      return "meyer";
+    case Kind::Hero:
+      s << "hero:" << heroCount;
+      return s.str();
+    case Kind::Full:
+      s << "full:" << step;
+      return s.str();
   }
   return "?";
 }

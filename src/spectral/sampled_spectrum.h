@@ -20,27 +20,35 @@ struct SampledSpectrum {
   float& operator[](int i) { return c[i]; }
   float operator[](int i) const { return c[i]; }
 
-#define PRISME_SPECTRUM_OP(op)                                                   \
-  SampledSpectrum& operator op##=(const SampledSpectrum& o) {                    \
-    for (int i = 0; i < N; ++i) c[i] op## = o.c[i];                              \
-    return *this;                                                                \
-  }                                                                              \
-  SampledSpectrum& operator op##=(float s) {                                     \
-    for (int i = 0; i < N; ++i) c[i] op## = s;                                   \
-    return *this;                                                                \
-  }                                                                              \
+#define PRISME_SPECTRUM_OP(op)                                                      \
+  SampledSpectrum& operator op##=(const SampledSpectrum& o) {                       \
+    for (int i = 0; i < N; ++i) c[i] op## = o.c[i];                                 \
+    return *this;                                                                   \
+  }                                                                                 \
+  SampledSpectrum& operator op##=(float s) {                                        \
+    for (int i = 0; i < N; ++i) c[i] op## = s;                                      \
+    return *this;                                                                   \
+  }                                                                                 \
   friend SampledSpectrum operator op(SampledSpectrum a, const SampledSpectrum& b) { \
-    return a op## = b;                                                           \
-  }                                                                              \
-  friend SampledSpectrum operator op(SampledSpectrum a, float s) { return a op## = s; }
+    return a op## = b;                                                              \
+  }                                                                                 \
+  friend SampledSpectrum operator op(SampledSpectrum a, float s) {                  \
+    return a op## = s;                                                              \
+  }
   PRISME_SPECTRUM_OP(+)
   PRISME_SPECTRUM_OP(-)
   PRISME_SPECTRUM_OP(*)
 #undef PRISME_SPECTRUM_OP
 
-  friend SampledSpectrum operator*(float s, SampledSpectrum a) { return a *= s; }
-  SampledSpectrum& operator/=(float s) { return *this *= (1.0f / s); }
-  friend SampledSpectrum operator/(SampledSpectrum a, float s) { return a /= s; }
+  friend SampledSpectrum operator*(float s, SampledSpectrum a) {
+    return a *= s;
+  }
+  SampledSpectrum& operator/=(float s) {
+    return *this *= (1.0f / s);
+  }
+  friend SampledSpectrum operator/(SampledSpectrum a, float s) {
+    return a /= s;
+  }
 
   // this += a * b * c * s in one pass (the next-event estimation update of a path).
   void addProduct(const SampledSpectrum& a, const SampledSpectrum& b, const SampledSpectrum& d,

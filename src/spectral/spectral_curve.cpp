@@ -55,7 +55,9 @@ BlackbodyCurve::BlackbodyCurve(double kelvin) : kelvin_(kelvin) {
   normalisation_ = 1.0 / planck(peakNm, kelvin);
 }
 
-double BlackbodyCurve::eval(double nm) const { return planck(nm, kelvin_) * normalisation_; }
+double BlackbodyCurve::eval(double nm) const {
+  return planck(nm, kelvin_) * normalisation_;
+}
 
 std::string BlackbodyCurve::describe() const {
   std::ostringstream s;
@@ -77,7 +79,8 @@ std::optional<Vec3d> ScaledCurve::sourceRgb() const {
 GridCurve::GridCurve(CurvePtr base) : base_(std::move(base)) {
   int n = static_cast<int>(std::lround((kLambdaMax - kLambdaMinUv) / kStep));
   values_.resize(static_cast<size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) values_[i] = static_cast<float>(base_->eval(kLambdaMinUv + kStep * i));
+  for (int i = 0; i <= n; ++i)
+    values_[i] = static_cast<float>(base_->eval(kLambdaMinUv + kStep * i));
 }
 
 CurvePtr makeFastCurve(const CurvePtr& curve) {

@@ -42,9 +42,7 @@ class ConstantCurve final : public SpectralCurve {
   double eval(double) const override { return value_; }
   std::string describe() const override;
   double maxValue() const override { return value_; }
-  std::optional<std::vector<double>> linearKnots() const override {
-    return std::vector<double>{};
-  }
+  std::optional<std::vector<double>> linearKnots() const override { return std::vector<double>{}; }
 
  private:
   double value_;

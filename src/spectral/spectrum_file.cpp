@@ -92,7 +92,8 @@ SpectrumTable parseSpectrumTable(std::string_view text, const std::string& fileN
       if (!std::isfinite(v)) fail(f.column, quoted("value ", f.text, " is not finite"));
       numbers.push_back(v);
     }
-    if (numbers.size() < 2) fail(static_cast<int>(line.size()) + 1, "missing value after the wavelength");
+    if (numbers.size() < 2)
+      fail(static_cast<int>(line.size()) + 1, "missing value after the wavelength");
     if (table.wavelengths.empty()) {
       expectedValues = table.columnNames.empty() ? numbers.size() - 1 : table.columnNames.size();
       table.columns.assign(expectedValues, {});
@@ -100,20 +101,23 @@ SpectrumTable parseSpectrumTable(std::string_view text, const std::string& fileN
     if (numbers.size() - 1 != expectedValues) {
       int column = numbers.size() - 1 < expectedValues ? static_cast<int>(line.size()) + 1
                                                        : fields[expectedValues + 1].column;
-      fail(column, "expected " + std::to_string(expectedValues) + " value(s) after the wavelength, found " +
+      fail(column, "expected " + std::to_string(expectedValues) +
+                       " value(s) after the wavelength, found " +
                        std::to_string(numbers.size() - 1));
     }
-    if (numbers[0] < 0.0) fail(fields[0].column, "negative wavelength " + std::string(fields[0].text));
+    if (numbers[0] < 0.0)
+      fail(fields[0].column, "negative wavelength " + std::string(fields[0].text));
     if (!table.wavelengths.empty() && numbers[0] <= table.wavelengths.back()) {
       std::ostringstream m;
-      m << "wavelength " << numbers[0] << " nm does not increase (previous " << table.wavelengths.back()
-        << " nm)";
+      m << "wavelength " << numbers[0] << " nm does not increase (previous "
+        << table.wavelengths.back() << " nm)";
       fail(fields[0].column, m.str());
     }
     table.wavelengths.push_back(numbers[0]);
     for (size_t c = 0; c < expectedValues; ++c) table.columns[c].push_back(numbers[c + 1]);
   }
-  if (table.wavelengths.empty()) throw Error(SourceLocation{fileName, 0, 0}, "no spectral data in file");
+  if (table.wavelengths.empty())
+    throw Error(SourceLocation{fileName, 0, 0}, "no spectral data in file");
   return table;
 }
 

@@ -12,7 +12,8 @@ namespace {
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return out;
 }
 
@@ -33,7 +34,9 @@ const std::map<std::string, SpectrumTable>& tables() {
 
 }  // namespace
 
-bool hasNamedSpectrum(std::string_view name) { return tables().count(lower(name)) > 0; }
+bool hasNamedSpectrum(std::string_view name) {
+  return tables().count(lower(name)) > 0;
+}
 
 std::vector<std::string> namedSpectrumList() {
   std::vector<std::string> names;

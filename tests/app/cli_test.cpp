@@ -130,7 +130,8 @@ TEST_F(Cli, UvLightExtendsTheSpectralChannelsDownTo300nm) {
   text.replace(text.find("\"d65\""), 5, "\"blacklight_365\"");
   std::string scene = write("uv.json", text);
   std::string exr = (dir_ / "uv.exr").string();
-  CommandResult r = runPrisme("render " + scene + " -q --no-png --repr full:10 --spectral -o " + exr);
+  CommandResult r =
+      runPrisme("render " + scene + " -q --no-png --repr full:10 --spectral -o " + exr);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   prisme::ExrImage img = prisme::readExr(exr);
   int spectral = 0;
@@ -148,12 +149,19 @@ TEST_F(Cli, SameSeedWithOneAndTwoThreadsGivesBitIdenticalPixels) {
   std::string scene = write("tiny.json", kTinyScene);
   for (const char* repr : {"rgb", "hero:4"}) {
     std::string a = (dir_ / "a.exr").string(), b = (dir_ / "b.exr").string();
-    ASSERT_EQ(runPrisme("render " + scene + " -q --no-png --threads 1 --seed 5 --repr " + repr + " -o " + a).exitCode, 0);
-    ASSERT_EQ(runPrisme("render " + scene + " -q --no-png --threads 2 --seed 5 --repr " + repr + " -o " + b).exitCode, 0);
+    ASSERT_EQ(runPrisme("render " + scene + " -q --no-png --threads 1 --seed 5 --repr " + repr +
+                        " -o " + a)
+                  .exitCode,
+              0);
+    ASSERT_EQ(runPrisme("render " + scene + " -q --no-png --threads 2 --seed 5 --repr " + repr +
+                        " -o " + b)
+                  .exitCode,
+              0);
     prisme::ExrImage ia = prisme::readExr(a), ib = prisme::readExr(b);
     ASSERT_EQ(ia.channelNames, ib.channelNames);
     // Everything but the render time, which is metadata, must be identical bit for bit.
-    for (size_t c = 0; c < ia.channels.size(); ++c) EXPECT_EQ(ia.channels[c], ib.channels[c]) << repr;
+    for (size_t c = 0; c < ia.channels.size(); ++c)
+      EXPECT_EQ(ia.channels[c], ib.channels[c]) << repr;
   }
 }
 

@@ -81,8 +81,7 @@ TEST_P(WhiteFurnace, LambertSphereInUniformLightHasTheAnalyticRadiance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRepresentation, WhiteFurnace,
-                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"),
-                         [](const auto& p) {
+                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"), [](const auto& p) {
                            std::string n = p.param;
                            for (char& c : n)
                              if (c == ':') c = '_';

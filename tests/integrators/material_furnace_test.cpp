@@ -9,7 +9,9 @@
 namespace prisme {
 namespace {
 
-CurvePtr constant(double v) { return std::make_shared<ConstantCurve>(v); }
+CurvePtr constant(double v) {
+  return std::make_shared<ConstantCurve>(v);
+}
 
 struct Case {
   const char* name;
@@ -37,17 +39,21 @@ std::vector<Case> cases() {
     m.ks = constant(1.0);
     m.exponent = 1e5f;
   });
-  add("phong_classic", MaterialType::PhongClassic, [](MaterialDescription& m) {
-    m.kd = constant(0.5);
-    m.ks = constant(0.5);
-    m.exponent = 10;
-  }, false);
+  add(
+      "phong_classic", MaterialType::PhongClassic,
+      [](MaterialDescription& m) {
+        m.kd = constant(0.5);
+        m.ks = constant(0.5);
+        m.exponent = 10;
+      },
+      false);
   add("blinn_phong", MaterialType::BlinnPhong, [](MaterialDescription& m) {
     m.kd = constant(0.5);
     m.ks = constant(0.5);
     m.exponent = 50;
   });
-  add("mirror", MaterialType::Mirror, [](MaterialDescription& m) { m.reflectance = constant(1.0); });
+  add("mirror", MaterialType::Mirror,
+      [](MaterialDescription& m) { m.reflectance = constant(1.0); });
   add("glass", MaterialType::Dielectric, [](MaterialDescription& m) { m.eta = constant(1.5); });
   add("bk7_dispersive", MaterialType::Dielectric, [](MaterialDescription& m) {
     m.eta = glassBk7();

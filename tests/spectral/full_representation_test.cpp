@@ -133,9 +133,10 @@ TEST(RepresentationSpec, ParsesTheFourFormsAndRejectsOthersWithAMessage) {
 }
 
 TEST(RepresentationDispatch, InstantiatesTheRightRepresentationForEveryName) {
-  for (const char* name : {"rgb", "meyer", "hero:1", "hero:3", "hero:16", "full:40", "full:5", "full:1"}) {
-    std::string got = withRepresentation(RepresentationSpec::parse(name),
-                                         [](const auto& r) { return r.name(); });
+  for (const char* name :
+       {"rgb", "meyer", "hero:1", "hero:3", "hero:16", "full:40", "full:5", "full:1"}) {
+    std::string got =
+        withRepresentation(RepresentationSpec::parse(name), [](const auto& r) { return r.name(); });
     EXPECT_EQ(got, name);
   }
 }

@@ -10,7 +10,8 @@ namespace {
 
 TEST(VisibleWavelengthWarp, PdfIntegratesToOneOverTheVisibleRange) {
   double sum = 0.0;
-  for (double nm = 360.0; nm < 830.0; nm += 0.01) sum += visibleWavelengthPdf(static_cast<float>(nm + 0.005)) * 0.01;
+  for (double nm = 360.0; nm < 830.0; nm += 0.01)
+    sum += visibleWavelengthPdf(static_cast<float>(nm + 0.005)) * 0.01;
   EXPECT_NEAR(sum, 1.0, 2e-3);
 }
 

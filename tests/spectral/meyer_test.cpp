@@ -1,9 +1,9 @@
 // Meyer's four-sample representation: the derived weights and their documented error.
 #include <gtest/gtest.h>
 
+#include "spectral/cie.h"
 #include "spectral/ciede2000.h"
 #include "spectral/colorimetry.h"
-#include "spectral/cie.h"
 #include "spectral/meyer_representation.h"
 #include "spectral/spectrum_library.h"
 
@@ -26,7 +26,8 @@ class Gaussian final : public SpectralCurve {
 TEST(Meyer, FlatSpectrumHasEqualEnergyChromaticity) {
   MeyerRepresentation meyer;
   auto wl = meyer.sampleWavelengths(0.5f);
-  color::Xyy xyy = color::xyzToXyy(meyer.toXyz(meyer.project(ConstantCurve(0.7), CurveRole::Emission, wl), wl));
+  color::Xyy xyy =
+      color::xyzToXyy(meyer.toXyz(meyer.project(ConstantCurve(0.7), CurveRole::Emission, wl), wl));
   EXPECT_NEAR(xyy.x, 1.0 / 3.0, 1e-3);
   EXPECT_NEAR(xyy.y, 1.0 / 3.0, 1e-3);
   EXPECT_NEAR(xyy.Y, 0.7, 1e-3);
