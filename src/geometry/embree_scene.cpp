@@ -180,9 +180,10 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   return r.tfar < 0.0f;
 }
 
-SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit) const {
-  const State::Shape& shape = s_->shapes.at(hit.shapeId);
-  if (shape.kind == ShapeKind::Mesh) return meshInteraction(*shape.mesh, ray, hit);
+SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
+                                            bool withTangents) const {
+  const State::Shape& shape = s_->shapes[hit.shapeId];
+  if (shape.kind == ShapeKind::Mesh) return meshInteraction(*shape.mesh, ray, hit, withTangents);
 
   SurfaceInteraction si;
   const Sphere& s = shape.sphere;
@@ -204,7 +205,7 @@ SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit) cons
 }
 
 SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray& ray,
-                                                const Hit& hit) const {
+                                                const Hit& hit, bool withTangents) const {
   SurfaceInteraction si;
   const glm::uvec3 tri = m.indices[hit.primId];
   const float b1 = hit.u, b2 = hit.v, b0 = 1.0f - b1 - b2;
@@ -229,8 +230,15 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray
     }
   }
 
-  Vec2 duv1(1.0f, 0.0f), duv2(0.0f, 1.0f);  // without uvs, uv = barycentrics
+  si.t = hit.t;
+  si.shapeId = hit.shapeId;
+  si.primId = hit.primId;
   si.uv = Vec2(b1, b2);
+  if (!withTangents) {
+    si.dpdu = fallbackTangent(si.ng);
+    return si;
+  }
+  Vec2 duv1(1.0f, 0.0f), duv2(0.0f, 1.0f);  // without uvs, uv = barycentrics
   if (!m.uvs.empty()) {
     const Vec2 &t0 = m.uvs[tri.x], &t1 = m.uvs[tri.y], &t2 = m.uvs[tri.z];
     si.uv = b0 * t0 + b1 * t1 + b2 * t2;
@@ -241,9 +249,6 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray
   si.dpdu = (duv2.y * dp1 - duv1.y * dp2) / det;
   if (!(std::abs(det) > 1e-20f) || !isFinite(si.dpdu) || glm::dot(si.dpdu, si.dpdu) == 0.0f)
     si.dpdu = fallbackTangent(si.ng);
-  si.t = hit.t;
-  si.shapeId = hit.shapeId;
-  si.primId = hit.primId;
   return si;
 }
 

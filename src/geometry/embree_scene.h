@@ -58,7 +58,9 @@ class EmbreeScene {
 
   bool intersect(const Ray& ray, Hit& hit) const;  // closest hit in [tMin, tMax]
   bool occluded(const Ray& ray) const;             // any hit in [tMin, tMax]
-  SurfaceInteraction interaction(const Ray& ray, const Hit& hit) const;
+  // withTangents = false skips the uv and dpdu computation of meshes (dpdu is then an
+  // arbitrary tangent): for isotropic, untextured shading, which is most hits.
+  SurfaceInteraction interaction(const Ray& ray, const Hit& hit, bool withTangents = true) const;
 
   RTCScene handle() const;  // for benchmarks that call rtcIntersect1 themselves
   RTCDevice device() const;
@@ -72,7 +74,8 @@ class EmbreeScene {
   struct State;
   uint32_t attachMesh(std::unique_ptr<TriangleMesh> mesh);
   uint32_t attachGeometry(RTCGeometry geom, const char* during);
-  SurfaceInteraction meshInteraction(const TriangleMesh& m, const Ray& ray, const Hit& hit) const;
+  SurfaceInteraction meshInteraction(const TriangleMesh& m, const Ray& ray, const Hit& hit,
+                                     bool withTangents) const;
   std::unique_ptr<State> s_;
 };
 

@@ -62,7 +62,10 @@ class PathTracer {
         }
         break;
       }
-      SurfaceInteraction si = embree.interaction(ray, hit);
+      // Tangents (uv, dpdu) only for anisotropic materials: the others shade with Frame(ns).
+      int hitMaterial = s_.shapeMaterial[hit.shapeId];
+      bool tangents = hitMaterial >= 0 && s_.materials[hitMaterial].anisotropic();
+      SurfaceInteraction si = embree.interaction(ray, hit, tangents);
       Vec3 wo = -ray.direction;
       int lightIndex = s_.shapeLight[si.shapeId];
       if (lightIndex >= 0) {
