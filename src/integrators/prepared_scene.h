@@ -75,23 +75,21 @@ struct PreparedScene {
       }
       lights.push_back(l);
     }
+    // Shares proportional to power; lights with no visible power still get a small one:
+    // a UV lamp has zero Y but matters once fluorescence converts it.
     double total = 0.0;
     for (double p : power) total += std::max(p, 0.0);
-    double run = 0.0;
-    for (double p : power) {
-      // Lights with no visible power still get a small share: a UV lamp has zero Y but
-      // matters once fluorescence converts it.
-      double share = total > 0.0 ? std::max(p, 0.0) / total : 1.0 / power.size();
-      if (share == 0.0) share = 1e-3;
-      lightPmf.push_back(static_cast<float>(share));
-      run += share;
-    }
-    run = 0.0;
+    std::vector<double> share;
     double sum = 0.0;
-    for (float p : lightPmf) sum += p;
-    for (float& p : lightPmf) {
-      p = static_cast<float>(p / sum);
-      run += p;
+    for (double p : power) {
+      double x = total > 0.0 ? std::max(p, 0.0) / total : 1.0 / power.size();
+      share.push_back(x == 0.0 ? 1e-3 : x);
+      sum += share.back();
+    }
+    double run = 0.0;
+    for (double x : share) {
+      lightPmf.push_back(static_cast<float>(x / sum));
+      run += x / sum;
       lightCdf.push_back(static_cast<float>(run));
     }
     if (!lightCdf.empty()) lightCdf.back() = 1.0f;

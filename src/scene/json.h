@@ -41,6 +41,8 @@ class Value {
   int line() const { return line_; }
   int column() const { return column_; }
   const Document* doc() const { return doc_; }
+  // file:line:column of the value, for descriptions that report problems after parsing.
+  SourceLocation location() const;
 
   // Each accessor throws a located Error naming the expected and the actual type.
   bool asBool() const;

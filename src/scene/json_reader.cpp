@@ -13,6 +13,11 @@
 #include <iterator>
 
 namespace prisme::json {
+
+SourceLocation Value::location() const {
+  return SourceLocation{doc_ ? doc_->fileName() : "", line_, column_};
+}
+
 namespace {
 
 std::string formatNumber(double x) {

@@ -73,16 +73,13 @@ void parseSpot(json::ObjectReader& r, LightDescription& light) {
 }  // namespace
 
 LightDescription parseLight(const json::Value& value, size_t index) {
-  const json::Value* peek = value.isObject() ? value.find("type") : nullptr;
-  std::string what = "light " + std::to_string(index);
-  if (peek && peek->isString()) what += " (" + peek->asString() + ")";
+  std::string what = listItemName(value, "light", index);
 
   json::ObjectReader r(value, what);
   const json::Value& typeValue = r.required("type");
   std::string type = r.requiredString("type");
   LightDescription light;
-  light.where =
-      SourceLocation{value.doc() ? value.doc()->fileName() : "", value.line(), value.column()};
+  light.where = value.location();
   if (type == "point")
     declareKeys(r, {"position", "intensity", "scale"});
   else if (type == "spot")

@@ -424,8 +424,7 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
   json::ObjectReader r(value, what);
   MaterialDescription m;
   m.name = name;
-  m.where =
-      SourceLocation{value.doc() ? value.doc()->fileName() : "", value.line(), value.column()};
+  m.where = value.location();
   const json::Value& typeValue = r.required("type");
   std::string type = r.requiredString("type");
   if (type == "lambert") {

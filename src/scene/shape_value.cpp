@@ -23,10 +23,6 @@ std::string formatNumber(double x) {
   return s.str();
 }
 
-SourceLocation locationOf(const json::Value& v) {
-  return SourceLocation{v.doc() ? v.doc()->fileName() : "", v.line(), v.column()};
-}
-
 std::vector<Vec3> parseVec3List(const json::Value& list, const std::string& what) {
   if (!list.isArray() || list.size() == 0)
     throw list.error("expected a non-empty array of [x, y, z] points for " + what);
@@ -141,16 +137,13 @@ EmissionDescription parseEmission(const json::Value& value) {
 
 ShapeDescription parseShape(const json::Value& value, size_t index,
                             const std::vector<MaterialDescription>& materials) {
-  // The type goes into every message about this shape, so it is peeked before reading.
-  const json::Value* peek = value.isObject() ? value.find("type") : nullptr;
-  std::string what = "shape " + std::to_string(index);
-  if (peek && peek->isString()) what += " (" + peek->asString() + ")";
+  std::string what = listItemName(value, "shape", index);
 
   json::ObjectReader r(value, what);
   const json::Value& typeValue = r.required("type");
   std::string type = r.requiredString("type");
   ShapeDescription shape;
-  shape.where = locationOf(value);
+  shape.where = value.location();
   auto allow = [&r](std::initializer_list<std::string_view> keys) {
     for (std::string_view key : keys) r.optional(key);
   };

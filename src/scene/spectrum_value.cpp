@@ -256,6 +256,13 @@ std::string displayPath(const std::filesystem::path& path) {
   return (ec ? path : absolute).lexically_normal().string();
 }
 
+std::string listItemName(const json::Value& item, std::string_view kind, size_t index) {
+  const json::Value* type = item.isObject() ? item.find("type") : nullptr;
+  std::string name = std::string(kind) + " " + std::to_string(index);
+  if (type && type->isString()) name += " (" + type->asString() + ")";
+  return name;
+}
+
 void declareKeys(json::ObjectReader& reader, std::initializer_list<std::string_view> keys) {
   for (std::string_view key : keys) reader.optional(key);
   reader.finish();

@@ -43,4 +43,8 @@ Error referencedFrom(const std::exception& error, const json::Value& at);
 // ("kD") is reported as an unknown key with a suggestion rather than as a missing "kd".
 void declareKeys(json::ObjectReader& reader, std::initializer_list<std::string_view> keys);
 
+// "shape 3 (quad)": the item's kind and index, with its "type" when it has one, so that
+// every message about it says which one is meant (peeked before the schema is read).
+std::string listItemName(const json::Value& item, std::string_view kind, size_t index);
+
 }  // namespace prisme

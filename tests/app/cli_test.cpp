@@ -29,6 +29,18 @@ CommandResult runPrisme(const std::string& args) {
   return {WEXITSTATUS(status), out};
 }
 
+// How many Fichet spectral channels an EXR has, and the shortest wavelength among them.
+std::pair<int, double> spectralChannels(const prisme::ExrImage& img) {
+  int count = 0;
+  double lowest = 1e9;
+  for (const std::string& name : img.channelNames)
+    if (auto nm = prisme::parseSpectralChannel(name)) {
+      ++count;
+      lowest = std::min(lowest, *nm);
+    }
+  return {count, lowest};
+}
+
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -112,13 +124,7 @@ TEST_F(Cli, RenderWritesExrWithMetadataAndSpectralChannelsAndAPng) {
   EXPECT_EQ(img.stringAttributes.at("spectralLayoutVersion"), "1.0");
   EXPECT_TRUE(img.stringAttributes.count("prisme:renderSeconds"));
   EXPECT_NE(img.stringAttributes.at("prisme:scene").find("tiny.json"), std::string::npos);
-  int spectral = 0;
-  double lowest = 1e9;
-  for (const std::string& name : img.channelNames)
-    if (auto nm = prisme::parseSpectralChannel(name)) {
-      ++spectral;
-      lowest = std::min(lowest, *nm);
-    }
+  auto [spectral, lowest] = spectralChannels(img);
   // full:10 over 360-830 nm: 48 bins (D65's UV share is below the UV-light threshold).
   EXPECT_NEAR(lowest, 360.0, 1e-6);
   EXPECT_EQ(spectral, 48);
@@ -134,13 +140,7 @@ TEST_F(Cli, UvLightExtendsTheSpectralChannelsDownTo300nm) {
       runPrisme("render " + scene + " -q --no-png --repr full:10 --spectral -o " + exr);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   prisme::ExrImage img = prisme::readExr(exr);
-  int spectral = 0;
-  double lowest = 1e9;
-  for (const std::string& name : img.channelNames)
-    if (auto nm = prisme::parseSpectralChannel(name)) {
-      ++spectral;
-      lowest = std::min(lowest, *nm);
-    }
+  auto [spectral, lowest] = spectralChannels(img);
   EXPECT_NEAR(lowest, 300.0, 1e-6);
   EXPECT_EQ(spectral, 54);
 }

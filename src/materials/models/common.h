@@ -8,6 +8,7 @@
 
 #include "core/frame.h"
 #include "core/math.h"
+#include "core/warp.h"
 #include "materials/bsdf_sample.h"
 
 namespace prisme::models {
@@ -108,15 +109,22 @@ std::optional<BsdfSample<N>> makeDeltaSample(const Vec3& wi, const SampledSpectr
 }
 
 // The shared face of the two-lobe half-vector models (Cook-Torrance, Ward): a diffuse
-// lobe kd plus a glossy lobe ks around the half vector. The model provides kd, ks,
-// isSpecular(), evalCosWith(wo, wi, h) and pdfWith(wi, h); this adds lobes, evalCos and pdf.
+// lobe kd plus a glossy lobe ks around the half vector, whose microfacet normals follow a
+// (floored) Beckmann distribution. The model provides kd, ks, alphaX, alphaY,
+// distribution(), evalCosWith(wo, wi, h), pdfWith(wi, h) and specularLimit(wo) (the
+// reflectance of the delta lobe that replaces the glossy one below the roughness
+// threshold); this adds isSpecular, lobes, evalCos, pdf and sample.
 template <class Model, int N>
 struct DiffuseAndHalfVectorLobes {
+  bool isSpecular() const {
+    return std::max(self().alphaX, self().alphaY) < kSpecularRoughnessThreshold;
+  }
+
   uint32_t lobes() const {
     const Model& m = self();
     uint32_t f = kLobeNone;
     if (!m.kd.isZero()) f |= kLobeReflection | kLobeDiffuse;
-    if (!m.ks.isZero()) f |= kLobeReflection | (m.isSpecular() ? kLobeSpecular : kLobeGlossy);
+    if (!m.ks.isZero()) f |= kLobeReflection | (isSpecular() ? kLobeSpecular : kLobeGlossy);
     return f;
   }
 
@@ -130,6 +138,26 @@ struct DiffuseAndHalfVectorLobes {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
     auto h = halfVector(wo, wi);
     return self().pdfWith(wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
+  }
+
+  std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
+    const Model& m = self();
+    if (wo.z <= 0.0f || lobes() == kLobeNone) return std::nullopt;
+    float ps = specularSelectProbability(m.kd, m.ks);
+    if (uLobe >= ps) {
+      Vec3 wi = warp::squareToCosineHemisphere(u);
+      return makeSample<N>(wi, evalCos(wo, wi), pdf(wo, wi), kLobeReflection | kLobeDiffuse);
+    }
+    if (isSpecular())
+      return makeDeltaSample<N>(reflectZ(wo), m.specularLimit(wo) / ps, ps, kLobeReflection);
+    Vec3 h = m.distribution().sampleNormal(u);
+    if (glm::dot(wo, h) <= 0.0f) return std::nullopt;
+    Vec3 wi = reflectAbout(wo, h);
+    if (wi.z <= 0.0f) return std::nullopt;
+    // With the sampled h rather than one rebuilt from wo + wi (see BlinnPhong::sample).
+    HalfVector hv{h, glm::dot(wo, h)};
+    return makeSample<N>(wi, m.evalCosWith(wo, wi, hv), m.pdfWith(wi, hv),
+                         kLobeReflection | kLobeGlossy);
   }
 
  private:

@@ -55,33 +55,16 @@ struct CookTorrance : DiffuseAndHalfVectorLobes<CookTorrance<N>, N> {
   FresnelTerm<N> fresnel{};
   MicrofacetG g = MicrofacetG::Smith;
 
-  bool isSpecular() const { return std::max(alphaX, alphaY) < kSpecularRoughnessThreshold; }
-
   using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::lobes;
   using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::evalCos;
   using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::pdf;
-
-  std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
-    if (wo.z <= 0.0f || lobes() == kLobeNone) return std::nullopt;
-    float ps = specularSelectProbability(kd, ks);
-    if (uLobe >= ps) {
-      Vec3 wi = warp::squareToCosineHemisphere(u);
-      return makeSample<N>(wi, evalCos(wo, wi), pdf(wo, wi), kLobeReflection | kLobeDiffuse);
-    }
-    if (isSpecular())
-      return makeDeltaSample<N>(reflectZ(wo), ks * fresnel(wo.z) / ps, ps, kLobeReflection);
-    Vec3 h = distribution().sampleNormal(u);
-    if (glm::dot(wo, h) <= 0.0f) return std::nullopt;
-    Vec3 wi = reflectAbout(wo, h);
-    if (wi.z <= 0.0f) return std::nullopt;
-    // With the sampled h rather than one rebuilt from wo + wi (see BlinnPhong::sample).
-    HalfVector hv{h, glm::dot(wo, h)};
-    return makeSample<N>(wi, evalCosWith(wo, wi, hv), pdfWith(wi, hv),
-                         kLobeReflection | kLobeGlossy);
-  }
+  using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::sample;
+  using DiffuseAndHalfVectorLobes<CookTorrance<N>, N>::isSpecular;
 
  private:
   friend struct DiffuseAndHalfVectorLobes<CookTorrance<N>, N>;
+  // The delta lobe below the roughness threshold: a mirror with the Fresnel factor.
+  Spectrum specularLimit(const Vec3& wo) const { return ks * fresnel(wo.z); }
   Beckmann distribution() const {
     // One axis below the threshold while the other is rough: floor it (models/common.h).
     return Beckmann(std::max(alphaX, kSpecularRoughnessThreshold),
