@@ -6,7 +6,7 @@
 //
 // A Bsdf is built per hit by its material, with the parameters already turned into the
 // representation's channel values, so the reflection maths never sees wavelengths. It is a
-// weighted sum of up to four models (a mix, possibly nested, is flattened): the seed's
+// weighted sum of up to four models (a mix, possibly nested, is flattened): the lecture's
 // "sum of terms" is one material.
 #include <array>
 #include <new>
@@ -61,13 +61,16 @@ class Bsdf {
   }
   void updateLobes() {
     lobes_ = kLobeNone;
-    for (int i = 0; i < count_; ++i)
+    for (int i = 0; i < count_; ++i) {
+      componentLobes_[i] = kLobeNone;
       std::visit(
           [&](const auto& m) {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
-              lobes_ |= m.lobes();
+              componentLobes_[i] = m.lobes();
           },
           components_[i].model);
+      lobes_ |= componentLobes_[i];
+    }
   }
   // Appends another BSDF's components scaled by `weight` (mixes).
   void addAll(const Bsdf& other, float weight) {
@@ -109,16 +112,20 @@ class Bsdf {
     return f;
   }
 
+  // The density of sample()'s non-delta directions: Σ (w_i / Σw) pdf_i. A component without
+  // diffuse or glossy lobes contributes none, whatever its model's pdf() says (Lambert with
+  // kd = 0 samples nothing but would report cos θ/π).
   float pdf(const Vec3& wo, const Vec3& wi) const {
     float p = 0.0f, total = 0.0f;
     for (int i = 0; i < count_; ++i) total += weights_[i];
     for (int i = 0; i < count_; ++i)
-      std::visit(
-          [&](const auto& m) {
-            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
-              p += m.pdf(wo, wi) * (weights_[i] / total);
-          },
-          components_[i].model);
+      if (componentLobes_[i] & (kLobeDiffuse | kLobeGlossy))
+        std::visit(
+            [&](const auto& m) {
+              if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+                p += m.pdf(wo, wi) * (weights_[i] / total);
+            },
+            components_[i].model);
     return p;
   }
 
@@ -181,6 +188,7 @@ class Bsdf {
                 std::is_trivially_destructible_v<BsdfModel<N>>);
   std::array<Slot, kMaxComponents> components_;
   std::array<float, kMaxComponents> weights_{};
+  std::array<uint32_t, kMaxComponents> componentLobes_{};  // set by updateLobes()
   int count_ = 0;
   uint32_t lobes_ = kLobeNone;
 };

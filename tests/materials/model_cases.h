@@ -251,7 +251,7 @@ inline std::vector<std::pair<float, float>> beckmannSamplingAlphas() {
 }
 
 // Šidák family: every chi-square test in the suite that is expected to pass (the models,
-// Beckmann sampling, and the three control runs of chi_square_test.cpp).
+// the mixes, Beckmann sampling, and the three control runs of chi_square_test.cpp).
 struct SamplingParam {
   ModelCase model;
   float cosTheta;
@@ -268,8 +268,12 @@ inline std::vector<SamplingParam> samplingParams() {
   return v;
 }
 
+// The chi-square tests of the mixes (mixSamplingParams() in mix_cases.h, which checks this
+// count in bsdf_mix_test.cpp).
+inline constexpr int kMixChiSquareTests = 30;
+
 inline int chiSquareFamilySize() {
-  return int(samplingParams().size() + beckmannSamplingAlphas().size() + 3);
+  return int(samplingParams().size() + beckmannSamplingAlphas().size() + 3) + kMixChiSquareTests;
 }
 
 }  // namespace prisme::testcases
