@@ -1,5 +1,7 @@
 // Renderer throughput against Embree's own ceiling, and the cost of each colour
-// representation relative to rgb. A plain program rather than Google Benchmark: what
+// representation relative to rgb. Each ray kind is priced by its own raw Embree call on
+// rays of that kind: camera and extension rays by rtcIntersect1, shadow rays by
+// rtcOccluded1, as the path tracer traces them. A plain program rather than Google Benchmark: what
 // matters are ratios of figures measured side by side in one run, and on a shared, noisy
 // machine they are only meaningful when the two sides are interleaved round by round and
 // summarised by the median of the per-round ratios.
@@ -99,7 +101,7 @@ std::string fmt(const char* format, double v) {
 }
 
 std::string mrays(double raysPerSecond) {
-  return fmt("%.2f", raysPerSecond * 1e-6) + " M/s";
+  return fmt("%.1f", raysPerSecond * 1e-6) + " M rays/s";
 }
 
 // --- scenes -------------------------------------------------------------------------------
@@ -347,9 +349,13 @@ struct ThroughputResult {
   int spp = 0;
   double buildSeconds = 0.0;
   double raysPerSample = 0.0;
+  double cameraRays = 0, extensionRays = 0, shadowRays = 0;  // per render
   double cameraShare = 0, extensionShare = 0, shadowShare = 0;
-  std::vector<double> renderer, rawCamera, rawSecondary, rawShadow, rawMix;
-  std::vector<double> ratio, ratioCpu, ratioStrict;
+  // Per round: renderer rays/s and render time; raw rate of each kind; the time raw Embree
+  // needs for the render's own rays, each kind at its own rate, and the same mix priced as
+  // in earlier reports (shadow rays at the rtcIntersect1 rate of cosine rays).
+  std::vector<double> renderer, rendererSeconds, rawCamera, rawSecondary, rawShadow;
+  std::vector<double> rawSeconds, rawMix, ratio, ratioCpu, ratioIntersectOnly;
   double meanY = 0.0;
 };
 
@@ -376,28 +382,30 @@ ThroughputResult measureThroughput(const std::string& name, const SceneDescripti
     Rate rsh = rays.shadow.empty() ? rs : rawRate(handle, rays.shadow, true, repShadow);
     const PathStats& st = r.result.stats;
     double total = double(st.rays());
-    t.cameraShare = st.cameraRays / total;
-    t.extensionShare = st.extensionRays / total;
-    t.shadowShare = st.shadowRays / total;
+    t.cameraRays = double(st.cameraRays);
+    t.extensionRays = double(st.extensionRays);
+    t.shadowRays = double(st.shadowRays);
+    t.cameraShare = t.cameraRays / total;
+    t.extensionShare = t.extensionRays / total;
+    t.shadowShare = t.shadowRays / total;
     t.raysPerSample = total / (double(scene.camera.width) * scene.camera.height * t.spp);
-    // Time per ray of the renderer's own mix: camera rays at the camera rate, every other
-    // ray at the rate of cosine rays from first hits (the definition the target is set
-    // against), or, stricter, shadow rays at the rtcOccluded1 rate the renderer pays.
-    auto mix = [&](double cam, double sec) {
-      return 1.0 / (t.cameraShare / cam + (1.0 - t.cameraShare) / sec);
+    // The time bare Embree needs for the rays this render traced, each kind priced by its
+    // own call: camera and extension rays by rtcIntersect1, shadow rays by rtcOccluded1
+    // (what PathTracer::unoccluded calls). The ratio is that time over the render's time.
+    auto rawTime = [&](double cam, double ext, double shadow) {
+      return t.cameraRays / cam + t.extensionRays / ext + t.shadowRays / shadow;
     };
-    double strict =
-        1.0 / (t.cameraShare / rc.wall + t.extensionShare / rs.wall + t.shadowShare / rsh.wall);
-    double rendererWall = total / r.time.wall, rendererCpu = total / r.time.cpu;
-    double rawWall = mix(rc.wall, rs.wall);
-    t.renderer.push_back(rendererWall);
+    double rawWall = rawTime(rc.wall, rs.wall, rsh.wall);
+    t.renderer.push_back(total / r.time.wall);
+    t.rendererSeconds.push_back(r.time.wall);
     t.rawCamera.push_back(rc.wall);
     t.rawSecondary.push_back(rs.wall);
     t.rawShadow.push_back(rsh.wall);
-    t.rawMix.push_back(rawWall);
-    t.ratio.push_back(rendererWall / rawWall);
-    t.ratioCpu.push_back(rendererCpu / mix(rc.cpu, rs.cpu));
-    t.ratioStrict.push_back(rendererWall / strict);
+    t.rawSeconds.push_back(rawWall);
+    t.rawMix.push_back(total / rawWall);
+    t.ratio.push_back(rawWall / r.time.wall);
+    t.ratioCpu.push_back(rawTime(rc.cpu, rs.cpu, rsh.cpu) / r.time.cpu);
+    t.ratioIntersectOnly.push_back(rawTime(rc.wall, rs.wall, rs.wall) / r.time.wall);
     t.meanY = r.result.film.meanXyz().y;
   }
   return t;
@@ -502,38 +510,52 @@ int run(const Config& c) {
                   100 * t.cameraShare, 100 * t.extensionShare, 100 * t.shadowShare);
     return std::string(buf);
   });
-  row("renderer rays/s", [](const ThroughputResult& t) {
-    return mrays(median(t.renderer)) + " " + spread(t.renderer, "%.2f", 1e-6);
+  row("rays per render (camera / extension / shadow)", [](const ThroughputResult& t) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.2f M / %.2f M / %.2f M", t.cameraRays * 1e-6,
+                  t.extensionRays * 1e-6, t.shadowRays * 1e-6);
+    return std::string(buf);
   });
   row("raw rtcIntersect1, camera rays",
       [](const ThroughputResult& t) { return mrays(median(t.rawCamera)); });
-  row("raw rtcIntersect1, cosine rays from first hits",
+  row("raw rtcIntersect1, extension rays (cosine rays from first hits)",
       [](const ThroughputResult& t) { return mrays(median(t.rawSecondary)); });
-  row("raw rtcOccluded1, shadow rays to the light (context)",
+  row("raw rtcOccluded1, shadow rays to the light",
       [](const ThroughputResult& t) { return mrays(median(t.rawShadow)); });
-  row("raw, at the renderer's ray mix", [](const ThroughputResult& t) {
-    return mrays(median(t.rawMix)) + " " + spread(t.rawMix, "%.2f", 1e-6);
+  row("renderer rays/s", [](const ThroughputResult& t) {
+    return mrays(median(t.renderer)) + " " + spread(t.renderer, "%.1f", 1e-6);
   });
-  row("**renderer / raw** (target >= 0.6)", [&](const ThroughputResult& t) {
-    bool pass = median(t.ratio) >= 0.6;
-    allPass &= pass;
-    return "**" + fmt("%.3f", median(t.ratio)) + "** " + spread(t.ratio, "%.3f") + " " +
-           verdict(pass);
+  row("raw Embree rays/s for the same rays, each kind at its own rate",
+      [](const ThroughputResult& t) {
+        return mrays(median(t.rawMix)) + " " + spread(t.rawMix, "%.1f", 1e-6);
+      });
+  row("render time / raw Embree time for its rays", [](const ThroughputResult& t) {
+    return fmt("%.2f s", median(t.rendererSeconds)) + " / " + fmt("%.2f s", median(t.rawSeconds));
   });
+  row("**renderer / raw** = raw Embree time / render time (target >= 0.6)",
+      [&](const ThroughputResult& t) {
+        bool pass = median(t.ratio) >= 0.6;
+        allPass &= pass;
+        return "**" + fmt("%.2f", median(t.ratio)) + "** " + spread(t.ratio, "%.2f") + " " +
+               verdict(pass);
+      });
   row("same ratio by process CPU time (noise check)", [](const ThroughputResult& t) {
-    return fmt("%.3f", median(t.ratioCpu)) + " " + spread(t.ratioCpu, "%.3f");
+    return fmt("%.2f", median(t.ratioCpu)) + " " + spread(t.ratioCpu, "%.2f");
   });
-  row("stricter: shadow rays at the rtcOccluded1 rate",
-      [](const ThroughputResult& t) { return fmt("%.3f", median(t.ratioStrict)); });
   // Other jobs only ever slow a round down, so the fastest rounds of each side are the
   // closest to what an idle machine would show.
-  row("best rounds: fastest renderer / fastest raw (context)",
-      [](const ThroughputResult& t) { return fmt("%.3f", maxOf(t.renderer) / maxOf(t.rawMix)); });
+  row("best rounds: fastest raw / fastest render (context)", [](const ThroughputResult& t) {
+    return fmt("%.2f", minOf(t.rawSeconds) / minOf(t.rendererSeconds));
+  });
+  row("earlier definition, shadow rays at the rtcIntersect1 rate (context)",
+      [](const ThroughputResult& t) { return fmt("%.2f", median(t.ratioIntersectOnly)); });
   std::printf(
       "\nRaw rays are precomputed through the same prisme::Camera and from the "
-      "renderer's own first hits; only the parallel rtcIntersect1 loop is timed. "
-      "\"At the renderer's mix\" prices its camera rays at the camera-ray rate and "
-      "its extension and shadow rays at the cosine-ray rate.\n\n");
+      "renderer's own first hits; only the parallel rtcIntersect1 / rtcOccluded1 loops are "
+      "timed. The ratio is the time bare Embree needs for the rays one render traced "
+      "(camera and extension rays at their rtcIntersect1 rates, shadow rays at the "
+      "rtcOccluded1 rate) divided by that render's time: 1 would mean the renderer spends "
+      "nothing outside Embree.\n\n");
 
   std::printf("### Time per sample relative to rgb (Cornell box, %dx%d, %d spp)\n\n", c.width,
               c.height, reprSpp);
@@ -545,16 +567,15 @@ int run(const Config& c) {
     std::string target = "-", result = r.name == "rgb" ? "(reference)" : "(context)";
     if (r.name == "hero:4" || r.name == "full:5") {
       double limit = r.name == "hero:4" ? 1.25 : 2.5;
-      target = "<= " + fmt("%.2f", limit) + "x";
+      target = "<= " + fmt("%.2f", limit);
       bool pass = ratio <= limit;
       allPass &= pass;
       result = verdict(pass);
     }
     double best = minOf(r.secondsPerSample) / minOf(reprs[0].secondsPerSample);
-    std::printf("| %s | %.3f us | **%.3fx** %s | %.3fx | %.3fx | %.2f | %s | %s |\n",
-                r.name.c_str(), median(r.secondsPerSample) * 1e6, ratio,
-                spread(r.ratio, "%.3f").c_str(), median(r.ratioCpu), best, r.raysPerSample,
-                target.c_str(), result.c_str());
+    std::printf("| %s | %.3f µs | **%.2f** %s | %.2f | %.2f | %.2f | %s | %s |\n", r.name.c_str(),
+                median(r.secondsPerSample) * 1e6, ratio, spread(r.ratio, "%.2f").c_str(),
+                median(r.ratioCpu), best, r.raysPerSample, target.c_str(), result.c_str());
   }
   std::printf(
       "\nThe verdicts use the medians. \"Best rounds\" divides the fastest round of each "
