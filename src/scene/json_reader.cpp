@@ -12,6 +12,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/suggest.h"
+
 namespace prisme::json {
 
 SourceLocation Value::location() const {
@@ -39,21 +41,6 @@ Error mismatch(const Value& v, std::string_view expected, std::string_view key) 
 
 std::string range(double min, double max) {
   return " in [" + formatNumber(min) + ", " + formatNumber(max) + "]";
-}
-
-size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t substitute = diagonal + (a[i - 1] != b[j - 1]);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitute});
-    }
-  }
-  return row[b.size()];
 }
 
 }  // namespace
@@ -233,14 +220,10 @@ void ObjectReader::finish() const {
     std::string message = "unknown key '" + m.key + "' in " + what_;
     if (allowed_.empty()) throw object_.keyError(m.key, message + "; it takes no keys");
     std::string list;
-    const std::string* closest = nullptr;
-    size_t best = std::max<size_t>(1, m.key.size() / 3) + 1;  // a suggestion must be close
-    for (const std::string& key : allowed_) {
-      list += (list.empty() ? "" : ", ") + key;
-      if (size_t d = editDistance(m.key, key); d < best) best = d, closest = &key;
-    }
+    for (const std::string& key : allowed_) list += (list.empty() ? "" : ", ") + key;
     message += "; allowed keys: " + list;
-    if (closest) message += "; did you mean '" + *closest + "'?";
+    if (const std::string* closest = closestMatch(m.key, allowed_))
+      message += "; did you mean '" + *closest + "'?";
     throw object_.keyError(m.key, message);
   }
 }
