@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/cli_support.h"
 #include "app/compare_command.h"
 #include "app/diff_command.h"
 #include "app/montage_command.h"
@@ -21,6 +22,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 says only "The following argument was not expected"; name the closest match.
+    if (e.get_exit_code() != 0) {
+      if (std::string unknown = prisme::app::unknownArgumentMessage(app); !unknown.empty()) {
+        std::cerr << unknown << "\n";
+        return e.get_exit_code();
+      }
+    }
     return app.exit(e);
   } catch (const prisme::Error& e) {
     std::cerr << e.what() << "\n";

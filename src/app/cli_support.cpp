@@ -1,0 +1,97 @@
+#include "app/cli_support.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/suggest.h"
+
+namespace prisme::app {
+
+CLI::Validator intRange(long long min, long long max) {
+  std::string expected =
+      "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  return CLI::Validator(
+      [min, max, expected](std::string& input) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        long long v = std::strtoll(input.c_str(), &end, 10);
+        if (input.empty() || *end != '\0') return "'" + input + "' is not a whole number";
+        if (errno == ERANGE || v < min || v > max) return input + " is out of range: " + expected;
+        return {};
+      },
+      "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+}
+
+CLI::Validator positiveNumber() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        char* end = nullptr;
+        double v = std::strtod(input.c_str(), &end);
+        if (input.empty() || *end != '\0') return "'" + input + "' is not a number";
+        if (!(v > 0.0) || !std::isfinite(v))
+          return input + " is out of range: expected a number greater than 0";
+        return {};
+      },
+      "POSITIVE");
+}
+
+namespace {
+
+std::string commandPath(const CLI::App& app) {
+  return app.get_parent() ? commandPath(*app.get_parent()) + " " + app.get_name() : "prisme";
+}
+
+std::vector<std::string> optionNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : app.get_options()) {
+    for (const std::string& l : opt->get_lnames()) names.push_back("--" + l);
+    for (const std::string& s : opt->get_snames()) names.push_back("-" + s);
+  }
+  return names;
+}
+
+std::vector<std::string> subcommandNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  return names;
+}
+
+}  // namespace
+
+std::string unknownArgumentMessage(const CLI::App& app) {
+  // The innermost subcommand that was selected: unknown arguments are reported against it.
+  const CLI::App* cmd = &app;
+  while (!cmd->get_subcommands().empty()) cmd = cmd->get_subcommands().front();
+  for (const CLI::App* a = cmd; a; a = a->get_parent()) {
+    for (const std::string& arg : a->remaining(false)) {
+      std::string help = "'" + commandPath(*a) + " --help'";
+      if (arg.size() > 1 && arg[0] == '-') {
+        std::string name = arg.substr(0, arg.find('='));
+        std::string message =
+            "prisme: error: unknown option '" + name + "' for '" + commandPath(*a) + "'";
+        std::vector<std::string> names = optionNames(*a);
+        if (const std::string* close = closestMatch(name, names))
+          return message + "; did you mean '" + *close + "'?";
+        return message + "; " + help + " lists the options";
+      }
+      if (a == &app) {
+        std::string message = "prisme: error: unknown command '" + arg + "'";
+        std::vector<std::string> names = subcommandNames(app);
+        if (const std::string* close = closestMatch(arg, names))
+          return message + "; did you mean '" + *close + "'?";
+        return message + "; " + help + " lists the commands";
+      }
+      std::string message =
+          "prisme: error: unexpected argument '" + arg + "' for '" + commandPath(*a) + "'";
+      std::vector<std::string> names = subcommandNames(*a);
+      if (const std::string* close = closestMatch(arg, names))
+        return message + "; did you mean '" + *close + "'?";
+      return message + "; " + help + " shows the usage";
+    }
+  }
+  return {};
+}
+
+}  // namespace prisme::app

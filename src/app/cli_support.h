@@ -1,0 +1,22 @@
+#pragma once
+// Command-line helpers shared by the subcommands: range validators whose messages name
+// readable bounds (CLI11's PositiveNumber and NonNegativeNumber print DBL_MAX in full,
+// some 300 digits), and "did you mean" for mistyped options and subcommands, with the
+// same closeness rule as unknown scene keys (core/suggest.h).
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace prisme::app {
+
+// A whole number in [min, max]: "--spp: 0 is out of range: expected a whole number from 1
+// to 16777216".
+CLI::Validator intRange(long long min, long long max);
+// A finite number > 0: "--white: -1 is out of range: expected a number greater than 0".
+CLI::Validator positiveNumber();
+
+// After a failed parse: when an argument was not recognised, a message naming it, the
+// command it was given to, the closest known option or subcommand ("did you mean
+// '--spp'?") and where to find the list. Empty when every argument was recognised.
+std::string unknownArgumentMessage(const CLI::App& app);
+
+}  // namespace prisme::app
