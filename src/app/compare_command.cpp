@@ -1,10 +1,13 @@
 #include "app/compare_command.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "analysis/compare.h"
+#include "app/cli_support.h"
+#include "app/output_paths.h"
 #include "spectral/representation_dispatch.h"
 
 namespace prisme::app {
@@ -29,6 +32,21 @@ void run(Options& o) {
   for (const std::string& r : o.compare.representations) RepresentationSpec::parse(r);
   if (o.compare.referenceExr.empty()) RepresentationSpec::parse(o.compare.reference);
   if (o.sharedCache) o.compare.cacheDir = sharedCacheDir();
+  // Output problems too: the renders take minutes.
+  checkOutputDirectory(o.compare.outputDir, "-o");
+  if (!o.compare.noCache && !o.compare.cacheDir.empty())
+    checkOutputDirectory(o.compare.cacheDir, o.sharedCache ? "--shared-cache" : "--cache-dir");
+  // Several scenes go to one subdirectory each, named after the scene file.
+  for (size_t i = 0; i < o.compare.scenes.size() && o.compare.scenes.size() > 1; ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (std::filesystem::path(o.compare.scenes[i]).stem() ==
+          std::filesystem::path(o.compare.scenes[j]).stem())
+        throw Error("prisme: error: scenes '" + o.compare.scenes[j] + "' and '" +
+                    o.compare.scenes[i] + "' would both write to '" +
+                    (std::filesystem::path(o.compare.outputDir) /
+                     std::filesystem::path(o.compare.scenes[i]).stem())
+                        .string() +
+                    "'; rename one of them");
   std::ostringstream sink;
   analysis::runCompare(o.compare, o.quiet ? static_cast<std::ostream&>(sink) : std::cout);
 }
@@ -52,28 +70,32 @@ void addCompareCommand(CLI::App& app) {
   cmd->add_option(
          "--reference-spp", c.referenceSpp,
          "reference samples per pixel (default: 4x --spp, at least 64; 256 with --time-budget)")
-      ->check(CLI::Range(2, 1 << 20));
+      ->check(intRange(2, 1 << 20));
   CLI::Option* spp =
       cmd->add_option("--spp", c.spp,
                       "samples per pixel per representation, rounded to a power of two "
                       "(default: the scene's)")
-          ->check(CLI::Range(2, 1 << 16));
+          ->check(intRange(2, 1 << 16));
   cmd->add_option("--time-budget", c.timeBudget,
                   "seconds per representation: the largest power-of-two spp that fits")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->excludes(spp);
   cmd->add_option("-o,--output", c.outputDir, "output directory")->capture_default_str();
   cmd->add_option("--seed", c.seed, "base seed (default: the scene's)");
   cmd->add_option("--width", c.width, "render width in pixels, keeping the aspect ratio")
-      ->check(CLI::Range(1, 65536));
+      ->check(intRange(1, 65536));
   cmd->add_option("--white", c.whiteY,
                   "luminance Y of the Lab white (default: 99th percentile of the reference's Y)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
+  cmd->add_option("--white-point", c.whitePoint,
+                  "chromaticity of the Lab white: scene (the scene's illuminant; D65 if it has "
+                  "none or several), or a spectrum name: d65, a, f11, e, d50, ...")
+      ->capture_default_str();
   cmd->add_option("--heatmap-max", c.heatmapMax, "dE2000 at the top of the heat-map scale")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->capture_default_str();
   cmd->add_option("-t,--threads", c.threads, "worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(intRange(0, 1 << 16));
   cmd->add_option("--cache-dir", c.cacheDir, "reference cache (default: OUTPUT/.cache)");
   cmd->add_flag("--shared-cache", o->sharedCache, "cache references in $XDG_CACHE_HOME/prisme");
   cmd->add_flag("--no-cache", c.noCache, "always render the reference, store nothing");

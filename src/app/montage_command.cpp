@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "analysis/contact_sheet.h"
+#include "app/output_paths.h"
 #include "image/png_io.h"
 
 namespace prisme::app {
@@ -16,6 +17,8 @@ struct Options {
 };
 
 void run(const Options& o) {
+  imageKind(o.output, "-o", {ImageKind::Png});
+  checkOutputFile(o.output, "-o", o.inputs);
   std::vector<analysis::SheetCell> cells;
   for (const std::string& path : o.inputs) {
     analysis::SheetCell c;

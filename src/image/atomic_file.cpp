@@ -1,6 +1,10 @@
 #include "image/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <atomic>
 #include <string>
@@ -27,8 +31,19 @@ AtomicOutput::AtomicOutput(std::filesystem::path finalPath) : final_(std::move(f
   const std::filesystem::path dir = final_.parent_path();
   std::error_code ec;
   if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
-    throw Error("cannot write '" + final_.string() + "': directory '" + dir.string() +
-                "' does not exist");
+    throw Error("cannot write '" + final_.string() + "': " +
+                (std::filesystem::exists(dir, ec)
+                     ? "'" + dir.string() + "' is not a directory"
+                     : "directory '" + dir.string() + "' does not exist"));
+  }
+  // rename() would fail on a directory only at commit(), after all the work; and on a
+  // device or FIFO it would replace the node itself.
+  const std::filesystem::file_status st = std::filesystem::status(final_, ec);
+  if (std::filesystem::is_directory(st)) {
+    throw Error("cannot write '" + final_.string() + "': it is an existing directory");
+  }
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw Error("cannot write '" + final_.string() + "': it exists and is not a regular file");
   }
   // Appended piecewise: `"." + std::string` trips GCC 12's false -Wrestrict (PR 105329).
   std::string name = ".";
@@ -46,6 +61,22 @@ AtomicOutput::~AtomicOutput() {
   // throw while an exception from the failed write is propagating.
   std::error_code ec;
   std::filesystem::remove(temp_, ec);
+}
+
+void checkWritable(const std::filesystem::path& finalPath) {
+  AtomicOutput probe(finalPath);
+  // Creating the temporary the real write would create is the one test that covers
+  // permissions, read-only mounts and ACLs alike; the destructor removes it again.
+  int fd = ::open(probe.tempPath().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const int err = errno;
+    const std::filesystem::path dir = finalPath.parent_path();
+    throw Error(
+        "cannot write '" + finalPath.string() + "': cannot create files in " +
+        (dir.empty() ? std::string("the current directory") : "directory '" + dir.string() + "'") +
+        ": " + std::strerror(err));
+  }
+  ::close(fd);
 }
 
 void AtomicOutput::commit() {

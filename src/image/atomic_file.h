@@ -10,8 +10,9 @@ namespace prisme {
 
 class AtomicOutput {
  public:
-  // Throws prisme::Error when the directory of finalPath does not exist, so the user
-  // sees the path they typed rather than the temporary's name in the error.
+  // Throws prisme::Error when the directory of finalPath does not exist or finalPath is
+  // an existing directory (or other non-regular file), so the user sees the path they
+  // typed rather than the temporary's name in the error.
   explicit AtomicOutput(std::filesystem::path finalPath);
   // Removes the temporary unless commit() succeeded.
   ~AtomicOutput();
@@ -34,5 +35,11 @@ class AtomicOutput {
   std::filesystem::path temp_;
   bool committed_ = false;
 };
+
+// Throws what AtomicOutput would, and also when no file can be created in the directory
+// of finalPath (permissions, read-only file system), naming finalPath and the OS reason.
+// Leaves nothing behind. For commands to check every output before the work that
+// produces it.
+void checkWritable(const std::filesystem::path& finalPath);
 
 }  // namespace prisme

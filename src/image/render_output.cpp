@@ -1,7 +1,11 @@
 #include "image/render_output.h"
 
+#include <filesystem>
 #include <sstream>
 
+#include "core/error.h"
+#include "image/atomic_file.h"
+#include "image/png_io.h"
 #include "image/spectral_channels.h"
 #include "spectral/colorimetry.h"
 
@@ -100,6 +104,25 @@ std::vector<uint8_t> makeDisplayImage(const RenderResult& r, const DisplayTransf
   std::string view = o.view.empty() ? ocio.defaultView(display) : o.view;
   return ocio.toDisplay8(rgb.data(), film.width(), film.height(), "Linear Rec.709 (sRGB)", display,
                          view);
+}
+
+void writeRenderFiles(const std::string& exrPath, const ExrImage* exr, const std::string& pngPath,
+                      const DisplayImage* png) {
+  // writeExr and writePng8 are atomic on their own; writing each onto the temporary of an
+  // outer AtomicOutput defers the publication of both until both are complete.
+  std::optional<AtomicOutput> exrOut, pngOut;
+  if (exr) exrOut.emplace(exrPath);
+  if (png) {
+    pngOut.emplace(pngPath);
+    if (exrOut && std::filesystem::absolute(exrOut->finalPath()).lexically_normal() ==
+                      std::filesystem::absolute(pngOut->finalPath()).lexically_normal())
+      throw Error("cannot write the EXR and the PNG both to '" + pngPath + "'");
+  }
+  if (exr) writeExr(exrOut->tempPath().string(), *exr);
+  if (png)
+    writePng8(pngOut->tempPath().string(), png->rgb.data(), png->width, png->height, png->text);
+  if (exrOut) exrOut->commit();
+  if (pngOut) pngOut->commit();
 }
 
 }  // namespace prisme

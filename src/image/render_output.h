@@ -1,6 +1,8 @@
 #pragma once
 // Turns a finished render into files: a linear EXR (RGB in a working space, optional XYZ
 // and Fichet spectral channels, metadata) and a display PNG through OpenColorIO.
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -25,5 +27,19 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
 std::vector<uint8_t> makeDisplayImage(const RenderResult& r, const DisplayTransform& ocio,
                                       const OutputOptions& o);
 std::string workingSpaceName(WorkingSpace w);
+
+// 8-bit RGB display pixels and the PNG text chunks to store with them.
+struct DisplayImage {
+  std::vector<uint8_t> rgb;
+  int width = 0, height = 0;
+  std::map<std::string, std::string> text;
+};
+
+// Writes the files of one render as a unit: each goes to a hidden temporary beside its
+// final name (AtomicOutput), and the renames into place follow only once every file is
+// complete, so a failed write leaves the files of an earlier run untouched. A null image
+// is not written. Throws prisme::Error naming the file that failed.
+void writeRenderFiles(const std::string& exrPath, const ExrImage* exr, const std::string& pngPath,
+                      const DisplayImage* png);
 
 }  // namespace prisme

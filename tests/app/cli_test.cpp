@@ -1,5 +1,6 @@
 // The prisme binary end to end: located scene errors, no output left behind, outputs and
-// their metadata, determinism across thread counts.
+// their metadata, determinism across thread counts, output kinds by extension, output
+// problems found before rendering, the printed summary, and usage errors.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,7 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <regex>
+
 #include "image/exr_io.h"
+#include "image/png_io.h"
 #include "image/spectral_channels.h"
 
 namespace fs = std::filesystem;
@@ -125,13 +129,15 @@ TEST_F(Cli, RenderWritesExrWithMetadataAndSpectralChannelsAndAPng) {
   EXPECT_TRUE(img.stringAttributes.count("prisme:renderSeconds"));
   EXPECT_NE(img.stringAttributes.at("prisme:scene").find("tiny.json"), std::string::npos);
   auto [spectral, lowest] = spectralChannels(img);
-  // full:10 over 360-830 nm: 48 bins (D65's UV share is below the UV-light threshold).
+  // full:10 over 360-830 nm: 48 bins (D65 emits below 360 nm, but nothing responds there).
   EXPECT_NEAR(lowest, 360.0, 1e-6);
   EXPECT_EQ(spectral, 48);
   for (const char* c : {"R", "G", "B", "X", "Y", "Z"}) EXPECT_GE(img.findChannel(c), 0) << c;
 }
 
-TEST_F(Cli, UvLightExtendsTheSpectralChannelsDownTo300nm) {
+// A black light over materials that only reflect: the UV cannot reach the eye (reflection
+// keeps the wavelength, the observer is zero below 360 nm), so no bins are spent on it.
+TEST_F(Cli, UvLightWithoutAUvResponseKeepsTheSpectralChannelsAt360nm) {
   std::string text = kTinyScene;
   text.replace(text.find("\"d65\""), 5, "\"blacklight_365\"");
   std::string scene = write("uv.json", text);
@@ -141,8 +147,8 @@ TEST_F(Cli, UvLightExtendsTheSpectralChannelsDownTo300nm) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   prisme::ExrImage img = prisme::readExr(exr);
   auto [spectral, lowest] = spectralChannels(img);
-  EXPECT_NEAR(lowest, 300.0, 1e-6);
-  EXPECT_EQ(spectral, 54);
+  EXPECT_NEAR(lowest, 360.0, 1e-6);
+  EXPECT_EQ(spectral, 48);
 }
 
 TEST_F(Cli, SameSeedWithOneAndTwoThreadsGivesBitIdenticalPixels) {
@@ -168,6 +174,165 @@ TEST_F(Cli, SameSeedWithOneAndTwoThreadsGivesBitIdenticalPixels) {
 TEST_F(Cli, UnknownViewIsRefusedBeforeRendering) {
   std::string scene = write("tiny.json", kTinyScene);
   expectRefused(scene + " --view Nope", "Nope");
+}
+
+// Output problems are found before the render: the summary line ("rendered ...") never
+// appears.
+TEST_F(Cli, PngOutputWritesOnlyADisplayPng) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string png = (dir_ / "x.png").string();
+  CommandResult r = runPrisme("render " + scene + " -q -o " + png);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  int w = 0, h = 0;
+  EXPECT_EQ(prisme::readPng8(png, w, h).size(), 16u * 12u * 3u);
+  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+  EXPECT_NE(r.output.find("wrote " + png + "\n"), std::string::npos) << r.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2)
+      << "tiny.json and x.png only";
+}
+
+TEST_F(Cli, UnknownOutputExtensionIsRefusedBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string out = (dir_ / "out").string();
+  fs::create_directories(out);
+  CommandResult r = runPrisme("render " + scene + " -q -o " + out + "/image.tiff");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("unknown image extension '.tiff'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(".exr or .png"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("rendered"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(out));
+}
+
+TEST_F(Cli, PngOutputWithExrOnlyOptionsIsRefused) {
+  std::string scene = write("tiny.json", kTinyScene);
+  CommandResult r = runPrisme("render " + scene + " -q --xyz -o " + (dir_ / "x.png").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--xyz applies to the EXR only"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+TEST_F(Cli, MissingOutputDirectoryIsRefusedBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  CommandResult r =
+      runPrisme("render " + scene + " -q -o " + (dir_ / "nowhere" / "x.exr").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("rendered"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, ExistingDirectoryAsOutputIsRefusedBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  fs::create_directories(dir_ / "out" / "image.exr");
+  CommandResult r =
+      runPrisme("render " + scene + " -q -o " + (dir_ / "out" / "image.exr").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("is an existing directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("rendered"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(dir_ / "out" / "image.exr"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "image.png"));
+}
+
+TEST_F(Cli, DirectoryAtThePngNameKeepsTheEarlierExr) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string exr = write("x.exr", "the earlier render");
+  fs::create_directories(dir_ / "x.png");
+  CommandResult r = runPrisme("render " + scene + " -q -o " + exr);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find((dir_ / "x.png").string()), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("rendered"), std::string::npos) << r.output;
+  std::ifstream in(exr);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "the earlier render");
+}
+
+TEST_F(Cli, SpectralWithoutAFullRepresentationIsRefusedBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  expectRefused(scene + " --repr rgb --spectral", "--spectral needs a full:STEP representation");
+}
+
+TEST_F(Cli, SummaryPrintsTimesAndRatesWithUnitsAndNoExponent) {
+  std::string scene = write("tiny.json", kTinyScene);
+  CommandResult r = runPrisme("render " + scene + " -q --no-png -o " + (dir_ / "x.exr").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::regex summary(
+      R"(spp, full:5\) in [0-9.]+ (ns|µs|ms|s): [0-9.]+( [kMGTP])? samples/s, [0-9.]+( [kMGTP])? rays/s)");
+  EXPECT_TRUE(std::regex_search(r.output, summary)) << r.output;
+  EXPECT_EQ(r.output.find("e+"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("e-"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, ZeroSppNamesReadableBounds) {
+  std::string scene = write("tiny.json", kTinyScene);
+  CommandResult r = runPrisme("render " + scene + " -q --spp 0");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("from 1 to 16777216"), std::string::npos) << r.output;
+  EXPECT_LT(r.output.size(), 200u) << r.output;
+}
+
+TEST_F(Cli, MistypedFlagAndSubcommandGetASuggestion) {
+  std::string scene = write("tiny.json", kTinyScene);
+  CommandResult flag = runPrisme("render " + scene + " -q --sp 4");
+  EXPECT_NE(flag.exitCode, 0);
+  EXPECT_NE(flag.output.find("unknown option '--sp' for 'prisme render'; did you mean '--spp'?"),
+            std::string::npos)
+      << flag.output;
+  CommandResult command = runPrisme("rendr " + scene);
+  EXPECT_NE(command.exitCode, 0);
+  EXPECT_NE(command.output.find("unknown command 'rendr'; did you mean 'render'?"),
+            std::string::npos)
+      << command.output;
+  EXPECT_EQ(flag.output.find("rendered"), std::string::npos) << flag.output;
+}
+
+TEST_F(Cli, MontageRefusesAnOutputThatIsNotAPngOrIsAnInput) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string png = (dir_ / "a.png").string();
+  ASSERT_EQ(runPrisme("render " + scene + " -q -o " + png).exitCode, 0);
+  auto before = fs::last_write_time(png);
+  CommandResult self = runPrisme("montage " + png + " -o " + png);
+  EXPECT_NE(self.exitCode, 0);
+  EXPECT_NE(self.output.find("would overwrite the input"), std::string::npos) << self.output;
+  EXPECT_EQ(fs::last_write_time(png), before);
+  CommandResult exr = runPrisme("montage " + png + " -o " + (dir_ / "sheet.exr").string());
+  EXPECT_NE(exr.exitCode, 0);
+  EXPECT_NE(exr.output.find("unknown image extension '.exr'; the image kind follows the "
+                            "extension: use .png"),
+            std::string::npos)
+      << exr.output;
+  EXPECT_FALSE(fs::exists(dir_ / "sheet.exr"));
+}
+
+TEST_F(Cli, DiffRefusesAnUnwritableHeatmapBeforeReadingTheImages) {
+  // The input is no EXR: reading it first would report that instead.
+  std::string a = write("a.exr", "not an exr");
+  CommandResult r =
+      runPrisme("diff " + a + " " + a + " --heatmap " + (dir_ / "nowhere" / "h.png").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+  CommandResult ext = runPrisme("diff " + a + " " + a + " --heatmap " + (dir_ / "h.jpg").string());
+  EXPECT_NE(ext.exitCode, 0);
+  EXPECT_NE(ext.output.find("unknown image extension '.jpg'"), std::string::npos) << ext.output;
+}
+
+TEST_F(Cli, CompareRefusesAFileAsOutputDirectoryBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string file = write("taken", "a file, not a directory");
+  CommandResult r = runPrisme("compare " + scene + " -q --no-cache -r rgb -o " + file);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("it exists and is not a directory"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
+  fs::create_directories(dir_ / "a");
+  fs::create_directories(dir_ / "b");
+  std::string one = write("a/tiny.json", kTinyScene);
+  std::string two = write("b/tiny.json", kTinyScene);
+  CommandResult r = runPrisme("compare " + one + " " + two + " -q --no-cache -r rgb -o " +
+                              (dir_ / "study").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("would both write to"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "study"));
 }
 
 }  // namespace
