@@ -92,7 +92,9 @@ SceneComparison compareScene(const CompareOptions& o, const std::string& scenePa
   c.whiteGiven = o.whiteY.has_value();
   c.whiteY = o.whiteY ? *o.whiteY : whiteLuminance(c.referenceImage);
   Vec3d white = labWhite(c.whiteY);
-  if (!c.reference.fromFile) c.reference.noiseRms = pairNoiseRms(refHalves, white);
+  SplitReference splitRef =
+      makeSplitReference(c.referenceImage, white, c.reference.fromFile ? nullptr : &refHalves);
+  c.reference.noiseRms = splitRef.noiseRms();
 
   SweepTarget target;
   if (o.timeBudget)
@@ -100,8 +102,7 @@ SceneComparison compareScene(const CompareOptions& o, const std::string& scenePa
   else
     target.spp = powerOfTwoSpp(o.spp.value_or(scene.render.spp));
   for (const std::string& r : o.representations)
-    c.reprs.push_back(
-        renderSweep(ctx, r, target, c.referenceImage, c.reference.noiseRms, white, log));
+    c.reprs.push_back(renderSweep(ctx, r, target, splitRef, log));
   writeSceneOutputs(c, dir, o);
   return c;
 }

@@ -36,7 +36,7 @@ PlotSpec errorVsSamplesPlot(const std::vector<const SceneComparison*>& scenes) {
   p.title = "error against wavelength samples per path";
   p.xLabel = "wavelength samples (rgb 3, meyer 4, hero N, full bins)";
   p.yLabel = "CIEDE2000 against the reference";
-  p.footnote = "solid: mean dE2000; dashed: bias rms (noise removed)";
+  p.footnote = "solid: mean dE2000; dashed: bias rms where resolved (noise removed)";
   int colour = 0;
   for (const SceneComparison* c : scenes) {
     // Families in order of first appearance; each a curve sorted by sample count.
@@ -59,7 +59,8 @@ PlotSpec errorVsSamplesPlot(const std::vector<const SceneComparison*>& scenes) {
       bias.dashed = true;
       for (const ReprComparison* r : members) {
         mean.points.emplace_back(r->wavelengthSamples, r->last().error.total.mean);
-        bias.points.emplace_back(r->wavelengthSamples, r->last().error.biasRms);
+        if (r->last().error.biasResolved)
+          bias.points.emplace_back(r->wavelengthSamples, r->last().error.biasRms);
       }
       p.series.push_back(std::move(mean));
       p.series.push_back(std::move(bias));

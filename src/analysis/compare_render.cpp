@@ -1,5 +1,6 @@
 #include "analysis/compare_render.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -47,38 +48,115 @@ CachedReference renderReference(const RenderContext& ctx, const std::string& rep
   return ref;
 }
 
-ReprComparison renderSweep(const RenderContext& ctx, const std::string& representation,
-                           const SweepTarget& target, const XyzImage& reference,
-                           double referenceNoiseRms, const Vec3d& whiteXyz, std::ostream& log) {
-  ReprComparison out;
-  Chunk first = renderChunk(ctx, representation, 1, ctx.seed);
-  out.name = first.meta.representation;
-  out.wavelengthSamples = static_cast<int>(first.meta.wavelengths.size());
-  XyzImage accumulated = std::move(first.image);
-  int spp = 1;
-  double seconds = first.meta.seconds;
-  for (int chunk = 1;; ++chunk) {
+void ChunkCostModel::add(int spp, double seconds) {
+  chunks_.push_back({spp, seconds});
+}
+
+double ChunkCostModel::predict(int spp) const {
+  if (chunks_.empty()) return 0.0;
+  const Chunk& last = chunks_.back();
+  double perSample = last.seconds / last.spp, overhead = 0.0;
+  for (auto it = chunks_.rbegin() + 1; it != chunks_.rend(); ++it) {
+    if (it->spp == last.spp) continue;
+    double b = (last.seconds - it->seconds) / (last.spp - it->spp);
+    double a = last.seconds - b * last.spp;
+    if (b > 0.0 && a >= 0.0) perSample = b, overhead = a;  // else timing noise: proportional
+    break;
+  }
+  return overhead + perSample * spp;
+}
+
+int ChunkCostModel::sppWithin(double seconds) const {
+  double one = predict(1), perSample = predict(2) - one, overhead = one - perSample;
+  if (perSample <= 0.0 || seconds < one) return 0;
+  double n = std::floor((seconds - overhead) / perSample);
+  return n >= static_cast<double>(kMaxSweepSpp) ? kMaxSweepSpp : static_cast<int>(n);
+}
+
+void driveSweep(const SweepTarget& target, const std::function<double(int, int, ChunkRole)>& render,
+                const std::function<void(const SweepLevel&)>& level) {
+  const bool budget = !target.spp && target.timeBudget;
+  ChunkCostModel model;
+  int chunk = 0;
+  double seconds = render(1, chunk++, ChunkRole::First);
+  model.add(1, seconds);
+  for (int spp = 1;; spp *= 2) {
     // The next chunk doubles the samples and so costs about the time spent so far.
-    Chunk next = renderChunk(ctx, representation, spp, ctx.seed + chunk);
-    seconds += next.meta.seconds;
-    HalfPair halves{std::move(accumulated), std::move(next.image)};
-    spp *= 2;
+    double t = render(spp, chunk++, ChunkRole::Doubling);
+    model.add(spp, t);
+    seconds += t;
+    SweepLevel lv{spp, spp, seconds, false};
+    int total = 2 * spp;
+    bool more = total < kMaxSweepSpp &&
+                (target.spp ? total < *target.spp
+                            : budget && seconds + model.predict(total) <= *target.timeBudget);
+    if (more) {
+      level(lv);
+      continue;
+    }
+    // The rest of the budget in top-up chunks sized by the cost model; a few rounds
+    // correct its error as the machine's speed varies.
+    for (int round = 0; budget && round < 4; ++round) {
+      double remaining = *target.timeBudget - seconds;
+      if (remaining <= kBudgetSlack * *target.timeBudget) break;
+      int n = std::min(model.sppWithin(remaining), kMaxSweepSpp - lv.sppA - lv.sppB);
+      if (n < 1) break;
+      double u = render(n, chunk++, ChunkRole::TopUp);
+      model.add(n, u);
+      seconds += u;
+      lv.sppB += n;
+    }
+    lv.seconds = seconds;
+    lv.last = true;
+    level(lv);
+    return;
+  }
+}
+
+ReprComparison renderSweep(const RenderContext& ctx, const std::string& representation,
+                           const SweepTarget& target, const SplitReference& reference,
+                           std::ostream& log) {
+  ReprComparison out;
+  XyzImage accumulated, second;
+  int sppA = 0, sppB = 0;
+  auto render = [&](int spp, int chunk, ChunkRole role) {
+    Chunk c = renderChunk(ctx, representation, spp, ctx.seed + static_cast<uint64_t>(chunk));
+    if (role == ChunkRole::First) {
+      out.name = c.meta.representation;
+      out.wavelengthSamples = static_cast<int>(c.meta.wavelengths.size());
+      accumulated = std::move(c.image);
+      sppA = spp;
+    } else if (sppB == 0) {
+      second = std::move(c.image);
+      sppB = spp;
+    } else {  // a top-up joins the level's second half, weighted by samples
+      second = blend(second, double(sppB) / (sppB + spp), c.image, double(spp) / (sppB + spp));
+      sppB += spp;
+    }
+    return c.meta.seconds;
+  };
+  auto level = [&](const SweepLevel& lv) {
+    HalfPair halves{std::move(accumulated), std::move(second), double(sppA), double(sppB)};
     SweepPoint p;
-    p.spp = spp;
-    p.seconds = seconds;
-    bool last = spp >= kMaxSweepSpp ||
-                (target.spp ? spp >= *target.spp
-                            : !target.timeBudget || 2.0 * seconds > *target.timeBudget);
-    p.error = splitError(halves, reference, referenceNoiseRms, whiteXyz, last ? &out.map : nullptr);
+    p.spp = sppA + sppB;
+    p.seconds = lv.seconds;
+    p.error = splitError(halves, reference, lv.last ? &out.map : nullptr);
     out.sweep.push_back(p);
     accumulated = halves.mean();
-    if (last) break;
-  }
+    sppA += sppB;
+    sppB = 0;
+  };
+  driveSweep(target, render, level);
   out.image = std::move(accumulated);
   const SweepPoint& f = out.last();
   log << "  " << out.name << ": " << f.spp << " spp in " << f.seconds << " s, dE2000 mean "
       << f.error.total.mean << " p95 " << f.error.total.p95 << " (noise rms " << f.error.noiseRms
-      << ", bias rms " << f.error.biasRms << ")\n";
+      << ", bias rms ";
+  if (f.error.biasResolved)
+    log << f.error.biasRms;
+  else
+    log << "not resolved, < " << f.error.biasRmsUpper;
+  log << ")\n";
   return out;
 }
 

@@ -23,6 +23,11 @@ double samplesPerSecond(const SceneComparison& c, const SweepPoint& p) {
   return p.seconds > 0.0 ? static_cast<double>(c.width) * c.height * p.spp / p.seconds : 0.0;
 }
 
+// The bias column: a number only where the split resolves it (error_split.h).
+std::string biasCell(const ErrorSplit& e) {
+  return e.biasResolved ? fixed(e.biasRms, 2) : std::string("not resolved");
+}
+
 std::string whiteSource(const SceneComparison& c) {
   return c.whiteGiven ? "given with --white" : "99th percentile of the reference's Y";
 }
@@ -55,7 +60,7 @@ std::string markdownTable(const SceneComparison& c) {
     o << "| " << r.name << " | " << r.wavelengthSamples << " | " << p.spp << " | " << sig(p.seconds)
       << " | " << sig(samplesPerSecond(c, p)) << " | " << fixed(e.total.mean, 2) << " | "
       << fixed(e.total.p95, 2) << " | " << fixed(e.total.max, 2) << " | " << fixed(e.noiseRms, 2)
-      << " | " << fixed(e.biasRms, 2) << " |\n";
+      << " | " << biasCell(e) << " |\n";
   }
   o << "\nReference: ";
   if (c.reference.fromFile) {
@@ -83,31 +88,41 @@ std::string markdownTable(const SceneComparison& c) {
 std::string csvTable(const SceneComparison& c) {
   std::ostringstream o;
   o << "representation,wavelength_samples,spp,seconds,samples_per_second,de_mean,de_p95,de_max,"
-       "de_rms,noise_rms,bias_rms\n";
+       "de_rms,noise_rms,bias_rms,bias_resolved,bias_rms_upper\n";
   for (const ReprComparison& r : c.reprs) {
     const SweepPoint& p = r.last();
     const ErrorSplit& e = p.error;
     o << r.name << "," << r.wavelengthSamples << "," << p.spp << "," << sig(p.seconds, 6) << ","
       << sig(samplesPerSecond(c, p), 6) << "," << sig(e.total.mean, 6) << "," << sig(e.total.p95, 6)
       << "," << sig(e.total.max, 6) << "," << sig(e.total.rms, 6) << "," << sig(e.noiseRms, 6)
-      << "," << sig(e.biasRms, 6) << "\n";
+      << "," << sig(e.biasRms, 6) << "," << (e.biasResolved ? 1 : 0) << ","
+      << sig(e.biasRmsUpper, 6) << "\n";
   }
   return o.str();
 }
 
 std::string sweepCsv(const SceneComparison& c) {
   std::ostringstream o;
-  o << "representation,spp,seconds,de_mean,de_p95,de_max,de_rms,noise_rms,bias_rms\n";
+  o << "representation,spp,seconds,de_mean,de_p95,de_max,de_rms,noise_rms,bias_rms,bias_resolved,"
+       "bias_rms_upper\n";
   for (const ReprComparison& r : c.reprs)
     for (const SweepPoint& p : r.sweep)
       o << r.name << "," << p.spp << "," << sig(p.seconds, 6) << "," << sig(p.error.total.mean, 6)
         << "," << sig(p.error.total.p95, 6) << "," << sig(p.error.total.max, 6) << ","
         << sig(p.error.total.rms, 6) << "," << sig(p.error.noiseRms, 6) << ","
-        << sig(p.error.biasRms, 6) << "\n";
+        << sig(p.error.biasRms, 6) << "," << (p.error.biasResolved ? 1 : 0) << ","
+        << sig(p.error.biasRmsUpper, 6) << "\n";
   return o.str();
 }
 
 namespace {
+
+void writeSplit(JsonWriter& w, const ErrorSplit& e) {
+  w.field("noise_rms", e.noiseRms).field("bias_rms", e.biasRms);
+  w.field("bias_resolved", e.biasResolved).field("bias_rms_upper", e.biasRmsUpper);
+  w.field("bias_squared", e.biasSquared).field("bias_squared_stderr", e.biasSquaredStdErr);
+  w.field("linear_rms", e.linearRms);
+}
 
 void writeStats(JsonWriter& w, const ErrorStats& s) {
   w.beginObject().field("mean", s.mean).field("p95", s.p95).field("max", s.max).field("rms", s.rms);
@@ -138,7 +153,7 @@ void writeComparison(JsonWriter& w, const SceneComparison& c) {
     w.field("samples_per_second", samplesPerSecond(c, p));
     w.key("de2000");
     writeStats(w, p.error.total);
-    w.field("noise_rms", p.error.noiseRms).field("bias_rms", p.error.biasRms);
+    writeSplit(w, p.error);
     auto heat = c.files.find("heatmap:" + r.name);
     w.field("heatmap", heat != c.files.end() ? heat->second : std::string());
     w.key("sweep").beginArray();
@@ -146,7 +161,8 @@ void writeComparison(JsonWriter& w, const SceneComparison& c) {
       w.beginObject().field("spp", q.spp).field("seconds", q.seconds);
       w.key("de2000");
       writeStats(w, q.error.total);
-      w.field("noise_rms", q.error.noiseRms).field("bias_rms", q.error.biasRms).endObject();
+      writeSplit(w, q.error);
+      w.endObject();
     }
     w.endArray().endObject();
   }

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -159,25 +160,33 @@ TEST_F(CompareCli, SeveralScenesGetTheirOwnDirectoriesAndASummary) {
   EXPECT_EQ(member(doc->root(), "scenes").size(), 2u);
 }
 
-TEST_F(CompareCli, TimeBudgetPicksThePowerOfTwoSppThatFits) {
+// Equal time means equal time: with a budget every representation's reported render time
+// is within 10% of the others' and of the budget, whatever a sample costs (full:5 costs
+// about 1.7x rgb). A budget of 1.5 s keeps the chunks long enough for the clock; the
+// schedule itself is tested without a clock in compare_render_test.cpp.
+TEST_F(CompareCli, TimeBudgetGivesEveryRepresentationTheSameTime) {
+  const double budget = 1.5;
   CommandResult r = prisme("compare " + kScenes +
-                           "tcs_d65.json --repr rgb,full:5 --width 32 "
-                           "--time-budget 0.05 --reference-spp 8 -q -o " +
-                           path("budget"));
+                           "tcs_d65.json --repr rgb,hero:4,full:5 --width 48 --time-budget " +
+                           std::to_string(budget) + " --reference-spp 8 -q -o " + path("budget"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   auto doc = prisme::json::Document::load(path("budget/compare.json"));
   const auto& root = doc->root();
-  EXPECT_EQ(member(root, "time_budget").asNumber(), 0.05);
+  EXPECT_EQ(member(root, "time_budget").asNumber(), budget);
+  std::vector<double> seconds;
   for (const auto& rep : member(root, "representations").items()) {
     checkRepresentation(rep);
+    seconds.push_back(member(rep, "seconds").asNumber());
+    EXPECT_NEAR(seconds.back(), budget, 0.1 * budget) << member(rep, "name").asString();
     const auto& sweep = member(rep, "sweep");
-    // Each level doubles the spp; the sweep stops when the next level would not fit (the
-    // first level, 2 spp, is always rendered).
-    for (size_t i = 1; i < sweep.size(); ++i) {
+    // Every level but the last doubles the spp; the last is topped up to the budget.
+    for (size_t i = 1; i + 1 < sweep.size(); ++i)
       EXPECT_EQ(member(sweep[i], "spp").asNumber(), 2 * member(sweep[i - 1], "spp").asNumber());
-      EXPECT_LE(member(sweep[i - 1], "seconds").asNumber() * 2, 0.05);
-    }
   }
+  ASSERT_EQ(seconds.size(), 3u);
+  double lo = *std::min_element(seconds.begin(), seconds.end());
+  double hi = *std::max_element(seconds.begin(), seconds.end());
+  EXPECT_LE(hi, 1.1 * lo) << "times " << seconds[0] << ", " << seconds[1] << ", " << seconds[2];
   EXPECT_FALSE(member(member(root, "equal_time"), "closest").asString().empty());
 }
 
