@@ -60,12 +60,20 @@ namespace {
 struct Cone {
   float sin2Max, oneMinusCosMax;
 };
+// Cone sampling applies only to points clearly outside the sphere. A point on the sphere
+// itself (a hit on an emitting sphere, whose distance to the centre rounds to either side
+// of the radius) sees the whole inner hemisphere, not a cone around the outward axis:
+// there, and inside, area sampling is used, and sample() and pdf agree because both ask
+// this one test. The margin costs nothing in accuracy: area sampling is unbiased
+// everywhere, only noisier than the cone for a distant sphere.
+constexpr float kConeMaxSin2 = 0.99f;
+
 // 1 - cos(thetaMax) computed as sin^2 / (1 + cos): the direct form cancels to 0 for a
 // small or distant sphere and would make the pdf infinite.
 bool coneOf(const Vec3& ref, const Vec3& center, float radius, Cone& cone) {
   Vec3 d = ref - center;
   float dist2 = glm::dot(d, d);
-  if (!(dist2 > radius * radius)) return false;
+  if (!(dist2 * kConeMaxSin2 > radius * radius)) return false;
   cone.sin2Max = radius * radius / dist2;
   float cosMax = safeSqrt(1.0f - cone.sin2Max);
   cone.oneMinusCosMax = cone.sin2Max / (1.0f + cosMax);

@@ -40,7 +40,8 @@ class ShapeSampler {
   bool isSphere() const { return mesh_ == nullptr; }
 
   // Uniform direction inside the cone of the sphere as seen from ref, and the point it
-  // hits. Returns false for meshes and when ref is inside the sphere: use sample() then.
+  // hits. Returns false for meshes and when ref is inside, on or very near the sphere
+  // (where the cone degenerates into a hemisphere): use sample() then.
   bool sampleSphereCone(const Vec3& ref, Vec2 u, ConeSample& out) const;
   // Solid-angle pdf of sampleSphereCone, the same for every direction that hits the
   // sphere (and 0 for the others); 0 when cone sampling does not apply.

@@ -121,7 +121,7 @@ RenderSettings parseRender(const json::Value& value) {
   json::ObjectReader r(value, "render");
   RenderSettings s;
   s.spp = r.integer("spp", s.spp, 1, 1 << 24);
-  s.maxDepth = r.integer("max_depth", s.maxDepth, 1, 1024);
+  s.maxDepth = r.integer("max_depth", s.maxDepth, 0, 1024);
   s.rouletteDepth = r.integer("roulette_depth", s.rouletteDepth, 0, 1024);
   if (const json::Value* seed = r.optional("seed")) {
     double x = seed->asNumber();

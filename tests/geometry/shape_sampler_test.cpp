@@ -3,6 +3,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/warp.h"
 #include "geometry/shape_sampler.h"
 #include "geometry/shapes.h"
 
@@ -135,6 +136,26 @@ TEST(ShapeSampler, SphereConeSamplesAreVisibleInsideTheConeWithSolidAnglePdf) {
   ConeSample s;
   EXPECT_FALSE(sampler.sampleSphereCone({0, 0.5f, 0}, {0.5f, 0.5f}, s));  // inside
   EXPECT_EQ(sampler.sphereConePdf({0, 0.5f, 0}), 0.0f);
+}
+
+// A hit on an emitting sphere lies on it only up to rounding: its distance to the centre
+// falls on either side of the radius. Just outside, the "cone" would be the hemisphere
+// around the outward axis, whose points are the reference point itself; the sampler must
+// fall back to area sampling for every such point, and the pdf must agree.
+TEST(ShapeSampler, PointsOnTheSphereUseAreaSamplingWhicheverWayTheyRound) {
+  ShapeSampler sampler(Vec3(0.0f), 1.0f);
+  Rng rng(3, 7);
+  for (int i = 0; i < 1000; ++i) {
+    Vec3 n = warp::squareToUniformSphere({rng.nextFloat(), rng.nextFloat()});
+    for (float scale : {1.0f, 1.0f + 3e-7f, 1.0f + 1e-6f, 1.0f + 1e-3f}) {
+      Vec3 p = n * scale;
+      ConeSample s;
+      ASSERT_FALSE(sampler.sampleSphereCone(p, {0.3f, 0.6f}, s)) << "scale " << scale;
+      ASSERT_EQ(sampler.sphereConePdf(p), 0.0f) << "scale " << scale;
+    }
+  }
+  // Clearly outside, the cone is used.
+  EXPECT_GT(sampler.sphereConePdf(Vec3(0.0f, 1.1f, 0.0f)), 0.0f);
 }
 
 }  // namespace
