@@ -22,9 +22,12 @@ class Film {
   void addSpectral(int x, int y, int channel, double value) {
     spectral_[index(x, y) * channels_ + channel] += value;
   }
-  void scale(double s) {
-    for (Vec3d& v : xyz_) v *= s;
-    for (double& v : spectral_) v *= s;
+  // Divides one pixel's sums by the number of samples it kept: a sample dropped as
+  // non-finite must not darken its pixel.
+  void normalisePixel(int x, int y, int samplesKept) {
+    double s = samplesKept > 0 ? 1.0 / samplesKept : 0.0;
+    xyz_[index(x, y)] *= s;
+    for (int c = 0; c < channels_; ++c) spectral_[index(x, y) * channels_ + c] *= s;
   }
 
   int width() const { return width_; }

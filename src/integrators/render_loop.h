@@ -51,6 +51,7 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                             for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
                               uint64_t pixel = static_cast<uint64_t>(y) * width + x;
                               Vec3d sum(0.0);
+                              int kept = 0;
                               for (int s = 0; s < spp; ++s) {
                                 Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
                                 auto wl = repr.sampleWavelengths(rng.nextFloat());
@@ -61,12 +62,14 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                                   ++local.nonFiniteSamples;
                                   continue;
                                 }
+                                ++kept;
                                 sum += repr.toXyz(L, wl);
                                 if (keepSpectral)
                                   for (int c = 0; c < repr.channelCount(); ++c)
                                     film.addSpectral(x, y, c, L[c]);
                               }
                               film.add(x, y, sum);
+                              film.normalisePixel(x, y, kept);
                             }
                           progress.tick();
                         }
@@ -74,7 +77,6 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                       result.stats.add(local);
                     });
   progress.finish();
-  film.scale(1.0 / spp);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -45,12 +45,16 @@ class BinsRepresentation {
   double step() const { return step_; }
   double lowest() const { return lo_; }
 
+  // The lanes past count_ pad the spectrum to a multiple of four for the vector loops. They
+  // carry the last bin's wavelength and values, so every lane holds a valid parameter (a
+  // zero index of refraction there made the Fresnel term 0/0 at normal incidence); their
+  // XYZ weights are zero, so they never reach the image.
   Wavelengths<N> sampleWavelengths(float) const {
     Wavelengths<N> wl;
     wl.count = count_;
-    for (int i = 0; i < count_; ++i) {
-      wl.nm[i] = static_cast<float>(lo_ + step_ * i);
-      wl.weight[i] = 1.0f;
+    for (int i = 0; i < N; ++i) {
+      wl.nm[i] = static_cast<float>(lo_ + step_ * std::min(i, count_ - 1));
+      wl.weight[i] = i < count_ ? 1.0f : 0.0f;
     }
     return wl;
   }
@@ -58,6 +62,7 @@ class BinsRepresentation {
   Spectrum project(const SpectralCurve& curve, CurveRole, const Wavelengths<N>& wl) const {
     Spectrum out;
     for (int i = 0; i < count_; ++i) out[i] = static_cast<float>(curve.eval(wl.nm[i]));
+    for (int i = count_; i < N; ++i) out[i] = out[count_ - 1];
     return out;
   }
 

@@ -32,7 +32,7 @@ template <int N>
 struct Wavelengths {
   std::array<float, N> nm{};      // wavelength of each channel (nominal for rgb)
   std::array<float, N> weight{};  // per-channel estimator weight (hero); 0 = channel unused
-  int count = N;                  // channels in use; the rest stay zero
+  int count = N;                  // channels in use; the rest pad (weight 0)
   int keptChannel = -1;           // after terminateSecondary: the one channel that continues
 };
 
