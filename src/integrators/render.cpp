@@ -12,9 +12,10 @@ RenderResult render(const SceneDescription& scene, const SceneGeometry& geometry
                     const RenderOptions& options) {
   RepresentationSpec spec = RepresentationSpec::parse(
       options.representation.empty() ? scene.render.representation : options.representation);
-  // Only full:STEP can carry UV excitation to a visible emission; only reach down to
-  // 300 nm when the scene has UV light, so other scenes pay nothing for it.
-  spec.uv = scene.hasUvLight;
+  // Only full:STEP can carry UV excitation to a visible emission; it reaches down to
+  // 300 nm only when a light emits there and a material responds there, so other scenes
+  // pay nothing for the extra bins.
+  spec.uv = scene.needsUvRange();
   std::optional<tbb::global_control> limit;
   if (options.threads > 0)
     limit.emplace(tbb::global_control::max_allowed_parallelism,

@@ -21,7 +21,7 @@ struct CameraDescription {
   int width = 512, height = 512;
 };
 
-// Names in scenes: lambert, phong (normalised), phong_classic (the seed's formula),
+// Names in scenes: lambert, phong (normalised), phong_classic (the lecture's formula),
 // blinn_phong, mirror, dielectric, conductor, cook_torrance, ward, mix.
 enum class MaterialType {
   Lambert,
@@ -93,8 +93,8 @@ struct RenderSettings {
   int rouletteDepth = 3;  // Russian roulette starts after this many bounces
   uint64_t seed = 0;
   std::string representation = "full:5";
-  // The light transport algorithm; [illumination] adds the seed's local model and
-  // Whitted ray tracing beside the path tracer.
+  // The light transport algorithm: path tracing (the lecture's local model and Whitted ray
+  // tracing are not implemented yet).
   std::string integrator = "path";
 };
 
@@ -105,7 +105,16 @@ struct SceneDescription {
   std::vector<ShapeDescription> shapes;
   std::vector<LightDescription> lights;
   RenderSettings render;
-  bool hasUvLight = false;  // some emitter has power below 360 nm: full:STEP reaches 300 nm
+  // Some emitter has power below 360 nm, where the default range of the representations
+  // (360-830 nm) ends.
+  bool hasUvLight = false;
+  // Some material turns light absorbed below 360 nm into light the observer sees
+  // (fluorescence). Reflection keeps the wavelength and the CIE observer is zero below
+  // 360 nm, so without such a material UV light is invisible whatever the lights emit.
+  // None of the reflection models shifts wavelengths, so this is false for them.
+  bool hasUvResponse = false;
+  // full:STEP reaches down to 300 nm only where both hold: simulate what the scene needs.
+  bool needsUvRange() const { return hasUvLight && hasUvResponse; }
 };
 
 }  // namespace prisme

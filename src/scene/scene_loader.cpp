@@ -11,13 +11,11 @@
 namespace prisme {
 namespace {
 
-// Fraction of the 300-830 nm power below 360 nm above which an emitter counts as a UV
-// light. Daylight has some UV too: D65 puts 4.1% of its power there, D55 4.8%, the F
-// lamps (held constant below their 380 nm tables) at most 3.7%. Those must keep the
-// default 360-830 nm range, where every representation is compared; the black light
-// (11.5%, most of its output being the 365 nm line) must not. A flat spectrum (11.3%)
-// counts as UV, which it physically is.
-constexpr double kUvPowerFraction = 0.08;
+// Fraction of the 300-830 nm power below 360 nm above which an emitter counts as emitting
+// UV. Any real amount counts: daylight's 4% (D65) excites optical brighteners as surely as
+// a black light's 365 nm line does. Whether the range is extended is decided with the
+// materials (SceneDescription::needsUvRange).
+constexpr double kUvPowerFraction = 1e-6;
 
 SceneDescription build(const json::Document& doc) {
   const json::Value& root = doc.root();

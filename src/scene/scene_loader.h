@@ -16,8 +16,9 @@ SceneDescription loadScene(const std::string& path);
 // paths (a bare name such as "<string>" resolves against the working directory).
 SceneDescription parseScene(std::string text, const std::string& fileName);
 
-// True when more than 8% of the curve's 300-830 nm power lies below 360 nm, where the
-// default wavelength range of the representations ends (see kUvPowerFraction for why 8%).
+// True when the curve has power below 360 nm, where the default wavelength range of the
+// representations ends (more than a millionth of its 300-830 nm power, so rounding in a
+// table that ends at 360 nm does not count).
 bool hasUvPower(const SpectralCurve& emission);
 
 }  // namespace prisme

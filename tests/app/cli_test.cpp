@@ -255,8 +255,10 @@ TEST_F(Cli, SummaryPrintsTimesAndRatesWithUnitsAndNoExponent) {
   std::string scene = write("tiny.json", kTinyScene);
   CommandResult r = runPrisme("render " + scene + " -q --no-png -o " + (dir_ / "x.exr").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::regex summary(
-      R"(spp, full:5\) in [0-9.]+ (ns|µs|ms|s): [0-9.]+( [kMGTP])? samples/s, [0-9.]+( [kMGTP])? rays/s)");
+  // At most three significant digits per number, each followed by its unit.
+  const std::string n = R"(([1-9][0-9]{0,2}|[1-9]\.[0-9]{1,2}|[1-9][0-9]\.[0-9]))";
+  const std::regex summary("spp, full:5\\) in " + n + " (ns|µs|ms|s): " + n +
+                           "( [kMGTP])? samples/s, " + n + "( [kMGTP])? rays/s\n");
   EXPECT_TRUE(std::regex_search(r.output, summary)) << r.output;
   EXPECT_EQ(r.output.find("e+"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("e-"), std::string::npos) << r.output;

@@ -127,7 +127,7 @@ TEST(SceneCornellBox, MaterialsAreTheMeasuredSpectraHeldConstantOutside) {
   EXPECT_DOUBLE_EQ(s.materials[2].kd->eval(500.0), 0.285);  // green: 500 nm is entry 26
   // The measured relative curve (15.6 at 600 nm) times the scene's scale of 2.5.
   EXPECT_DOUBLE_EQ(s.shapes.back().emission->radiance->eval(600.0), 15.6 * 2.5);
-  EXPECT_FALSE(s.hasUvLight);
+  EXPECT_FALSE(s.needsUvRange());
 }
 
 TEST(SceneErrors, MalformedJsonIsLocatedWithTheLineAndACaret) {
@@ -344,13 +344,19 @@ TEST(SceneLights, SpotAndDirectionalLightsAreNormalised) {
   EXPECT_EQ(s.lights[2].kind, LightDescription::Kind::Environment);
 }
 
-TEST(SceneUvLight, BlacklightSetsTheFlagAndD65DoesNot) {
+TEST(SceneUvLight, AnyPowerBelow360nmSetsTheFlagButWithoutAResponseTheRangeStays) {
   auto withPoint = [](const std::string& spectrum) {
-    return parse(scene(R"("lights": [{"type": "point", "position": [0, 1, 0], "intensity": ")" +
-                       spectrum + "\"}],"));
+    return parse(scene(R"("lights": [{"type": "point", "position": [0, 1, 0], "intensity": )" +
+                       spectrum + "}],"));
   };
-  EXPECT_TRUE(withPoint("blacklight_365").hasUvLight);
-  EXPECT_FALSE(withPoint("d65").hasUvLight);
+  // The black light, daylight (4% of its power below 360 nm) and a flat spectrum emit UV;
+  // a table that is zero up to 360 nm does not.
+  for (const char* uv : {"\"blacklight_365\"", "\"d65\"", "100"}) {
+    SceneDescription s = withPoint(uv);
+    EXPECT_TRUE(s.hasUvLight) << uv;
+    EXPECT_FALSE(s.needsUvRange()) << uv << ": no material responds below 360 nm";
+  }
+  EXPECT_FALSE(withPoint("[[300, 0], [360, 0], [400, 1], [830, 1]]").hasUvLight);
   // Area emitters count too.
   SceneDescription area = parse(scene(R"("shapes": [{"type": "sphere", "radius": 1,
       "emission": {"spectrum": "blacklight_365"}}],)"));
