@@ -1,8 +1,8 @@
 #pragma once
 // Fresnel reflectance and Snell refraction, in the cosine forms that stay finite at normal
-// and grazing incidence (the seed's sin/tan form is 0/0 at normal incidence). Formulas: Born &
+// and grazing incidence (the lecture's sin/tan form is 0/0 at normal incidence). Formulas: Born &
 // Wolf, "Principles of Optics" §1.5.2 (dielectric) and §14.2 (absorbing media, complex
-// index); arranged as in pbrt-v4 §9.3 and /work/shared/reference/brdf.md.
+// index); arranged as in pbrt-v4 §9.3.
 #include <optional>
 
 #include "core/math.h"

@@ -435,7 +435,7 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
     m.type = MaterialType::Phong;
     diffuseSpecular(r, m, type, true);
   } else if (type == "phong_classic") {
-    // The seed's formula is not energy conserving by construction (kd has no 1/π, the lobe no
+    // The lecture's formula is not energy conserving by construction (kd has no 1/π, the lobe no
     // normalisation), so a sum bound would mean nothing; each coefficient is still <= 1.
     m.type = MaterialType::PhongClassic;
     diffuseSpecular(r, m, type, false);

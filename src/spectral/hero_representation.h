@@ -69,7 +69,7 @@ class HeroRepresentation {
                                                      std::string& why) const {
     why =
         "hero cannot carry fluorescence yet: it needs wavelength-changing path sampling "
-        "(Mojzik, Fichet, Wilkie 2018), which the [fluorescence] work adds; use full:STEP";
+        "(Mojzik, Fichet, Wilkie 2018), which prisme does not implement yet; use full:STEP";
     return std::nullopt;
   }
 

@@ -16,7 +16,7 @@ CurvePtr constant(double v) {
 struct Case {
   const char* name;
   MaterialDescription material;
-  bool energyConserving = true;  // the seed's classic Phong is exempt
+  bool energyConserving = true;  // the lecture's classic Phong is exempt
 };
 
 std::vector<Case> cases() {

@@ -87,7 +87,7 @@ TEST(MaterialValue, LambertAndThePhongFamily) {
   EXPECT_FLOAT_EQ(p.exponent, 40.0f);
   EXPECT_DOUBLE_EQ(p.ka->eval(600.0), 0.1);
 
-  // The seed's formula has no energy bound: kd + ks = 1.6 is accepted.
+  // The lecture's formula has no energy bound: kd + ks = 1.6 is accepted.
   MaterialDescription c = one(R"({"type": "phong_classic", "kd": 0.8, "ks": 0.8, "n": 5})");
   EXPECT_EQ(c.type, MaterialType::PhongClassic);
   EXPECT_DOUBLE_EQ(c.ks->eval(450.0), 0.8);

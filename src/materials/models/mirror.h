@@ -1,5 +1,5 @@
 #pragma once
-// Perfect specular reflection (the seed's "réflexion parfaite", Descartes' law): a delta lobe
+// Perfect specular reflection (the lecture's "réflexion parfaite", Descartes' law): a delta lobe
 // at (-x, -y, z) with reflectance r per channel. evalCos and pdf are 0 (a delta has no finite
 // density); only sample() reaches it, with weight r.
 #include "materials/models/common.h"

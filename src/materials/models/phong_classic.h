@@ -1,5 +1,5 @@
 #pragma once
-// The seed's Phong model (Phong 1975, "Illumination for computer generated pictures", as on
+// The lecture's Phong model (Phong 1975, "Illumination for computer generated pictures", as on
 // the slides "Illumination et ombrage"): I = Ip (kd cos θi + ks cos^n α), α between the
 // mirror direction of the light and the viewer. Here evalCos(wo, wi) returns exactly the
 // bracket, so the local integrator computes I = Ip · evalCos. Kept for that integrator and
