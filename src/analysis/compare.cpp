@@ -91,7 +91,8 @@ SceneComparison compareScene(const CompareOptions& o, const std::string& scenePa
   }
   c.whiteGiven = o.whiteY.has_value();
   c.whiteY = o.whiteY ? *o.whiteY : whiteLuminance(c.referenceImage);
-  Vec3d white = labWhite(c.whiteY);
+  c.white = chooseWhite(o.whitePoint, &scene);
+  Vec3d white = labWhite(c.whiteY, c.white.xyz);
   SplitReference splitRef =
       makeSplitReference(c.referenceImage, white, c.reference.fromFile ? nullptr : &refHalves);
   c.reference.noiseRms = splitRef.noiseRms();

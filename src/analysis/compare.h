@@ -15,13 +15,18 @@
 #include <vector>
 
 #include "analysis/error_split.h"
+#include "analysis/lab_white.h"
 
 namespace prisme::analysis {
 
 struct CompareOptions {
   std::vector<std::string> scenes;
   std::vector<std::string> representations{"rgb", "meyer", "hero:4", "full:10", "full:5"};
-  std::string reference = "full:1";
+  // The CIE 015 computation for data tabulated at 5 nm (the CIE tables): the summation at
+  // that interval, which full:5 is exactly (bins_representation.h). full:1 would integrate
+  // the tables' linear interpolation instead: 0.13 dE2000 mean, 0.35 max off under F11 on
+  // TCS01-14. For data with finer structure (line spectra) pass --reference full:1.
+  std::string reference = "full:5";
   std::string referenceExr;          // use this image instead of rendering a reference
   std::optional<int> spp;            // per representation (a power of two >= 2)
   std::optional<double> timeBudget;  // seconds per representation, instead of spp
@@ -29,6 +34,7 @@ struct CompareOptions {
   std::optional<uint64_t> seed;      // default: the scene's
   std::optional<int> width;          // override the resolution, keeping the aspect ratio
   std::optional<double> whiteY;      // Lab white luminance; default: reference Y, 99th pct
+  std::string whitePoint = "scene";  // Lab white chromaticity (lab_white.h)
   double heatmapMax = 10.0;
   int threads = 0;
   std::string outputDir = "compare";
@@ -68,6 +74,7 @@ struct SceneComparison {
   uint64_t seed = 0;
   double whiteY = 1.0;
   bool whiteGiven = false;
+  LabWhite white;  // chromaticity of the Lab white
   std::optional<double> timeBudget;
   ReferenceInfo reference;
   XyzImage referenceImage;

@@ -29,6 +29,10 @@ Vec3d labWhite(double whiteY) {
   return color::kWhiteD65 * whiteY;
 }
 
+Vec3d labWhite(double whiteY, const Vec3d& unitWhite) {
+  return unitWhite * (whiteY / unitWhite.y);
+}
+
 DeltaEMap deltaE2000Map(const XyzImage& test, const XyzImage& reference, const Vec3d& whiteXyz) {
   if (!test.sameSize(reference))
     throw Error("images differ in size: " + std::to_string(test.width) + "x" +

@@ -1,12 +1,10 @@
 #pragma once
 // Per-pixel CIEDE2000 between two XYZ images and its summary statistics.
 //
-// Lab needs a reference white. Renders are scene-referred (absolute radiance), so the white
-// is the D65 white point (the renderer's and the display's white: XYZ is D65-referred and
-// shown on a D65 display without chromatic adaptation) scaled to one luminance Y_w, taken
-// from the reference image only (the 99th percentile of its Y unless given) so both images
-// are measured against the same white and a darker test image is not "normalised away".
-// Scenes lit by A therefore look yellow in this Lab, as they would on screen.
+// Lab needs a reference white. Its chromaticity is the scene illuminant's (lab_white.h);
+// renders are scene-referred (absolute radiance), so its luminance Y_w is taken from the
+// reference image only (the 99th percentile of its Y unless given) so both images are
+// measured against the same white and a darker test image is not "normalised away".
 #include <vector>
 
 #include "analysis/xyz_image.h"
@@ -20,6 +18,8 @@ inline constexpr double kWhitePercentile = 0.99;
 double whiteLuminance(const XyzImage& reference, double percentile = kWhitePercentile);
 // The D65 white point with luminance whiteY.
 Vec3d labWhite(double whiteY);
+// The white of chromaticity `unitWhite` (XYZ with Y = 1) with luminance whiteY.
+Vec3d labWhite(double whiteY, const Vec3d& unitWhite);
 
 struct DeltaEMap {
   int width = 0;

@@ -1,5 +1,6 @@
 #include "analysis/report_writers.h"
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -26,6 +27,14 @@ double samplesPerSecond(const SceneComparison& c, const SweepPoint& p) {
 // The bias column: a number only where the split resolves it (error_split.h).
 std::string biasCell(const ErrorSplit& e) {
   return e.biasResolved ? fixed(e.biasRms, 2) : std::string("not resolved");
+}
+
+// "A (the scene's illuminant)": the chromaticity of the Lab white and why.
+std::string whiteName(const SceneComparison& c) {
+  std::string n = c.white.name;
+  if (n.size() <= 3)  // CIE illuminant names: upper case
+    for (char& ch : n) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return c.white.source.empty() ? n : n + " (" + c.white.source + ")";
 }
 
 std::string whiteSource(const SceneComparison& c) {
@@ -70,8 +79,8 @@ std::string markdownTable(const SceneComparison& c) {
       << sig(c.reference.seconds) << " s" << (c.reference.cached ? ", from the cache" : "")
       << "), noise rms " << fixed(c.reference.noiseRms, 3);
   }
-  o << ". Lab white: D65 at Y = " << sig(c.whiteY, 4) << " (" << whiteSource(c) << "). " << c.width
-    << "x" << c.height << " pixels, seed " << c.seed << ".\n";
+  o << ". Lab white: " << whiteName(c) << " at Y = " << sig(c.whiteY, 4) << " (" << whiteSource(c)
+    << "). " << c.width << "x" << c.height << " pixels, seed " << c.seed << ".\n";
   if (std::optional<EqualTime> e = equalTime(c)) {
     o << "\nEqual time (" << (c.timeBudget ? "budget " : "") << sig(e->seconds) << " s): ";
     bool first = true;
@@ -138,7 +147,11 @@ void writeComparison(JsonWriter& w, const SceneComparison& c) {
   w.field("seed", c.seed);
   w.key("time_budget");
   c.timeBudget ? w.value(*c.timeBudget) : w.null();
-  w.key("white").beginObject().field("Y", c.whiteY).field("chromaticity", "D65");
+  w.key("white").beginObject().field("Y", c.whiteY).field("chromaticity", c.white.name);
+  w.field("chromaticity_source", c.white.source);
+  w.key("xyz").beginArray();
+  for (int k = 0; k < 3; ++k) w.value(c.white.xyz[k] * c.whiteY / c.white.xyz.y);
+  w.endArray();
   w.field("source", whiteSource(c)).endObject();
   w.key("reference").beginObject();
   w.field("representation", c.reference.representation).field("from_file", c.reference.fromFile);

@@ -95,7 +95,7 @@ TEST_F(CompareCli, WritesEveryOutputAndJsonWithTheExpectedKeys) {
   EXPECT_EQ(member(root, "resolution")[0].asNumber(), 32);
   EXPECT_GT(member(member(root, "white"), "Y").asNumber(), 0.0);
   const auto& ref = member(root, "reference");
-  EXPECT_EQ(member(ref, "representation").asString(), "full:1");
+  EXPECT_EQ(member(ref, "representation").asString(), "full:5");
   EXPECT_EQ(member(ref, "spp").asNumber(), 8);
   EXPECT_FALSE(member(ref, "cached").asBool());
   ASSERT_EQ(member(root, "representations").size(), 2u);
@@ -188,6 +188,49 @@ TEST_F(CompareCli, TimeBudgetGivesEveryRepresentationTheSameTime) {
   double hi = *std::max_element(seconds.begin(), seconds.end());
   EXPECT_LE(hi, 1.1 * lo) << "times " << seconds[0] << ", " << seconds[1] << ", " << seconds[2];
   EXPECT_FALSE(member(member(root, "equal_time"), "closest").asString().empty());
+}
+
+// Colourimetry of a scene under an illuminant is relative to that illuminant's white.
+TEST_F(CompareCli, LabWhiteIsTheScenesIlluminantUnlessGiven) {
+  ASSERT_EQ(prisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny + " --save-exr -o " +
+                   path("scene"))
+                .exitCode,
+            0);
+  auto doc = prisme::json::Document::load(path("scene/compare.json"));
+  const auto& white = member(doc->root(), "white");
+  EXPECT_EQ(member(white, "chromaticity").asString(), "a");
+  EXPECT_EQ(member(white, "chromaticity_source").asString(), "the scene's illuminant");
+  double y = member(white, "Y").asNumber();
+  EXPECT_NEAR(member(white, "xyz")[0].asNumber() / y, 1.09850, 2e-4);
+  EXPECT_NEAR(member(white, "xyz")[2].asNumber() / y, 0.35585, 2e-4);
+  std::string table;
+  {
+    FILE* f = std::fopen(path("scene/table.md").c_str(), "r");
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, f)) table.append(buf, n);
+    std::fclose(f);
+  }
+  EXPECT_NE(table.find("Lab white: A (the scene's illuminant) at Y = "), std::string::npos)
+      << table;
+
+  ASSERT_EQ(prisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny +
+                   " --white-point d65 -o " + path("d65"))
+                .exitCode,
+            0);
+  auto d65 = prisme::json::Document::load(path("d65/compare.json"));
+  EXPECT_EQ(member(member(d65->root(), "white"), "chromaticity").asString(), "d65");
+  // Against D65 the chart under A is yellow, and rgb's error (all of it in the hue of the
+  // light's cast) reads differently: the figures depend on the white.
+  EXPECT_NE(meanError(doc->root(), "rgb"), meanError(d65->root(), "rgb"));
+
+  CommandResult d = prisme("diff " + path("scene/reference.exr") + " " + path("scene/rgb.exr") +
+                           " --white-point f11");
+  ASSERT_EQ(d.exitCode, 0) << d.output;
+  EXPECT_NE(d.output.find("Lab white f11 (given with --white-point)"), std::string::npos)
+      << d.output;
+  CommandResult bad = prisme("diff " + path("scene/reference.exr") + " " + path("scene/rgb.exr") +
+                             " --white-point nosuchlight");
+  EXPECT_NE(bad.exitCode, 0);
 }
 
 TEST_F(CompareCli, MisspeltRepresentationFailsBeforeRendering) {

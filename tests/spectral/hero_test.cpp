@@ -15,10 +15,19 @@ TEST(VisibleWavelengthWarp, PdfIntegratesToOneOverTheVisibleRange) {
   EXPECT_NEAR(sum, 1.0, 2e-3);
 }
 
-// Mean and standard error of the estimator over `n` independent paths.
+// hero samples wavelengths continuously, so it estimates the integral of the curves as
+// the renderer evaluates them (linear between table entries): `continuous` below. The
+// reference `prisme compare` measures against is the CIE 015 summation at the data's
+// tabulation interval (5 nm for the CIE tables, full:5; 0.5 nm for the modelled mercury
+// lines): `reference`. The check is against the reference, allowing exactly the
+// interpolation term |continuous - reference|, which is itself bounded (0.4% of the
+// channel for the spiky F11, the largest among the CIE illuminants) and printed: hero is
+// unbiased for the continuous integral, and that integral is the reference up to that term.
 template <int N>
-void expectUnbiased(const HeroRepresentation<N>& hero, const SpectralCurve& s, int n) {
-  Vec3d ref = spectrumToXyz(s, cie1931(), 0.1);
+void expectUnbiased(const HeroRepresentation<N>& hero, const SpectralCurve& s, int n,
+                    double tableStep) {
+  Vec3d reference = spectrumToXyz(s, cie1931(), tableStep);
+  Vec3d continuous = spectrumToXyz(s, cie1931(), 0.1);
   Rng rng(7, 11);
   Vec3d sum(0.0), sum2(0.0);
   for (int i = 0; i < n; ++i) {
@@ -31,30 +40,35 @@ void expectUnbiased(const HeroRepresentation<N>& hero, const SpectralCurve& s, i
   for (int c = 0; c < 3; ++c) {
     double var = sum2[c] / n - mean[c] * mean[c];
     double stderror = std::sqrt(var / n);
+    double interpolation = std::abs(continuous[c] - reference[c]);
+    EXPECT_LE(interpolation, 0.004 * reference[c]) << s.describe() << " channel " << c;
     // 5 standard errors: a false alarm has probability ~6e-7 per check.
-    EXPECT_NEAR(mean[c], ref[c], 5.0 * stderror + 1e-4 * std::abs(ref[c]))
-        << hero.name() << " channel " << c << " " << s.describe();
+    EXPECT_NEAR(mean[c], reference[c],
+                5.0 * stderror + interpolation + 1e-4 * std::abs(reference[c]))
+        << hero.name() << " channel " << c << " " << s.describe() << ": standard error " << stderror
+        << ", interpolation term " << interpolation;
   }
 }
 
 TEST(Hero, EstimatorIsUnbiasedForSmoothD65) {
-  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("d65"), 200000);
-  expectUnbiased(HeroRepresentation<1>(1), *namedSpectrum("d65"), 200000);
+  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("d65"), 200000, 5.0);
+  expectUnbiased(HeroRepresentation<1>(1), *namedSpectrum("d65"), 200000, 5.0);
 }
 
 TEST(Hero, EstimatorIsUnbiasedForSpikyF11) {
-  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("f11"), 400000);
-  expectUnbiased(HeroRepresentation<16>(16), *namedSpectrum("f11"), 100000);
+  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("f11"), 400000, 5.0);
+  expectUnbiased(HeroRepresentation<16>(16), *namedSpectrum("f11"), 100000, 5.0);
 }
 
 TEST(Hero, EstimatorIsUnbiasedForANarrowMercuryLine) {
-  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("blacklight_365"), 400000);
+  // Tabulated every 0.5 nm: its CIE summation is at that interval (full:5 would miss lines).
+  expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("blacklight_365"), 400000, 0.5);
 }
 
 TEST(Hero, TerminatedSecondaryWavelengthsLeaveAnUnbiasedSingleWavelengthEstimator) {
   HeroRepresentation<4> hero(4);
   CurvePtr d65 = namedSpectrum("d65");
-  Vec3d ref = spectrumToXyz(*d65, cie1931(), 0.1);
+  Vec3d ref = spectrumToXyz(*d65, cie1931(), 5.0);  // the reference quantity, as above
   Rng rng(3, 5);
   Vec3d sum(0.0);
   const int n = 400000;
