@@ -5,10 +5,11 @@
 // fundamentals; the samples map linearly to AC1C2 and hence to XYZ.
 //
 // prisme keeps Meyer's published wavelengths but derives the samples -> XYZ weights
-// itself (meyer_weights.cpp): a weighted least-squares fit, over the colour signals of
-// the CIE test colour samples under E, D65, D50 and A, of the four point samples to the
-// CIE 1931 integrals, constrained so that a flat spectrum maps exactly onto the
-// equal-energy white. README and tests/spectral/meyer_test.cpp document the error.
+// itself (meyer_weights.cpp): a least-squares fit, over the colour signals of the CIE test
+// colour samples under E, D65, D50 and A, of the four point samples to the CIE 1931 values
+// (the 5 nm summation), constrained so that the perfect white under D65 maps exactly onto
+// the D65 white (meyer_weights.cpp compares the alternatives). README and
+// tests/spectral/meyer_test.cpp document the error, on and off the training spectra.
 #include "spectral/representation.h"
 
 namespace prisme {
@@ -20,7 +21,18 @@ struct MeyerWeights {
   double rmsTrainingError;  // RMS of the XYZ error / Y over the training signals
 };
 
-// Derived once from the CIE tables (first use), then cached.
+// What the least-squares fit holds exact besides fitting the training signals.
+enum class MeyerFit {
+  FlatToEqualEnergy,  // a flat spectrum maps onto the equal-energy white
+  D65WhiteExact,      // the perfect white under D65 maps onto the D65 white
+  Unconstrained,      // least squares only
+};
+// The fit prisme uses (meyer_weights.cpp says why).
+extern const MeyerFit kMeyerFit;
+
+// Derived from the CIE tables with the given constraint (for comparisons and tests).
+MeyerWeights deriveMeyerWeights(MeyerFit fit);
+// Derived once with kMeyerFit (first use), then cached.
 const MeyerWeights& meyerWeights();
 
 class MeyerRepresentation {
