@@ -112,6 +112,15 @@ TEST(Meyer, PerfectWhiteUnderD65HasTheD65Chromaticity) {
   EXPECT_NEAR(got.z / white.z, 0.7, 1e-5);
 }
 
+TEST(Meyer, FlatSpectrumKeepsItsLuminance) {
+  // Energy where it is measured (white furnaces, flat emitters): not a constraint of the
+  // fit, but held within 0.1% (measured 0.065%); the furnace tests allow 0.2%.
+  MeyerRepresentation meyer;
+  auto wl = meyer.sampleWavelengths(0.5f);
+  EXPECT_NEAR(meyer.toXyz(meyer.project(ConstantCurve(0.7), CurveRole::Emission, wl), wl).y, 0.7,
+              1e-3 * 0.7);
+}
+
 // The reported matrix (secondary source, unverified; spectral data notes): rows X, Y, Z.
 const double kReported[3][4] = {{0.1986, -0.0569, 0.4934, 0.4228},
                                 {-0.0034, 0.1856, 0.6770, 0.1998},
