@@ -40,7 +40,8 @@ endif()
 # Spectral data and the Jakob-Hanika table are embedded into the binary so it runs
 # from any directory; see cmake/EmbedFiles.cmake.
 include(cmake/EmbedFiles.cmake)
-file(GLOB PRISME_SPECTRA CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/spectra/*.spd ${CMAKE_SOURCE_DIR}/spectra/*.csv)
+file(GLOB PRISME_SPECTRA CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/spectra/*.spd ${CMAKE_SOURCE_DIR}/spectra/*.csv
+     ${CMAKE_SOURCE_DIR}/spectra/bispectral/*.BFC)
 prisme_embed_files(OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_spectra.cpp
                    NAMESPACE prisme::embedded FILES ${PRISME_SPECTRA})
 

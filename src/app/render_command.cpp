@@ -88,6 +88,8 @@ void run(const Options& o) {
                 : paths.png.empty() ? paths.exr
                                     : paths.exr + " and " + paths.png)
             << "\n";
+  if (!r.droppedEffects.empty())
+    std::cerr << "prisme: warning: " << r.representation << " drops " << r.droppedEffects << "\n";
   if (r.stats.nonFiniteSamples > 0)
     std::cerr << "prisme: warning: " << r.stats.nonFiniteSamples
               << " samples were NaN or infinite and were dropped\n";

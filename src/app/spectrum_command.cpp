@@ -8,6 +8,7 @@
 #include "spectral/cie.h"
 #include "spectral/colorimetry.h"
 #include "spectral/representation_dispatch.h"
+#include "spectral/reradiation_matrix.h"
 #include "spectral/spectrum_library.h"
 
 namespace prisme::app {
@@ -32,7 +33,37 @@ bool isEmitter(const std::string& nameOrPath) {
   return it != header.end() && it->second == "illuminant";
 }
 
+bool isBfcPath(const std::string& name) {
+  std::string ext = std::filesystem::path(name).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".bfc";
+}
+
+// A bispectral matrix: what cleaning changed, then energy and quantum yield per excitation.
+void printReradiation(const ReradiationMatrix& m) {
+  const ReradiationCleaning& c = m.cleaning();
+  std::cout << "reradiation matrix " << m.name() << ": emission " << m.emission().front() << "-"
+            << m.emission().back() << " nm, excitation " << m.excitation().front() << "-"
+            << m.excitation().back() << " nm\n";
+  std::cout << std::setprecision(4);
+  std::cout << "cleaning: " << c.negativeClamped << " negative entries clamped to 0 (lowest "
+            << c.mostNegative << "), " << c.antiStokesZeroed << " anti-Stokes entries zeroed (sum "
+            << c.antiStokesSum << ")\n";
+  std::cout << "excitation nm   reflectance   energy out/in   quantum yield\n";
+  for (size_t i = 0; i < m.excitation().size(); ++i) {
+    double nm = m.excitation()[i];
+    bool measured = nm >= m.emission().front();
+    std::cout << std::setw(13) << static_cast<int>(nm) << "   " << std::setw(11)
+              << (measured ? std::to_string(m.reflectance(nm)).substr(0, 6) : std::string("-"))
+              << "   " << std::setw(13) << std::fixed << std::setprecision(3) << m.columnEnergy(i)
+              << "   " << std::setw(13) << m.quantumYield(i) << "\n";
+    std::cout.unsetf(std::ios::fixed);
+  }
+}
+
 void run(const SpectrumOptions& o) {
+  if (hasMeasuredReradiation(o.name)) return printReradiation(measuredReradiation(o.name));
+  if (isBfcPath(o.name)) return printReradiation(loadBfc(o.name));
   CurvePtr curve = resolve(o.name);
   CurvePtr light = resolve(o.illuminant);
   bool emitter = isEmitter(o.name);
@@ -89,7 +120,9 @@ void run(const SpectrumOptions& o) {
 void addSpectrumCommand(CLI::App& app) {
   auto options = std::make_shared<SpectrumOptions>();
   CLI::App* cmd = app.add_subcommand("spectrum", "Print the XYZ / sRGB colour of a spectrum");
-  cmd->add_option("name", options->name, "spectrum name (d65, tcs01, cornell_red, ...) or file")
+  cmd->add_option("name", options->name,
+                  "spectrum name (d65, tcs01, cornell_red, ...) or file; a measured "
+                  "reradiation matrix (ciba12, ...) or BFC file prints its cleaning and yields")
       ->required();
   cmd->add_option("-i,--illuminant", options->illuminant, "illuminant for reflectances")
       ->capture_default_str();

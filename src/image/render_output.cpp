@@ -84,6 +84,7 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
   a["prisme:scene"] = scene.file;
   a["prisme:workingSpace"] = workingSpaceName(o.workingSpace);
   a["prisme:nonFiniteSamples"] = std::to_string(r.stats.nonFiniteSamples);
+  a["prisme:droppedEffects"] = r.droppedEffects.empty() ? "none" : r.droppedEffects;
   a["prisme:units"] = "radiance; Y = integral of L ybar / integral of ybar (W m^-2 sr^-1 nm^-1)";
   return img;
 }

@@ -5,9 +5,11 @@
 // One path per call, for one set of wavelengths; the image loop lives in render_loop.h.
 #include <cstdint>
 
+#include <vector>
 #include "core/frame.h"
 #include "core/rng.h"
 #include "geometry/ray_offset.h"
+
 #include "integrators/prepared_scene.h"
 
 namespace prisme {
@@ -45,6 +47,16 @@ class PathTracer {
     const EmbreeScene& embree = s_.geometry.embree;
     EmissionCache emission(s_, wl);
     Spectrum L(0.0f), beta(1.0f);
+    // Fluorescent vertices split the path: what arrives there (indexed by excitation
+    // wavelength) is turned into what leaves (by emission wavelength) by the matrix, which
+    // mixes channels, so it is applied to the incident radiance once the path has ended:
+    // L = L0 + beta0 (M1 (L1 + beta1 (M2 (...)))). Empty unless the scene fluoresces.
+    struct FluorescentVertex {
+      Spectrum L, beta;
+      const BandedReradiation<R::kCapacity>* matrix;
+    };
+    std::vector<FluorescentVertex> fluorescent;
+    float prefix = 1.0f;  // throughput bound before the last fluorescent vertex, for roulette
     bool specularBounce = true;  // the camera ray counts as specular: no MIS on direct hits
     float prevPdf = 0.0f, etaScale = 1.0f;
     Vec3 prevP(0.0f);
@@ -90,6 +102,12 @@ class PathTracer {
         for (int c = 0; c < R::kCapacity; ++c)
           beta[c] = c == wl.keptChannel ? beta[c] * scale : 0.0f;
       }
+      if (const auto* rerad = material.reradiation()) {
+        fluorescent.push_back({L, beta, rerad});
+        prefix *= beta.maxValue() * rerad->maxColumnSum();
+        L = Spectrum(0.0f);
+        beta = Spectrum(1.0f);
+      }
       auto bsdf = material.bsdf(repr, wl, wl.keptChannel);
       // One-sided models see the side the viewer is on: the shading frame is turned towards
       // it. Transmissive ones (glass) need to know inside from outside: the frame follows
@@ -133,12 +151,15 @@ class PathTracer {
       // decides on the throughput without that factor (pbrt-v4's etaScale).
       etaScale *= sqr(bs->eta);
       if (depth + 1 >= s_.desc.render.rouletteDepth) {
-        float q = std::max(0.05f, 1.0f - beta.maxValue() * etaScale);
+        float q = std::max(0.05f, 1.0f - beta.maxValue() * prefix * etaScale);
         if (rng.nextFloat() < q) break;
         beta /= (1.0f - q);
       }
       ray = Ray{offsetRayOrigin(si.p, ng, wi), wi};
       ++stats.extensionRays;
+    }
+    for (auto v = fluorescent.rbegin(); v != fluorescent.rend(); ++v) {
+      L = v->L + v->beta * v->matrix->apply(L);
     }
     return L;
   }

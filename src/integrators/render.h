@@ -28,6 +28,8 @@ struct RenderResult {
   int spp = 0;
   uint64_t seed = 0;
   double seconds = 0.0;  // wall time of the render loop (not of scene loading)
+  // Effects the scene has that this representation cannot simulate, and why ("" if none).
+  std::string droppedEffects;
   MeshReport meshReport;
 };
 

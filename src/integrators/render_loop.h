@@ -88,7 +88,14 @@ RenderResult renderWith(const R& repr, const SceneDescription& scene, const Scen
   PreparedScene<R> prepared(repr, scene, geometry);
   if (scene.render.integrator != "path")
     throw Error("unknown integrator '" + scene.render.integrator + "'");
-  return renderImage(repr, scene, geometry, options, PathTracer<R>(prepared), start);
+  RenderResult result = renderImage(repr, scene, geometry, options, PathTracer<R>(prepared), start);
+  for (const Material<R>& m : prepared.materials)
+    if (!m.droppedFluorescence().empty()) {
+      result.droppedEffects =
+          "fluorescence (rendered as the diagonal reflectance: " + m.droppedFluorescence() + ")";
+      break;
+    }
+  return result;
 }
 
 }  // namespace prisme

@@ -27,7 +27,7 @@ constexpr double kDefaultRoughness = 0.1;
 
 const char* const kTypes =
     "lambert, phong, phong_classic, blinn_phong, mirror, dielectric, conductor, cook_torrance, "
-    "ward, mix";
+    "ward, mix, fluorescent";
 
 std::string formatNumber(double x) {
   std::ostringstream s;
@@ -405,6 +405,45 @@ void mix(json::ObjectReader& r, MaterialDescription& m) {
   m.mixA = m.mixB = -1;
 }
 
+// "matrix": a measured matrix shipped with prisme by name, or a BFC file.
+void fluorescent(json::ObjectReader& r, MaterialDescription& m) {
+  const json::Value& v = r.required("matrix");
+  std::string name = r.requiredString("matrix");
+  if (hasMeasuredReradiation(name)) {
+    m.reradiation = std::shared_ptr<const ReradiationMatrix>(
+        std::shared_ptr<const ReradiationMatrix>{}, &measuredReradiation(name));
+  } else {
+    std::filesystem::path path = resolveScenePath(v, name);
+    if (!std::filesystem::exists(path)) {
+      std::string known;
+      for (const std::string& n : measuredReradiationNames())
+        known += (known.empty() ? "" : ", ") + n;
+      throw v.error("'" + name + "' is neither a measured matrix (" + known +
+                    ") nor a BFC file (resolved to " + displayPath(path) + ")");
+    }
+    try {
+      m.reradiation = std::make_shared<const ReradiationMatrix>(loadBfc(path.string()));
+    } catch (const Error& e) {
+      throw referencedFrom(e, v);
+    }
+  }
+  // Energy per excitation column: a passive surface returns at most what it receives.
+  // Measured matrices carry noise, so 2% over is tolerated and reported, more is refused.
+  const ReradiationMatrix& mat = *m.reradiation;
+  for (size_t i = 0; i < mat.excitation().size(); ++i)
+    if (mat.columnEnergy(i) > 1.02)
+      throw v.error("reradiation matrix '" + name + "' returns " +
+                    formatNumber(mat.columnEnergy(i)) + " times the energy it receives at " +
+                    formatNumber(mat.excitation()[i]) + " nm excitation (at most 1)");
+  std::vector<double> nm, diagonal;
+  for (double o : mat.emission()) {
+    nm.push_back(o);
+    diagonal.push_back(std::clamp(mat.reflectance(o), 0.0, 1.0));
+  }
+  m.kd =
+      std::make_shared<PiecewiseLinearCurve>(std::move(nm), std::move(diagonal), mat.name() + " diagonal");
+}
+
 }  // namespace
 
 std::optional<MetalIndex> metalIndex(std::string_view name) {
@@ -466,6 +505,10 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
   } else if (type == "mix") {
     m.type = MaterialType::Mix;
     mix(r, m);
+  } else if (type == "fluorescent") {
+    declareKeys(r, {"matrix"});
+    m.type = MaterialType::Fluorescent;
+    fluorescent(r, m);
   } else {
     throw typeValue.error("unknown material type '" + type + "' for " + what +
                           "; known types: " + kTypes);

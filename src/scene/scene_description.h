@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/math.h"
 #include "geometry/triangle_mesh.h"
+#include "spectral/reradiation_matrix.h"
 #include "spectral/spectral_curve.h"
 
 namespace prisme {
@@ -22,7 +23,7 @@ struct CameraDescription {
 };
 
 // Names in scenes: lambert, phong (normalised), phong_classic (the lecture's formula),
-// blinn_phong, mirror, dielectric, conductor, cook_torrance, ward, mix.
+// blinn_phong, mirror, dielectric, conductor, cook_torrance, ward, mix, fluorescent.
 enum class MaterialType {
   Lambert,
   Phong,
@@ -33,7 +34,8 @@ enum class MaterialType {
   Conductor,
   CookTorrance,
   Ward,
-  Mix
+  Mix,
+  Fluorescent
 };
 
 struct MaterialDescription {
@@ -57,6 +59,9 @@ struct MaterialDescription {
   // Mix: materials[mixA] with weight mixWeight plus materials[mixB] with 1 - mixWeight.
   int mixA = -1, mixB = -1;
   float mixWeight = 0.5f;
+  // Fluorescent: a bispectral reradiation matrix with Lambertian reflection and
+  // reradiation; kd is its diagonal (what a representation without reradiation renders).
+  std::shared_ptr<const ReradiationMatrix> reradiation;
   SourceLocation where;  // for messages that arise after parsing
 };
 

@@ -47,6 +47,8 @@ SceneDescription build(const json::Document& doc) {
     if (s.emission && hasUvPower(*s.emission->radiance)) scene.hasUvLight = true;
   for (const LightDescription& l : scene.lights)
     if (hasUvPower(*l.spectrum)) scene.hasUvLight = true;
+  for (const MaterialDescription& m : scene.materials)
+    if (m.reradiation && m.reradiation->excitedBelow(kLambdaMin)) scene.hasUvResponse = true;
   return scene;
 }
 

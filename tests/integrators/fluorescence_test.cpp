@@ -1,0 +1,142 @@
+// Fluorescence through the whole render path: a fluorescent Lambertian plane under a
+// directional light, against the matrix-vector product M E computed here from the
+// measured matrix at its own 10 nm interval.
+#include <gtest/gtest.h>
+
+#include "integrators/render.h"
+#include "scene/scene_loader.h"
+#include "spectral/cie.h"
+#include "spectral/spectrum_library.h"
+
+namespace prisme {
+namespace {
+
+// A plane of `material` seen from above, lit straight down by a directional light.
+SceneDescription litPlane(const std::string& material, const std::string& irradiance) {
+  return parseScene(R"({
+    "camera": {"position": [0, 3, 0], "look_at": [0, 0, 0], "up": [0, 0, 1], "fov": 20,
+               "resolution": [4, 4]},
+    "render": {"spp": 1, "max_depth": 1},
+    "materials": {"m": )" +
+                        material + R"(},
+    "shapes": [{"type": "quad", "material": "m",
+                "vertices": [[-5, 0, -5], [-5, 0, 5], [5, 0, 5], [5, 0, -5]]}],
+    "lights": [{"type": "directional", "direction": [0, -1, 0], "irradiance": )" +
+                        irradiance + R"(}]
+  })",
+                    "<fluorescent plane>");
+}
+
+RenderResult renderIn(const SceneDescription& s, const char* repr, bool spectral = false) {
+  RenderOptions o;
+  o.representation = repr;
+  o.spectralChannels = spectral;
+  return render(s, o);
+}
+
+// Y of the plane: L(λo) = (1/π) [r(λo) E(λo) + Σ_i D(λo, λi) E(λi)], the sum over the
+// matrix's excitation bands, on the matrix's 10 nm emission grid; outside 380-780 nm only
+// the end reflectances (the render holds them there). Trapezoid rule over 360-830 nm, the
+// observer normalised as the renderer's Y (∫ ȳ of the 1 nm table).
+double expectedY(const ReradiationMatrix& m, const SpectralCurve& e) {
+  const Observer& obs = cie1931();
+  double y = 0.0;
+  for (double nm = 360.0; nm <= 830.0 + 1e-9; nm += 10.0) {
+    double l = m.reflectance(nm) * e.eval(nm);
+    for (size_t o = 0; o < m.emission().size(); ++o) {
+      if (std::abs(m.emission()[o] - nm) > 1e-9) continue;
+      for (size_t i = 0; i < m.excitation().size(); ++i)
+        if (m.excitation()[i] < nm - 1e-9) l += m.value(o, i) * e.eval(m.excitation()[i]);
+    }
+    double w = (nm == 360.0 || nm > 829.0) ? 5.0 : 10.0;
+    y += w * obs.eval(nm).y * l / kPi;
+  }
+  return y / obs.yIntegral;
+}
+
+double meanY(const RenderResult& r) {
+  return r.film.meanXyz().y;
+}
+
+TEST(Fluorescence, MeasuredBrightenerUnderD65MatchesTheMatrixProductInFull) {
+  const ReradiationMatrix& ciba = measuredReradiation("ciba12");
+  SceneDescription s = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
+  ASSERT_TRUE(s.needsUvRange()) << "D65 excites the brightener below 360 nm";
+  const double expected = expectedY(ciba, *namedSpectrum("d65"));
+  // full:10 samples the matrix exactly at its grid; full:5 and full:1 interpolate it.
+  EXPECT_NEAR(meanY(renderIn(s, "full:10")), expected, 5e-3 * expected);
+  EXPECT_NEAR(meanY(renderIn(s, "full:5")), expected, 5e-3 * expected);
+  EXPECT_NEAR(meanY(renderIn(s, "full:1")), expected, 5e-3 * expected);
+  // The fluorescent part is a real share of the result: the diagonal alone is darker.
+  SceneDescription diag = litPlane(R"({"type": "lambert", "kd": 0.5})", R"("d65")");
+  diag.materials[0].kd = s.materials[0].kd;
+  EXPECT_LT(meanY(renderIn(diag, "full:10")), 0.97 * expected);
+}
+
+TEST(Fluorescence, RepresentationsWithoutReradiationRenderTheDiagonalAndSaySo) {
+  SceneDescription s = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
+  SceneDescription diag = litPlane(R"({"type": "lambert", "kd": 0.5})", R"("d65")");
+  diag.materials[0].kd = s.materials[0].kd;
+  for (const char* repr : {"rgb", "meyer", "hero:4"}) {
+    RenderResult f = renderIn(s, repr), d = renderIn(diag, repr);
+    EXPECT_NE(f.droppedEffects.find("fluorescence"), std::string::npos) << repr;
+    EXPECT_TRUE(d.droppedEffects.empty()) << repr;
+    if (std::string(repr) != "hero:4") {
+      EXPECT_NEAR(meanY(f), meanY(d), 1e-6 * meanY(d)) << repr;
+    }
+  }
+  EXPECT_TRUE(renderIn(s, "full:5").droppedEffects.empty());
+}
+
+TEST(Fluorescence, ADiagonalOnlyMatrixRendersAsTheSameLambertMaterial) {
+  const ReradiationMatrix& ciba = measuredReradiation("ciba12");
+  std::vector<std::vector<double>> values(ciba.emission().size(),
+                                          std::vector<double>(ciba.excitation().size(), 0.0));
+  for (size_t o = 0; o < ciba.emission().size(); ++o)
+    for (size_t i = 0; i < ciba.excitation().size(); ++i)
+      if (ciba.emission()[o] == ciba.excitation()[i]) values[o][i] = ciba.value(o, i);
+  auto diagonalOnly = std::make_shared<const ReradiationMatrix>(
+      "diagonal", ciba.emission(), ciba.excitation(), std::move(values));
+  SceneDescription f = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
+  f.materials[0].reradiation = diagonalOnly;
+  SceneDescription l = litPlane(R"({"type": "lambert", "kd": 0.5})", R"("d65")");
+  l.materials[0].kd = f.materials[0].kd;
+  for (const char* repr : {"full:5", "full:10", "hero:4"}) {
+    double a = meanY(renderIn(f, repr)), b = meanY(renderIn(l, repr));
+    EXPECT_NEAR(a, b, 1e-5 * b) << repr;
+  }
+}
+
+// UV only (a box spectrum over 300-350 nm, zero from 351 nm on, where the observer is
+// still zero): reflection keeps it invisible, the brightener turns it blue where its
+// matrix says.
+TEST(Fluorescence, PureUvLightLeavesReflectionBlackAndLightsTheBrightenerAtItsPeak) {
+  const std::string uv = "[[299, 0], [300, 1], [350, 1], [351, 0]]";
+  SceneDescription plain = litPlane(R"({"type": "lambert", "kd": 0.9})", uv);
+  EXPECT_EQ(meanY(renderIn(plain, "full:5")), 0.0);
+  SceneDescription f = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", uv);
+  RenderResult r = renderIn(f, "full:10", true);
+  EXPECT_GT(meanY(r), 1e-3);
+  // The emission peak of M E on the matrix grid.
+  const ReradiationMatrix& ciba = measuredReradiation("ciba12");
+  double best = 0.0, peakNm = 0.0;
+  for (size_t o = 0; o < ciba.emission().size(); ++o) {
+    double l = 0.0;
+    for (size_t i = 0; i < ciba.excitation().size(); ++i)
+      if (ciba.excitation()[i] <= 350.0 && ciba.excitation()[i] < ciba.emission()[o])
+        l += ciba.value(o, i);
+    if (l > best) {
+      best = l;
+      peakNm = ciba.emission()[o];
+    }
+  }
+  int peakChannel = 0;
+  for (int c = 0; c < r.film.spectralChannels(); ++c)
+    if (r.film.spectral(1, 1, c) > r.film.spectral(1, 1, peakChannel)) peakChannel = c;
+  EXPECT_NEAR(r.wavelengths[peakChannel], peakNm, 1e-3);
+  EXPECT_GT(peakNm, 400.0);
+  EXPECT_LT(peakNm, 480.0);
+}
+
+}  // namespace
+}  // namespace prisme
