@@ -54,14 +54,17 @@ void ChunkCostModel::add(int spp, double seconds) {
 
 double ChunkCostModel::predict(int spp) const {
   if (chunks_.empty()) return 0.0;
-  const Chunk& last = chunks_.back();
-  double perSample = last.seconds / last.spp, overhead = 0.0;
-  for (auto it = chunks_.rbegin() + 1; it != chunks_.rend(); ++it) {
-    if (it->spp == last.spp) continue;
-    double b = (last.seconds - it->seconds) / (last.spp - it->spp);
-    double a = last.seconds - b * last.spp;
-    if (b > 0.0 && a >= 0.0) perSample = b, overhead = a;  // else timing noise: proportional
-    break;
+  // Least squares over every chunk so far; through the origin if that would give a
+  // negative fixed cost (timing noise on few chunks).
+  double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (const Chunk& c : chunks_) {
+    n += 1.0, sx += c.spp, sy += c.seconds, sxx += double(c.spp) * c.spp, sxy += c.spp * c.seconds;
+  }
+  double det = n * sxx - sx * sx;
+  double perSample = sxy / sxx, overhead = 0.0;
+  if (det > 0.0) {
+    double b = (n * sxy - sx * sy) / det, a = (sy - b * sx) / n;
+    if (b > 0.0 && a >= 0.0) perSample = b, overhead = a;
   }
   return overhead + perSample * spp;
 }
@@ -89,17 +92,21 @@ void driveSweep(const SweepTarget& target, const std::function<double(int, int, 
     int total = 2 * spp;
     bool more = total < kMaxSweepSpp &&
                 (target.spp ? total < *target.spp
-                            : budget && seconds + model.predict(total) <= *target.timeBudget);
+                            : budget && seconds + kBudgetMargin * model.predict(total) <=
+                                            *target.timeBudget);
     if (more) {
       level(lv);
       continue;
     }
-    // The rest of the budget in top-up chunks sized by the cost model; a few rounds
-    // correct its error as the machine's speed varies.
-    for (int round = 0; budget && round < 4; ++round) {
+    // The rest of the budget in top-up chunks sized by the cost model, each re-fitted.
+    // While much is left a chunk takes half of it, so the last one is small and a slower
+    // machine during it (a shared one) overshoots by little.
+    for (int round = 0; budget && round < 8; ++round) {
       double remaining = *target.timeBudget - seconds;
       if (remaining <= kBudgetSlack * *target.timeBudget) break;
-      int n = std::min(model.sppWithin(remaining), kMaxSweepSpp - lv.sppA - lv.sppB);
+      double share = remaining > kBudgetLastChunk * *target.timeBudget ? 0.5 : 1.0;
+      int n = std::min(model.sppWithin(share * remaining), kMaxSweepSpp - lv.sppA - lv.sppB);
+      if (n < 1 && share < 1.0) n = std::min(model.sppWithin(remaining), 1);
       if (n < 1) break;
       double u = render(n, chunk++, ChunkRole::TopUp);
       model.add(n, u);

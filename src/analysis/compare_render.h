@@ -32,9 +32,9 @@ struct SweepTarget {
   std::optional<double> timeBudget;  // or use this much render time (see driveSweep)
 };
 
-// The time a chunk of n spp takes, t = overhead + perSample * n, fitted on the two most
-// recent chunks of different sizes (one chunk: no overhead). Chunks include scene
-// preparation, so small chunks are not proportionally cheaper.
+// The time a chunk of n spp takes, t = overhead + perSample * n, fitted by least squares
+// on the chunks so far (one chunk, or a negative overhead: through the origin). Chunks include
+// scene preparation, so small chunks are not proportionally cheaper.
 class ChunkCostModel {
  public:
   void add(int spp, double seconds);
@@ -61,13 +61,17 @@ struct SweepLevel {
 // The chunk schedule of a sweep. Chunks of 1, 1, 2, 4, ... spp (chunk i with seed offset i):
 // after each doubling chunk a level with equal halves. With a spp target the sweep stops at
 // that spp. With a time budget it doubles while the cost model predicts that the next
-// doubling fits, then tops the last level up with chunks sized by the model until the
-// budget is used (within kBudgetSlack) or no further sample fits; that last level's second
-// half is the top-ups together, so its halves differ in size (error_split.h weights them).
-// Every representation so ends within a few percent of the budget rather than anywhere
-// between half of it and all of it. `render` renders a chunk and returns its seconds; `level`
-// receives each level after its chunks.
+// doubling fits with kBudgetMargin to spare, then tops the last level up with chunks sized
+// by the model (half of what is left while more than kBudgetLastChunk of the budget is,
+// then all of it) until the budget is used (within kBudgetSlack) or no further sample
+// fits; that last level's second half is the doubling chunk and the top-ups together, so
+// its halves differ in size (error_split.h weights them). Every representation so ends
+// within a few percent of the budget rather than anywhere between half of it and all of
+// it. `render` renders a chunk and returns its seconds; `level` receives each level after
+// its chunks.
 inline constexpr double kBudgetSlack = 0.03;
+inline constexpr double kBudgetLastChunk = 0.1;  // top-ups take half the rest above this
+inline constexpr double kBudgetMargin = 1.25;    // a doubling must fit with this margin
 void driveSweep(const SweepTarget& target,
                 const std::function<double(int spp, int chunk, ChunkRole role)>& render,
                 const std::function<void(const SweepLevel&)>& level);

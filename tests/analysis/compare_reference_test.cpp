@@ -65,16 +65,24 @@ TEST(CompareReference, DefaultReferenceIsTheCieSummationForFiveNanometreData) {
 // (full:1): measurably not the CIE quantity under the fluorescent lamps. Documents why the
 // default is what it is; a change of the interpolation would show here.
 TEST(CompareReference, OneNanometreIntegrationOfInterpolatedTablesIsNotTheCieQuantity) {
-  CurvePtr f11 = namedSpectrum("f11");
-  Vec3d white = cieSummation(ConstantCurve(1.0), *f11);
-  double worst = 0.0;
-  for (int t = 1; t <= 14; ++t) {
-    CurvePtr r = namedSpectrum((t < 10 ? "tcs0" : "tcs") + std::to_string(t));
-    worst = std::max(
-        worst, color::deltaE2000(color::xyzToLab(throughRepresentation("full:1", *r, *f11), white),
-                                 color::xyzToLab(cieSummation(*r, *f11), white)));
+  double worstF11 = 0.0;
+  for (const char* ill : {"d65", "a", "f2", "f11"}) {
+    CurvePtr light = namedSpectrum(ill);
+    Vec3d white = cieSummation(ConstantCurve(1.0), *light);
+    double worst = 0.0, sum = 0.0;
+    for (int t = 1; t <= 14; ++t) {
+      CurvePtr r = namedSpectrum((t < 10 ? "tcs0" : "tcs") + std::to_string(t));
+      double de =
+          color::deltaE2000(color::xyzToLab(throughRepresentation("full:1", *r, *light), white),
+                            color::xyzToLab(cieSummation(*r, *light), white));
+      worst = std::max(worst, de);
+      sum += de;
+    }
+    std::cout << "full:1 against the CIE 5 nm summation, TCS01-14 under " << ill << ": mean dE2000 "
+              << sum / 14 << ", max " << worst << "\n";
+    if (std::string(ill) == "f11") worstF11 = worst;
   }
-  EXPECT_GT(worst, 0.2);
+  EXPECT_GT(worstF11, 0.2);
 }
 
 }  // namespace

@@ -65,9 +65,10 @@ TEST(CompareSchedule, RepresentationsOfDifferentCostGetEqualTime) {
   // the stop-before-the-next-doubling rule gave them 0.26 s and 0.46 s.
   SweepTarget target;
   target.timeBudget = 0.5;
-  for (unsigned seed = 1; seed <= 5; ++seed) {
-    Simulated rgb = simulate(target, 1e-3, 1.0e-4, 0.1, seed);
-    Simulated full5 = simulate(target, 1e-3, 1.66e-4, 0.1, seed + 100);
+  // Chunk times scatter by +-30%, as on a shared machine.
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    Simulated rgb = simulate(target, 1e-3, 1.0e-4, 0.3, seed);
+    Simulated full5 = simulate(target, 1e-3, 1.66e-4, 0.3, seed + 100);
     EXPECT_NEAR(full5.seconds / rgb.seconds, 1.0, 0.1) << seed;
   }
 }
