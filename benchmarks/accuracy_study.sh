@@ -35,12 +35,14 @@ if [ "$mode" = full ]; then
   cornell=(--width 128 --spp 256 --reference-spp 1024)
   chart=(--width 160 --spp 64 --reference-spp 256)
   samples=rgb,meyer,hero:1,hero:2,hero:4,hero:8,hero:16,full:40,full:20,full:10,full:5,full:2,full:1
+  budget=(--width 160 --time-budget 0.5 --reference-spp 256)
 else
   [ -n "$out" ] || out=$(mktemp -d "${TMPDIR:-/tmp}/prisme-accuracy-smoke.XXXXXX")
   cache="$out/.cache"
   cornell=(--width 24 --spp 4 --reference-spp 8)
   chart=(--width 40 --spp 4 --reference-spp 8)
   samples=rgb,meyer,hero:1,hero:4,full:40,full:10,full:5
+  budget=(--width 40 --time-budget 0.05 --reference-spp 8)
 fi
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
@@ -62,6 +64,7 @@ for s in tcs_d65 tcs_a tcs_f11 metamer_d65 metamer_a; do
   run "$s" "scenes/accuracy/$s.json" --repr "$reprs" "${chart[@]}"
 done
 run samples scenes/accuracy/tcs_d65.json scenes/accuracy/tcs_a.json --repr "$samples" "${chart[@]}"
+run budget_tcs_a scenes/accuracy/tcs_a.json --repr "$reprs" "${budget[@]}"
 elapsed=$(($(date +%s) - started))
 
 # --- the report ---
@@ -112,23 +115,37 @@ section() {  # name, title, description
   echo "## Method"
   echo
   cat <<'TEXT'
-- **Error**: CIEDE2000 per pixel against the reference, in CIELAB relative to the D65 white
-  scaled to one luminance: the 99th percentile of the reference's Y (the white patch of the
-  charts; near the light in the Cornell box). No chromatic adaptation: scenes under A look
-  yellow in this Lab, as on a D65 display. Mean, 95th percentile and maximum over the image.
-- **Reference**: `full:1` (1 nm bins) rendered as two independent halves with seeds disjoint
-  from the representations'; cached by a hash of the scene text and settings.
+- **Error**: CIEDE2000 per pixel against the reference, in CIELAB relative to the white of
+  the scene's illuminant (D65, A or F11 here; the Cornell box's own light), scaled to one
+  luminance: the 99th percentile of the reference's Y (the white patch of the charts; near
+  the light in the Cornell box). Each table names its white. A white surface is neutral in
+  this Lab under any light, so the error measures the representation, not the colour of the
+  light (CIE 015: colourimetry relative to the perfect white under the source). Mean, 95th
+  percentile and maximum over the image.
+- **Reference**: `full:5` rendered as two independent halves with seeds disjoint from the
+  representations'; cached by a hash of the scene text and settings. Its quantity is the
+  CIE 015 summation X = k Σ S(λ) R(λ) x̄(λ) Δλ at the 5 nm interval of the CIE tables
+  (observer, illuminants, test colour samples), which full:5 computes exactly; data on
+  other grids (the Cornell box's 4 nm tables) are interpolated linearly to those
+  wavelengths. full:5 therefore has no bias by definition, and full:1 and full:2 show how
+  far the integral of the linearly interpolated tables lies from it. hero estimates that
+  integral too (it samples wavelengths continuously): it is the reference up to an
+  interpolation term below 0.4% of X, Y, Z for F11, far below its noise here.
 - **Sweep**: each representation is rendered in chunks of 1, 1, 2, 4, ... spp with seeds
   base+0, base+1, ... (the same for every representation); after each chunk the image has
   2^k spp and its time is the sum of the chunks' render times (scene preparation included).
   The error-against-time plots are these levels; read them vertically for the equal-time
-  comparison.
+  comparison. With a time budget (last table) the sweep doubles while the next doubling is
+  predicted to fit and then tops up with chunks sized by a cost model fitted to the chunks
+  so far, until the budget is used: every representation gets the same time.
 - **Noise and bias**: the two halves of a level (chunks before the last, and the last) are
-  independent with equal spp, so noise rms = rms dE2000(half A, half B) / 2 (a half has
-  dE/√2; the mean of two halves half the variance), and bias rms = √(rms total² − noise² −
-  reference noise²), from dE² ≈ |J Δ|² adding up for independent errors. The split is exact
-  for small differences; with large noise (hero at few spp) the bias estimate is inflated.
-  See `src/analysis/error_split.h`.
+  independent; in the local metric G of CIEDE2000 at each reference pixel squared errors of
+  independent parts add exactly, so per pixel d = (T−R)ᵀG(T−R) − c (A−B)ᵀG(A−B) − (the
+  reference's own term), c = n_A n_B/(n_A+n_B)², has expectation bias²; bias rms² is the
+  mean of d over the image and its standard error sd(d)/√pixels. The bias is given as a
+  number only where bias rms² exceeds 3 standard errors, else "not resolved" (noise hides
+  it). Exact in expectation for noise of any size; in dE2000 units while the bias is a few
+  units or less. See `src/analysis/error_split.h` and `docs/accuracy/compare.md`.
 TEXT
   echo
   echo "## Results"
@@ -141,11 +158,12 @@ TEXT
   section metamer_a "Metameric pair under A" "\`scenes/accuracy/metamer_a.json\`: the same pair under A: they should differ (by about 6.8 dE2000 between the patches); rgb cannot show it."
   echo "### Samples needed"
   echo
-  echo "Error against the number of wavelength samples per path, for full:STEP (40 nm to 1 nm), hero:N (1 to 16) and meyer (rgb for comparison), on the TCS chart under D65 and A, at the chart settings above. Solid: mean dE2000; dashed: the bias estimate (the part that more samples per pixel would not remove). full:1 is the reference's own representation with other seeds: its error is noise only."
+  echo "Error against the number of wavelength samples per path, for full:STEP (40 nm to 1 nm), hero:N (1 to 16) and meyer (rgb for comparison), on the TCS chart under D65 and A, at the chart settings above. Solid: mean dE2000; dashed: the bias estimate where it is resolved (the part that more samples per pixel would not remove). full:5 is the reference's own representation with other seeds: its error is noise only; full:2 and full:1 integrate the interpolated tables more finely, which is not the CIE 5 nm quantity."
   echo
   echo "![error against wavelength samples](samples/error_vs_samples.svg)"
   echo
   sed 's/^### /#### /' "$out/samples/summary.md"
+  section budget_tcs_a "Equal time: TCS01-14 under A with a 0.5 s budget" "\`scenes/accuracy/tcs_a.json\` with \`--time-budget 0.5\`: every representation gets the same render time (the time column), and the errors are compared at it."
   if [ -f "$root/docs/accuracy/findings.md" ] && [ "$mode" = full ]; then
     echo "## Findings"
     echo
