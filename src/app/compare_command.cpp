@@ -77,7 +77,8 @@ void addCompareCommand(CLI::App& app) {
                       "(default: the scene's)")
           ->check(intRange(2, 1 << 16));
   cmd->add_option("--time-budget", c.timeBudget,
-                  "seconds per representation: the largest power-of-two spp that fits")
+                  "seconds per representation: each renders for this long (power-of-two levels, "
+                  "then top-ups sized by a calibrated cost model)")
       ->check(positiveNumber())
       ->excludes(spp);
   cmd->add_option("-o,--output", c.outputDir, "output directory")->capture_default_str();
