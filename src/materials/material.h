@@ -75,11 +75,14 @@ class Material {
         throw Error(d.where, "fluorescent material '" + d.name +
                                  "' cannot be part of a mix: reradiation is applied to the "
                                  "whole path throughput at the vertex");
+      // The non-fluorescent twin (diagonal_only) renders its diagonal in every representation.
       std::string why;
-      if (auto m = repr.projectReradiation(*d.reradiation, why))
-        reradiation_ = std::make_shared<const BandedReradiation<N>>(*m);
-      else
-        droppedFluorescence_ = why;
+      if (!d.diagonalOnly) {
+        if (auto m = repr.projectReradiation(*d.reradiation, why))
+          reradiation_ = std::make_shared<const BandedReradiation<N>>(*m);
+        else
+          droppedFluorescence_ = why;
+      }
     }
     if (components_.size() == static_cast<size_t>(Bsdf<N>::kMaxComponents))
       throw Error("material '" + d.name + "': a mix may combine at most 4 models");

@@ -506,9 +506,10 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
     m.type = MaterialType::Mix;
     mix(r, m);
   } else if (type == "fluorescent") {
-    declareKeys(r, {"matrix"});
+    declareKeys(r, {"matrix", "diagonal_only"});
     m.type = MaterialType::Fluorescent;
     fluorescent(r, m);
+    m.diagonalOnly = r.boolean("diagonal_only", false);
   } else {
     throw typeValue.error("unknown material type '" + type + "' for " + what +
                           "; known types: " + kTypes);

@@ -62,6 +62,7 @@ struct MaterialDescription {
   // Fluorescent: a bispectral reradiation matrix with Lambertian reflection and
   // reradiation; kd is its diagonal (what a representation without reradiation renders).
   std::shared_ptr<const ReradiationMatrix> reradiation;
+  bool diagonalOnly = false;  // the non-fluorescent twin: the matrix's diagonal only
   SourceLocation where;  // for messages that arise after parsing
 };
 

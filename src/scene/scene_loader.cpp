@@ -48,7 +48,8 @@ SceneDescription build(const json::Document& doc) {
   for (const LightDescription& l : scene.lights)
     if (hasUvPower(*l.spectrum)) scene.hasUvLight = true;
   for (const MaterialDescription& m : scene.materials)
-    if (m.reradiation && m.reradiation->excitedBelow(kLambdaMin)) scene.hasUvResponse = true;
+    if (m.reradiation && !m.diagonalOnly && m.reradiation->excitedBelow(kLambdaMin))
+      scene.hasUvResponse = true;
   return scene;
 }
 

@@ -4,8 +4,11 @@
 // STEP = 5 nm on 360-830 nm it is exactly the sum over the CIE tables. The range reaches
 // down to 300 nm when a scene has UV light: the observer is zero there, but UV light can
 // excite fluorescence, and this is the one representation that can carry it.
+#include <algorithm>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "spectral/cie.h"
 #include "spectral/representation.h"
@@ -13,6 +16,14 @@
 namespace prisme {
 
 int binCount(double step, double lo, double hi);
+
+// The curve's knots when some lie closer together than `step` inside [lo, hi]: a line
+// spectrum (a black light's mercury lines, a laser) that sampling at the bin centres would
+// miss or overweight.
+std::optional<std::vector<double>> knotsFinerThan(const SpectralCurve& curve, double step,
+                                                  double lo, double hi);
+// Mean of a piecewise-linear curve over [a, b].
+double binAverage(const SpectralCurve& curve, const std::vector<double>& knots, double a, double b);
 
 template <int N>
 class BinsRepresentation {
@@ -59,9 +70,20 @@ class BinsRepresentation {
     return wl;
   }
 
+  // A bin stands for STEP nm: tables as fine as the bins (the CIE's 5 nm at full:5) are read
+  // at the bin centres, which keeps full:5 exact to the CIE sums; finer ones (line spectra)
+  // are averaged over each bin, so a 2 nm mercury line keeps its energy at full:10.
   Spectrum project(const SpectralCurve& curve, CurveRole, const Wavelengths<N>& wl) const {
     Spectrum out;
-    for (int i = 0; i < count_; ++i) out[i] = static_cast<float>(curve.eval(wl.nm[i]));
+    const double hi = lo_ + step_ * (count_ - 1);
+    if (auto knots = knotsFinerThan(curve, step_, lo_, hi)) {
+      for (int i = 0; i < count_; ++i) {
+        double a = std::max(lo_, wl.nm[i] - 0.5 * step_), b = std::min(hi, wl.nm[i] + 0.5 * step_);
+        out[i] = static_cast<float>(binAverage(curve, *knots, a, b));
+      }
+    } else {
+      for (int i = 0; i < count_; ++i) out[i] = static_cast<float>(curve.eval(wl.nm[i]));
+    }
     for (int i = count_; i < N; ++i) out[i] = out[count_ - 1];
     return out;
   }
