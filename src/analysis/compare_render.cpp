@@ -4,6 +4,8 @@
 #include <cmath>
 #include <ostream>
 
+#include "core/format.h"
+
 #include "integrators/render.h"
 
 namespace prisme::analysis {
@@ -156,13 +158,14 @@ ReprComparison renderSweep(const RenderContext& ctx, const std::string& represen
   driveSweep(target, render, level);
   out.image = std::move(accumulated);
   const SweepPoint& f = out.last();
-  log << "  " << out.name << ": " << f.spp << " spp in " << f.seconds << " s, dE2000 mean "
-      << f.error.total.mean << " p95 " << f.error.total.p95 << " (noise rms " << f.error.noiseRms
-      << ", bias rms ";
+  log << "  " << out.name << ": " << f.spp << " spp in " << formatDuration(f.seconds)
+      << ", dE2000 mean " << formatSignificant(f.error.total.mean) << " p95 "
+      << formatSignificant(f.error.total.p95) << " (noise rms "
+      << formatSignificant(f.error.noiseRms) << ", bias rms ";
   if (f.error.biasResolved)
-    log << f.error.biasRms;
+    log << formatSignificant(f.error.biasRms);
   else
-    log << "not resolved, < " << f.error.biasRmsUpper;
+    log << "not resolved, < " << formatSignificant(f.error.biasRmsUpper);
   log << ")\n";
   return out;
 }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/format.h"
+
 namespace prisme::analysis {
 
 std::string fixed(double v, int decimals) {
@@ -60,29 +62,29 @@ std::optional<EqualTime> equalTime(const SceneComparison& c) {
 
 std::string markdownTable(const SceneComparison& c) {
   std::ostringstream o;
-  o << "| representation | λ samples | spp | time (s) | samples/s | dE2000 mean | p95 | max | "
+  o << "| representation | λ samples | spp | time | samples/s | dE2000 mean | p95 | max | "
        "noise rms | bias rms |\n";
   o << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const ReprComparison& r : c.reprs) {
     const SweepPoint& p = r.last();
     const ErrorSplit& e = p.error;
-    o << "| " << r.name << " | " << r.wavelengthSamples << " | " << p.spp << " | " << sig(p.seconds)
-      << " | " << sig(samplesPerSecond(c, p)) << " | " << fixed(e.total.mean, 2) << " | "
-      << fixed(e.total.p95, 2) << " | " << fixed(e.total.max, 2) << " | " << fixed(e.noiseRms, 2)
-      << " | " << biasCell(e) << " |\n";
+    o << "| " << r.name << " | " << r.wavelengthSamples << " | " << p.spp << " | "
+      << formatDuration(p.seconds) << " | " << formatCount(samplesPerSecond(c, p)) << " | "
+      << fixed(e.total.mean, 2) << " | " << fixed(e.total.p95, 2) << " | " << fixed(e.total.max, 2)
+      << " | " << fixed(e.noiseRms, 2) << " | " << biasCell(e) << " |\n";
   }
   o << "\nReference: ";
   if (c.reference.fromFile) {
     o << "`" << c.reference.representation << "` (noise unknown, taken as 0)";
   } else {
     o << c.reference.representation << " at " << c.reference.spp << " spp ("
-      << sig(c.reference.seconds) << " s" << (c.reference.cached ? ", from the cache" : "")
+      << formatDuration(c.reference.seconds) << (c.reference.cached ? ", from the cache" : "")
       << "), noise rms " << fixed(c.reference.noiseRms, 3);
   }
-  o << ". Lab white: " << whiteName(c) << " at Y = " << sig(c.whiteY, 4) << " (" << whiteSource(c)
-    << "). " << c.width << "x" << c.height << " pixels, seed " << c.seed << ".\n";
+  o << ". Lab white: " << whiteName(c) << " at Y = " << formatSignificant(c.whiteY, 4) << " ("
+    << whiteSource(c) << "). " << c.width << "x" << c.height << " pixels, seed " << c.seed << ".\n";
   if (std::optional<EqualTime> e = equalTime(c)) {
-    o << "\nEqual time (" << (c.timeBudget ? "budget " : "") << sig(e->seconds) << " s): ";
+    o << "\nEqual time (" << (c.timeBudget ? "budget " : "") << formatDuration(e->seconds) << "): ";
     bool first = true;
     for (const auto& [name, err] : e->errors) {
       o << (first ? "" : ", ") << name << " " << (err ? fixed(*err, 2) : std::string("n/a"));
