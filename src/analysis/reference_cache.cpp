@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/error.h"
 #include "image/exr_io.h"
@@ -17,13 +19,32 @@ uint64_t fnv1a64(std::string_view data) {
   return h;
 }
 
+namespace {
+// The renderer itself is part of the key: a reference made by another build (a fix in the
+// transport, a different spectral projection) is a different image. The running
+// executable's bytes identify the build; where they cannot be read, the version does.
+std::string rendererId() {
+  static const std::string id = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::string("unknown build");
+    std::ostringstream s;
+    s << in.rdbuf();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(s.str())));
+    return std::string("build ") + hex;
+  }();
+  return id;
+}
+}  // namespace
+
 std::string ReferenceKey::describe() const {
   char sceneHash[17];
   std::snprintf(sceneHash, sizeof sceneHash, "%016llx",
                 static_cast<unsigned long long>(fnv1a64(sceneText)));
-  return std::string("prisme ") + PRISME_VERSION + " reference; scene text " + sceneHash + "; " +
-         representation + "; " + std::to_string(spp) + " spp; seed " + std::to_string(seed) + "; " +
-         std::to_string(width) + "x" + std::to_string(height);
+  return std::string("prisme ") + PRISME_VERSION + " (" + rendererId() +
+         ") reference; scene text " + sceneHash + "; " + representation + "; " +
+         std::to_string(spp) + " spp; seed " + std::to_string(seed) + "; " + std::to_string(width) +
+         "x" + std::to_string(height);
 }
 
 uint64_t ReferenceKey::hash() const {

@@ -2,8 +2,9 @@
 // Reference renders are the expensive part of a comparison (full:1 at many samples), and
 // they depend only on the scene and a few settings, so they are kept between runs in an
 // EXR keyed by a hash of exactly those: the scene file's text, the representation, spp,
-// seed, resolution and the prisme version. Files the scene refers to (OBJ, spectrum files)
-// are not part of the key: after editing one, pass --no-cache or delete the cache.
+// seed, resolution, the prisme version and the build (a hash of the executable, so a rebuilt
+// renderer never reuses an older build's reference). Files the scene refers to (OBJ, spectrum
+// files) are not part of the key: after editing one, pass --no-cache or delete the cache.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -34,6 +34,15 @@ TEST(ReferenceCache, EverySettingChangesTheKey) {
   EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);  // published FNV-1a 64 test vector
 }
 
+// A rebuilt renderer must not reuse an older build's reference: the key names the running
+// executable by a hash of its bytes.
+TEST(ReferenceCache, TheKeyNamesTheBuildThatRendersTheReference) {
+  std::string d = key().describe();
+  size_t at = d.find("(build ");
+  ASSERT_NE(at, std::string::npos) << d;
+  EXPECT_EQ(d.find(')', at), at + 7 + 16) << d;  // 16 hex digits
+}
+
 TEST(ReferenceCache, RoundTripAndMisses) {
   fs::path dir = fs::temp_directory_path() / ("prisme_refcache_" + std::to_string(::getpid()));
   fs::remove_all(dir);
