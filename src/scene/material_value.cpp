@@ -13,6 +13,7 @@
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
 #include "spectral/dispersion.h"
+#include "spectral/parametric_reradiation.h"
 #include "spectral/spectrum_library.h"
 
 namespace prisme {
@@ -405,13 +406,60 @@ void mix(json::ObjectReader& r, MaterialDescription& m) {
   m.mixA = m.mixB = -1;
 }
 
-// "matrix": a measured matrix shipped with prisme by name, or a BFC file.
-void fluorescent(json::ObjectReader& r, MaterialDescription& m) {
-  const json::Value& v = r.required("matrix");
+// Parametric: "preset", or "reflectance", "excitation", "emission" and "quantum_yield".
+void parametricFluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Value& at) {
+  std::shared_ptr<const ParametricReradiation> p;
+  if (const json::Value* preset = r.optional("preset")) {
+    for (const char* key : {"reflectance", "excitation", "emission", "quantum_yield"})
+      if (const json::Value* k = r.optional(key))
+        throw k->error(std::string("'") + key + "' cannot be combined with 'preset'");
+    p = reradiationPreset(preset->asString());
+    if (!p) {
+      std::string known;
+      for (const std::string& n : reradiationPresetNames())
+        known += (known.empty() ? "" : ", ") + n;
+      throw preset->error("unknown fluorescent preset '" + preset->asString() +
+                          "' (known: " + known + ")");
+    }
+  } else {
+    const json::Value* rv = r.optional("reflectance");
+    const json::Value* av = r.optional("excitation");
+    const json::Value* ev = r.optional("emission");
+    if (!av || !ev)
+      throw at.error(
+          "a fluorescent material needs 'matrix', 'preset', or 'excitation' and "
+          "'emission' (with 'reflectance' and 'quantum_yield')");
+    CurvePtr refl = rv ? spectrum(*rv, SpectrumRole::Reflectance, "reflectance") : constant(0.0);
+    CurvePtr exc = spectrum(*av, SpectrumRole::Reflectance, "excitation");
+    CurvePtr emi = spectrum(*ev, SpectrumRole::Unbounded, "emission");
+    double phi = r.number("quantum_yield", 1.0);
+    p = std::make_shared<ParametricReradiation>(refl, exc, emi, phi);
+    if (std::optional<std::string> why = p->problem()) {
+      const json::Value* where = r.optional("quantum_yield");
+      if (why->find("quantum yield") == std::string::npos || !where)
+        where = why->find("emission") != std::string::npos ? ev : av;
+      throw where->error(*why);
+    }
+  }
+  m.reradiation = p;
+  m.kd = p->reflectance();
+}
+
+// "matrix": a measured matrix shipped with prisme by name, or a BFC file; otherwise a
+// parametric model.
+void fluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Value& at) {
+  const json::Value* mv = r.optional("matrix");
+  if (!mv) return parametricFluorescent(r, m, at);
+  for (const char* key : {"preset", "reflectance", "excitation", "emission", "quantum_yield"})
+    if (const json::Value* k = r.optional(key))
+      throw k->error(std::string("'") + key +
+                     "' belongs to a parametric material, not to a 'matrix'");
+  const json::Value& v = *mv;
   std::string name = r.requiredString("matrix");
+  std::shared_ptr<const ReradiationMatrix> matrix;
   if (hasMeasuredReradiation(name)) {
-    m.reradiation = std::shared_ptr<const ReradiationMatrix>(
-        std::shared_ptr<const ReradiationMatrix>{}, &measuredReradiation(name));
+    matrix = std::shared_ptr<const ReradiationMatrix>(std::shared_ptr<const ReradiationMatrix>{},
+                                                      &measuredReradiation(name));
   } else {
     std::filesystem::path path = resolveScenePath(v, name);
     if (!std::filesystem::exists(path)) {
@@ -422,14 +470,15 @@ void fluorescent(json::ObjectReader& r, MaterialDescription& m) {
                     ") nor a BFC file (resolved to " + displayPath(path) + ")");
     }
     try {
-      m.reradiation = std::make_shared<const ReradiationMatrix>(loadBfc(path.string()));
+      matrix = std::make_shared<const ReradiationMatrix>(loadBfc(path.string()));
     } catch (const Error& e) {
       throw referencedFrom(e, v);
     }
   }
   // Energy per excitation column: a passive surface returns at most what it receives.
   // Measured matrices carry noise, so 2% over is tolerated and reported, more is refused.
-  const ReradiationMatrix& mat = *m.reradiation;
+  m.reradiation = matrix;
+  const ReradiationMatrix& mat = *matrix;
   for (size_t i = 0; i < mat.excitation().size(); ++i)
     if (mat.columnEnergy(i) > 1.02)
       throw v.error("reradiation matrix '" + name + "' returns " +
@@ -440,8 +489,8 @@ void fluorescent(json::ObjectReader& r, MaterialDescription& m) {
     nm.push_back(o);
     diagonal.push_back(std::clamp(mat.reflectance(o), 0.0, 1.0));
   }
-  m.kd =
-      std::make_shared<PiecewiseLinearCurve>(std::move(nm), std::move(diagonal), mat.name() + " diagonal");
+  m.kd = std::make_shared<PiecewiseLinearCurve>(std::move(nm), std::move(diagonal),
+                                                mat.name() + " diagonal");
 }
 
 }  // namespace
@@ -506,9 +555,10 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
     m.type = MaterialType::Mix;
     mix(r, m);
   } else if (type == "fluorescent") {
-    declareKeys(r, {"matrix", "diagonal_only"});
+    declareKeys(r, {"matrix", "preset", "reflectance", "excitation", "emission", "quantum_yield",
+                    "diagonal_only"});
     m.type = MaterialType::Fluorescent;
-    fluorescent(r, m);
+    fluorescent(r, m, value);
     m.diagonalOnly = r.boolean("diagonal_only", false);
   } else {
     throw typeValue.error("unknown material type '" + type + "' for " + what +

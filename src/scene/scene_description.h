@@ -61,7 +61,7 @@ struct MaterialDescription {
   float mixWeight = 0.5f;
   // Fluorescent: a bispectral reradiation matrix with Lambertian reflection and
   // reradiation; kd is its diagonal (what a representation without reradiation renders).
-  std::shared_ptr<const ReradiationMatrix> reradiation;
+  std::shared_ptr<const BispectralFunction> reradiation;
   bool diagonalOnly = false;  // the non-fluorescent twin: the matrix's diagonal only
   SourceLocation where;  // for messages that arise after parsing
 };

@@ -28,7 +28,7 @@ std::string joined(const std::vector<std::string>& names) {
 
 const char* const kForms =
     "a number, a spectrum name, a spectrum file, [r, g, b], [[nm, value], ...] or an object "
-    "with one of 'rgb', 'blackbody', 'file', 'table', 'name'";
+    "with one of 'rgb', 'blackbody', 'gaussian', 'file', 'table', 'name'";
 
 CurvePtr fromRgb(const json::Value& v, SpectrumRole role) {
   if (!v.isArray() || v.size() != 3)
@@ -151,7 +151,7 @@ CurvePtr fromString(const json::Value& v) {
 
 CurvePtr fromObject(const json::Value& v, SpectrumRole role) {
   json::ObjectReader r(v, "spectrum");
-  static const char* const kKeys[] = {"rgb", "blackbody", "file", "table", "name"};
+  static const char* const kKeys[] = {"rgb", "blackbody", "gaussian", "file", "table", "name"};
   for (const char* key : kKeys) r.optional(key);
   const json::Value* column = r.optional("column");
   r.optional("scale");
@@ -162,13 +162,14 @@ CurvePtr fromObject(const json::Value& v, SpectrumRole role) {
     if (m.key == "column" || m.key == "scale") continue;
     if (form)
       throw v.keyError(m.key,
-                       "a spectrum object takes one of 'rgb', 'blackbody', 'file', "
-                       "'table', 'name', but this one has both '" +
+                       "a spectrum object takes one of 'rgb', 'blackbody', 'gaussian', "
+                       "'file', 'table', 'name', but this one has both '" +
                            form->key + "' and '" + m.key + "'");
     form = &m;
   }
   if (!form)
-    throw v.error("a spectrum object needs one of 'rgb', 'blackbody', 'file', 'table', 'name'");
+    throw v.error(
+        "a spectrum object needs one of 'rgb', 'blackbody', 'gaussian', 'file', 'table', 'name'");
   if (column && form->key != "file")
     throw v.keyError("column", "'column' applies only to a spectrum given by 'file'");
   double scale = r.number("scale", 1.0);
@@ -186,6 +187,16 @@ CurvePtr fromObject(const json::Value& v, SpectrumRole role) {
       throw body.error("blackbody temperature " + formatNumber(kelvin) +
                        " K must be positive and finite");
     curve = std::make_shared<BlackbodyCurve>(kelvin);
+  } else if (kind == "gaussian") {
+    // [peak, FWHM] in nm: a band of height 1 ("scale" sets it).
+    if (body.type() != json::Type::Array || body.items().size() != 2)
+      throw body.error("'gaussian' takes [peak nm, full width at half maximum nm]");
+    double peak = body[0].asNumber(), fwhm = body[1].asNumber();
+    if (!(peak > 0.0 && std::isfinite(peak)))
+      throw body[0].error("Gaussian peak " + formatNumber(peak) + " nm must be positive");
+    if (!(fwhm > 0.0 && std::isfinite(fwhm)))
+      throw body[1].error("Gaussian width " + formatNumber(fwhm) + " nm must be positive");
+    curve = std::make_shared<GaussianCurve>(peak, fwhm);
   } else if (kind == "file") {
     curve = fromFile(body, body.asString(), column);
   } else if (kind == "table") {

@@ -42,6 +42,9 @@ class BispectralFunction {
  public:
   virtual ~BispectralFunction() = default;
   virtual double eval(double emissionNm, double excitationNm) const = 0;
+  // Whether light below `nm` is reradiated at all: the wavelength range must then reach
+  // there. The default assumes it is.
+  virtual bool excitedBelow(double) const { return true; }
 };
 
 // A reradiation matrix projected onto a representation's channels: out = M · in.

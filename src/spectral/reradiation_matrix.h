@@ -47,7 +47,7 @@ class ReradiationMatrix final : public BispectralFunction {
   double columnEnergy(size_t column) const;
   double quantumYield(size_t column) const;
   // True when some excitation below `nm` is reradiated.
-  bool excitedBelow(double nm) const;
+  bool excitedBelow(double nm) const override;
 
   const std::string& name() const { return name_; }
   const std::vector<double>& emission() const { return emission_; }

@@ -65,6 +65,23 @@ std::string BlackbodyCurve::describe() const {
   return s.str();
 }
 
+GaussianCurve::GaussianCurve(double peakNm, double fwhmNm)
+    : peak_(peakNm), fwhm_(fwhmNm), k_(4.0 * std::log(2.0) / (fwhmNm * fwhmNm)) {
+  if (!(fwhmNm > 0.0) || !std::isfinite(fwhmNm) || !std::isfinite(peakNm))
+    throw Error("a Gaussian band needs a finite peak and a positive width");
+}
+
+double GaussianCurve::eval(double nm) const {
+  double d = nm - peak_;
+  return std::exp(-k_ * d * d);
+}
+
+std::string GaussianCurve::describe() const {
+  std::ostringstream s;
+  s << "gaussian(" << peak_ << " nm, FWHM " << fwhm_ << " nm)";
+  return s.str();
+}
+
 std::string ScaledCurve::describe() const {
   std::ostringstream s;
   s << scale_ << " * " << base_->describe();

@@ -77,6 +77,19 @@ class BlackbodyCurve final : public SpectralCurve {
   double kelvin_, normalisation_;
 };
 
+// A Gaussian band of height 1 at `peakNm` with full width `fwhmNm` at half maximum: the
+// usual description of absorption and emission bands of dyes and phosphors.
+class GaussianCurve final : public SpectralCurve {
+ public:
+  GaussianCurve(double peakNm, double fwhmNm);
+  double eval(double nm) const override;
+  std::string describe() const override;
+  double maxValue() const override { return 1.0; }
+
+ private:
+  double peak_, fwhm_, k_;
+};
+
 class ScaledCurve final : public SpectralCurve {
  public:
   ScaledCurve(CurvePtr base, double scale) : base_(std::move(base)), scale_(scale) {}

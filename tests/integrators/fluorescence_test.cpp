@@ -138,5 +138,31 @@ TEST(Fluorescence, PureUvLightLeavesReflectionBlackAndLightsTheBrightenerAtItsPe
   EXPECT_LT(peakNm, 480.0);
 }
 
+// A parametric brightener under D65: the expected Y integrates the model's definition
+// directly (not the material's eval), at 1 nm in both wavelengths.
+TEST(Fluorescence, ParametricBrightenerUnderD65MatchesItsClosedForm) {
+  SceneDescription s = litPlane(R"({"type": "fluorescent", "reflectance": 0.1,
+      "excitation": {"gaussian": [350, 40], "scale": 0.8},
+      "emission": {"gaussian": [440, 50]}, "quantum_yield": 0.7})",
+                                R"("d65")");
+  CurvePtr d65 = namedSpectrum("d65");
+  auto g = [](double x, double peak, double fwhm) {
+    return std::exp(-4.0 * std::log(2.0) * (x - peak) * (x - peak) / (fwhm * fwhm));
+  };
+  double norm = 0.0;
+  for (double x = 300.0; x <= 830.0; x += 0.25) norm += 0.25 * g(x, 440, 50);
+  const Observer& obs = cie1931();
+  double y = 0.0;
+  for (double o = 360.0; o <= 830.0; o += 1.0) {
+    double l = 0.1 * d65->eval(o);
+    for (double i = 300.0; i < o; i += 1.0)
+      l += 0.7 * 0.8 * g(i, 350, 40) * g(o, 440, 50) / norm * (i / o) * d65->eval(i);
+    y += obs.eval(o).y * l / kPi * ((o == 360.0 || o == 830.0) ? 0.5 : 1.0);
+  }
+  const double expected = y / obs.yIntegral;
+  for (const char* repr : {"full:1", "full:5"})
+    EXPECT_NEAR(meanY(renderIn(s, repr)), expected, 5e-3 * expected) << repr;
+}
+
 }  // namespace
 }  // namespace prisme
