@@ -15,8 +15,8 @@
 
 namespace prisme {
 
-// A tracer follows one camera path for one set of wavelengths (PathTracer; later the
-// local model and Whitted ray tracing); this loop owns the image.
+// A tracer (PathTracer, or any type with the same radiance() call) follows one camera path
+// for one set of wavelengths; this loop owns the image.
 template <class R, class Tracer>
 RenderResult renderImage(const R& repr, const SceneDescription& scene,
                          const SceneGeometry& geometry, const RenderOptions& options,
