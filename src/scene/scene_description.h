@@ -63,7 +63,7 @@ struct MaterialDescription {
   // reradiation; kd is its diagonal (what a representation without reradiation renders).
   std::shared_ptr<const BispectralFunction> reradiation;
   bool diagonalOnly = false;  // the non-fluorescent twin: the matrix's diagonal only
-  SourceLocation where;  // for messages that arise after parsing
+  SourceLocation where;       // for messages that arise after parsing
 };
 
 struct EmissionDescription {
