@@ -9,26 +9,16 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_fields.h"
 #include "spectral/embedded_data.h"
 
 namespace prisme {
 namespace {
 
-struct Token {
-  std::string_view text;
-  int column;  // 1-based
-};
+using Token = TextField;
 
 std::vector<Token> tokens(std::string_view line) {
-  std::vector<Token> out;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) out.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
-  }
-  return out;
+  return splitFields(line, " \t");
 }
 
 class BfcReader {

@@ -6,25 +6,15 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_fields.h"
 
 namespace prisme {
 namespace {
 
-struct Field {
-  std::string_view text;
-  int column;  // 1-based
-};
+using Field = TextField;
 
 std::vector<Field> splitFields(std::string_view line) {
-  std::vector<Field> fields;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == ',')) ++i;
-    size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != ',') ++i;
-    if (i > start) fields.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
-  }
-  return fields;
+  return prisme::splitFields(line, " \t,");
 }
 
 std::string trim(std::string_view s) {
