@@ -102,6 +102,20 @@ class PathTracer {
         for (int c = 0; c < R::kCapacity; ++c)
           beta[c] = c == wl.keptChannel ? beta[c] * scale : 0.0f;
       }
+      if constexpr (!R::kFixedWavelengths) {
+        if (const ReradiationSampler* rerad = material.heroReradiation()) {
+          // Each channel continues at the excitation wavelength it draws; what the lights
+          // emit is looked up there from now on.
+          for (int c = 0; c < wl.count; ++c) {
+            float uChoice = rng.nextFloat(), uNm = rng.nextFloat();
+            if (beta[c] == 0.0f) continue;
+            ReradiationSample rs = rerad->sample(wl.nm[c], uChoice, uNm);
+            beta[c] *= rs.weight;
+            wl.nm[c] = rs.nm;
+          }
+          emission.invalidate();
+        }
+      }
       if (const auto* rerad = material.reradiation()) {
         fluorescent.push_back({L, beta, rerad});
         prefix *= beta.maxValue() * rerad->maxColumnSum();
@@ -171,6 +185,8 @@ class PathTracer {
   class EmissionCache {
    public:
     EmissionCache(const PreparedScene<R>& s, const Wl& wl) : s_(s), wl_(wl) {}
+    // The path's wavelengths changed (fluorescence): cached light spectra are stale.
+    void invalidate() { filled_ = 0; }
     decltype(auto) operator()(int light) {
       if constexpr (R::kFixedWavelengths) {
         return s_.lights[light].spectrum(s_.repr, wl_);

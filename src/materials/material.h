@@ -6,6 +6,7 @@
 
 #include "materials/banded_reradiation.h"
 #include "materials/bsdf.h"
+#include "materials/reradiation_sampler.h"
 #include "scene/scene_description.h"
 #include "spectral/spectrum_param.h"
 
@@ -43,6 +44,8 @@ class Material {
   // Fluorescent materials in a representation that carries reradiation: the matrix the
   // tracer applies to the path throughput before the Lambertian lobe (whose kd is then 1).
   const BandedReradiation<N>* reradiation() const { return reradiation_.get(); }
+  // The same for hero: each channel draws the excitation wavelength it continues at.
+  const ReradiationSampler* heroReradiation() const { return heroReradiation_.get(); }
   // Non-empty when the material is fluorescent but the representation cannot carry
   // reradiation: it then renders as its diagonal (ordinary reflectance), and this says why.
   const std::string& droppedFluorescence() const { return droppedFluorescence_; }
@@ -77,7 +80,9 @@ class Material {
                                  "whole path throughput at the vertex");
       // The non-fluorescent twin (diagonal_only) renders its diagonal in every representation.
       std::string why;
-      if (!d.diagonalOnly) {
+      if (!d.diagonalOnly && !R::kFixedWavelengths) {
+        heroReradiation_ = std::make_shared<const ReradiationSampler>(*d.reradiation);
+      } else if (!d.diagonalOnly) {
         if (auto m = repr.projectReradiation(*d.reradiation, why))
           reradiation_ = std::make_shared<const BandedReradiation<N>>(*m);
         else
@@ -192,7 +197,7 @@ class Material {
         // Lambertian reflection and reradiation: with the matrix applied by the tracer the
         // lobe is white; without it, the diagonal is the reflectance.
         if (auto* m = b.template emplace<models::Lambert<N>>(c.weight)) {
-          if (reradiation_)
+          if (reradiation_ || heroReradiation_)
             m->kd = Spectrum(1.0f);
           else
             assign(m->kd, c.kd, repr, wl, 0.0f);
@@ -213,6 +218,7 @@ class Material {
 
   std::vector<Component> components_;
   std::shared_ptr<const BandedReradiation<N>> reradiation_;
+  std::shared_ptr<const ReradiationSampler> heroReradiation_;
   std::string droppedFluorescence_;
   SpectrumParam<R> ka_;
   bool dispersive_ = false;

@@ -34,7 +34,7 @@ class HeroRepresentation {
     for (int j = 0; j < count_; ++j) {
       float nm = hero + range * static_cast<float>(j) / static_cast<float>(count_);
       if (nm > static_cast<float>(kLambdaMax)) nm -= range;
-      wl.nm[j] = nm;
+      wl.nm[j] = wl.observed[j] = nm;
       pdfSum += visibleWavelengthPdf(nm);
     }
     for (int j = 0; j < count_; ++j) wl.weight[j] = 1.0f / pdfSum;
@@ -52,7 +52,7 @@ class HeroRepresentation {
     Vec3d xyz(0.0);
     for (int j = 0; j < wl.count; ++j)
       if (wl.weight[j] != 0.0f)
-        xyz += obs.eval(wl.nm[j]) * static_cast<double>(s[j] * wl.weight[j]);
+        xyz += obs.eval(wl.observed[j]) * static_cast<double>(s[j] * wl.weight[j]);
     return xyz / obs.yIntegral;
   }
 
@@ -60,16 +60,16 @@ class HeroRepresentation {
   float terminateSecondary(Wavelengths<N>& wl, float) const {
     if (wl.keptChannel >= 0) return 1.0f;
     wl.keptChannel = 0;
-    wl.weight[0] = 1.0f / visibleWavelengthPdf(wl.nm[0]);
+    wl.weight[0] = 1.0f / visibleWavelengthPdf(wl.observed[0]);
     for (int j = 1; j < N; ++j) wl.weight[j] = 0.0f;
     return 1.0f;
   }
 
   std::optional<ChannelMatrix<N>> projectReradiation(const BispectralFunction&,
                                                      std::string& why) const {
-    why =
-        "hero cannot carry fluorescence yet: it needs wavelength-changing path sampling "
-        "(Mojzik, Fichet, Wilkie 2018), which prisme does not implement yet; use full:STEP";
+    // No matrix: hero samples an excitation wavelength per channel at a fluorescent vertex
+    // instead (materials/reradiation_sampler.h).
+    why = "hero samples reradiation per wavelength instead of projecting a matrix";
     return std::nullopt;
   }
 

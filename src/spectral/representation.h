@@ -30,7 +30,11 @@ enum class CurveRole { Reflectance, Emission, Unbounded };
 
 template <int N>
 struct Wavelengths {
-  std::array<float, N> nm{};      // wavelength of each channel (nominal for rgb)
+  std::array<float, N> nm{};  // wavelength each channel carries now (nominal for rgb)
+  // hero: the wavelength each channel is observed at (toXyz, the estimator weights). It is
+  // nm until a fluorescent vertex changes what the channel carries to an excitation
+  // wavelength; the observed one stays.
+  std::array<float, N> observed{};
   std::array<float, N> weight{};  // per-channel estimator weight (hero); 0 = channel unused
   int count = N;                  // channels in use; the rest pad (weight 0)
   int keptChannel = -1;           // after terminateSecondary: the one channel that continues

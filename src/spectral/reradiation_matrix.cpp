@@ -189,18 +189,18 @@ ReradiationMatrix::ReradiationMatrix(std::string name, std::vector<double> emiss
         v = 0.0;
       }
     }
-}
-
-double ReradiationMatrix::reflectance(double nm) const {
   // The diagonal exists where both grids have the wavelength.
-  std::vector<double> grid;
-  std::vector<double> r;
   for (size_t o = 0; o < emission_.size(); ++o)
     for (size_t i = 0; i < excitation_.size(); ++i)
       if (std::abs(emission_[o] - excitation_[i]) < 1e-9) {
-        grid.push_back(emission_[o]);
-        r.push_back(values_[o][i]);
+        diagonalNm_.push_back(emission_[o]);
+        diagonal_.push_back(values_[o][i]);
       }
+}
+
+double ReradiationMatrix::reflectance(double nm) const {
+  const std::vector<double>& grid = diagonalNm_;
+  const std::vector<double>& r = diagonal_;
   if (grid.empty()) return 0.0;
   if (nm <= grid.front()) return r.front();
   if (nm >= grid.back()) return r.back();

@@ -60,6 +60,7 @@ class ReradiationMatrix final : public BispectralFunction {
   std::string name_;
   std::vector<double> emission_, excitation_;
   std::vector<std::vector<double>> values_;
+  std::vector<double> diagonalNm_, diagonal_;  // the measured diagonal
   double emissionStep_, excitationStep_;
   ReradiationCleaning cleaning_;
 };

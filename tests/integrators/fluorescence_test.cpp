@@ -58,6 +58,22 @@ double meanY(const RenderResult& r) {
   return r.film.meanXyz().y;
 }
 
+// The image mean within five standard errors of the pixel mean (pixels are independent
+// estimates of one uniform radiance).
+void expectHeroMean(const RenderResult& r, double expected) {
+  double sum = 0.0, sum2 = 0.0;
+  const int n = r.film.width() * r.film.height();
+  for (int y = 0; y < r.film.height(); ++y)
+    for (int x = 0; x < r.film.width(); ++x) {
+      double v = r.film.xyz(x, y).y;
+      sum += v;
+      sum2 += v * v;
+    }
+  double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1));
+  EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+  EXPECT_NEAR(mean, expected, 5.0 * se + 1e-3 * expected) << "standard error " << se;
+}
+
 TEST(Fluorescence, MeasuredBrightenerUnderD65MatchesTheMatrixProductInFull) {
   const ReradiationMatrix& ciba = measuredReradiation("ciba12");
   SceneDescription s = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
@@ -67,6 +83,12 @@ TEST(Fluorescence, MeasuredBrightenerUnderD65MatchesTheMatrixProductInFull) {
   EXPECT_NEAR(meanY(renderIn(s, "full:10")), expected, 5e-3 * expected);
   EXPECT_NEAR(meanY(renderIn(s, "full:5")), expected, 5e-3 * expected);
   EXPECT_NEAR(meanY(renderIn(s, "full:1")), expected, 5e-3 * expected);
+  // hero:4 samples excitation wavelengths from the matrix; it estimates the integral of the
+  // interpolated matrix, as full:1 sums it.
+  SceneDescription h = s;
+  h.camera.width = h.camera.height = 32;
+  h.render.spp = 64;
+  expectHeroMean(renderIn(h, "hero:4"), meanY(renderIn(s, "full:1")));
   // The fluorescent part is a real share of the result: the diagonal alone is darker.
   SceneDescription diag = litPlane(R"({"type": "lambert", "kd": 0.5})", R"("d65")");
   diag.materials[0].kd = s.materials[0].kd;
@@ -77,15 +99,14 @@ TEST(Fluorescence, RepresentationsWithoutReradiationRenderTheDiagonalAndSaySo) {
   SceneDescription s = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
   SceneDescription diag = litPlane(R"({"type": "lambert", "kd": 0.5})", R"("d65")");
   diag.materials[0].kd = s.materials[0].kd;
-  for (const char* repr : {"rgb", "meyer", "hero:4"}) {
+  for (const char* repr : {"rgb", "meyer"}) {
     RenderResult f = renderIn(s, repr), d = renderIn(diag, repr);
     EXPECT_NE(f.droppedEffects.find("fluorescence"), std::string::npos) << repr;
     EXPECT_TRUE(d.droppedEffects.empty()) << repr;
-    if (std::string(repr) != "hero:4") {
-      EXPECT_NEAR(meanY(f), meanY(d), 1e-6 * meanY(d)) << repr;
-    }
+    EXPECT_NEAR(meanY(f), meanY(d), 1e-6 * meanY(d)) << repr;
   }
   EXPECT_TRUE(renderIn(s, "full:5").droppedEffects.empty());
+  EXPECT_TRUE(renderIn(s, "hero:4").droppedEffects.empty());
 }
 
 TEST(Fluorescence, ADiagonalOnlyMatrixRendersAsTheSameLambertMaterial) {
@@ -117,6 +138,12 @@ TEST(Fluorescence, PureUvLightLeavesReflectionBlackAndLightsTheBrightenerAtItsPe
   SceneDescription f = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", uv);
   RenderResult r = renderIn(f, "full:10", true);
   EXPECT_GT(meanY(r), 1e-3);
+  // hero draws excitation wavelengths below its observed range: it sees the glow too, at
+  // the brightness full:10 finds (a statistical bound).
+  SceneDescription h = f;
+  h.camera.width = h.camera.height = 32;
+  h.render.spp = 64;
+  expectHeroMean(renderIn(h, "hero:4"), meanY(renderIn(f, "full:1")));
   // The emission peak of M E on the matrix grid.
   const ReradiationMatrix& ciba = measuredReradiation("ciba12");
   double best = 0.0, peakNm = 0.0;
@@ -162,6 +189,10 @@ TEST(Fluorescence, ParametricBrightenerUnderD65MatchesItsClosedForm) {
   const double expected = y / obs.yIntegral;
   for (const char* repr : {"full:1", "full:5"})
     EXPECT_NEAR(meanY(renderIn(s, repr)), expected, 5e-3 * expected) << repr;
+  // hero:4 samples the excitation wavelength: a statistical bound from the pixel scatter.
+  s.camera.width = s.camera.height = 32;
+  s.render.spp = 64;
+  expectHeroMean(renderIn(s, "hero:4"), expected);
 }
 
 }  // namespace
