@@ -25,6 +25,9 @@ struct PreparedScene {
 
   PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g)
       : repr(r), desc(d), geometry(g) {
+    for (const MaterialDescription& m : d.materials)
+      if (m.reradiation && !m.diagonalOnly) fluorescent_ = true;
+    lowestNm_ = d.needsUvRange() ? kLambdaMinUv : kLambdaMin;
     for (size_t i = 0; i < d.materials.size(); ++i)
       materials.emplace_back(r, d.materials, static_cast<int>(i));
     std::vector<double> power;
@@ -41,7 +44,7 @@ struct PreparedScene {
       l.twoSided = s.emission->twoSided;
       shapeLight.back() = static_cast<int>(lights.size());
       lights.push_back(l);
-      power.push_back(luminance(*s.emission->radiance) * l.shape->area() * kPi *
+      power.push_back(lightPower(*s.emission->radiance) * l.shape->area() * kPi *
                       (l.twoSided ? 2.0 : 1.0));
     }
     for (const LightDescription& ld : d.lights) {
@@ -52,7 +55,7 @@ struct PreparedScene {
       l.cosTotalWidth = ld.cosTotalWidth;
       l.cosFalloffStart = ld.cosFalloffStart;
       l.sceneRadius = g.radius;
-      double y = luminance(*ld.spectrum);
+      double y = lightPower(*ld.spectrum);
       double area = kPi * double(g.radius) * g.radius;
       switch (ld.kind) {
         case LightDescription::Kind::Point:
@@ -106,7 +109,16 @@ struct PreparedScene {
   }
 
  private:
-  static double luminance(const SpectralCurve& c) { return std::max(spectrumToXyz(c).y, 0.0); }
+  // What a light is worth to the image, for choosing lights: its luminance; with
+  // fluorescent materials, its radiant power over the simulated range, since light at any
+  // wavelength there (a black light's UV) may be turned into visible light.
+  double lightPower(const SpectralCurve& c) const {
+    if (fluorescent_)
+      return std::max(integrateProduct(c, ConstantCurve(1.0), lowestNm_, kLambdaMax), 0.0);
+    return std::max(spectrumToXyz(c).y, 0.0);
+  }
+  bool fluorescent_ = false;
+  double lowestNm_ = kLambdaMin;
 };
 
 }  // namespace prisme

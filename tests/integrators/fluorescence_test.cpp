@@ -3,8 +3,11 @@
 // measured matrix at its own 10 nm interval.
 #include <gtest/gtest.h>
 
+#include "integrators/prepared_scene.h"
 #include "integrators/render.h"
+#include "integrators/scene_geometry.h"
 #include "scene/scene_loader.h"
+#include "spectral/bins_representation.h"
 #include "spectral/cie.h"
 #include "spectral/spectrum_library.h"
 
@@ -193,6 +196,24 @@ TEST(Fluorescence, ParametricBrightenerUnderD65MatchesItsClosedForm) {
   s.camera.width = s.camera.height = 32;
   s.render.spp = 64;
   expectHeroMean(renderIn(s, "hero:4"), expected);
+}
+
+// Light choice for next-event estimation: by luminance a black light is worth almost
+// nothing, but with a fluorescent material its UV is what makes the image, so lights are
+// then chosen by radiant power over the simulated range.
+TEST(Fluorescence, ABlackLightIsChosenByItsPowerWhenSomethingFluoresces) {
+  auto lightShare = [](const std::string& material) {
+    SceneDescription s = parseScene(R"({"camera": {}, "materials": {"m": )" + material + R"(},
+        "lights": [{"type": "point", "position": [0, 1, 0], "intensity": {"name": "blacklight_365", "scale": 300}},
+                   {"type": "point", "position": [0, 1, 0], "intensity": {"name": "d65", "scale": 0.1}}]})",
+                                    "<lights>");
+    SceneGeometry g(s);
+    BinsRepresentation<128> repr(5.0, kLambdaMinUv);
+    PreparedScene<BinsRepresentation<128>> p(repr, s, g);
+    return p.lightPmf[0];
+  };
+  EXPECT_GT(lightShare(R"({"type": "fluorescent", "preset": "optical_brightener"})"), 0.5);
+  EXPECT_LT(lightShare(R"({"type": "lambert", "kd": 0.5})"), 0.2);
 }
 
 }  // namespace
