@@ -63,6 +63,9 @@ run cornell_box scenes/cornell_box.json --repr "$reprs" "${cornell[@]}"
 for s in tcs_d65 tcs_a tcs_f11 metamer_d65 metamer_a; do
   run "$s" "scenes/accuracy/$s.json" --repr "$reprs" "${chart[@]}"
 done
+for s in under_d65 under_a under_blacklight; do
+  run "fluorescence_$s" "scenes/fluorescence/$s.json" --repr "$reprs" "${chart[@]}"
+done
 run samples scenes/accuracy/tcs_d65.json scenes/accuracy/tcs_a.json --repr "$samples" "${chart[@]}"
 run budget_tcs_a scenes/accuracy/tcs_a.json --repr "$reprs" "${budget[@]}"
 elapsed=$(($(date +%s) - started))
@@ -156,6 +159,9 @@ TEXT
   section tcs_f11 "TCS01-14 under F11" "\`scenes/accuracy/tcs_f11.json\`: a spiky triphosphor fluorescent: coarse bins can miss its lines."
   section metamer_d65 "Metameric pair under D65" "\`scenes/accuracy/metamer_d65.json\`: two different reflectances with the same XYZ under D65 (left, right) and a white; they should match."
   section metamer_a "Metameric pair under A" "\`scenes/accuracy/metamer_a.json\`: the same pair under A: they should differ (by about 6.8 dE2000 between the patches); rgb cannot show it."
+  section fluorescence_under_d65 "Fluorescent materials under D65" "\`scenes/fluorescence/under_d65.json\`: the six measured bispectral materials (top) beside their diagonal twins (bottom). rgb and meyer cannot carry fluorescence and render the diagonal: their error on the top row is what dropping it costs."
+  section fluorescence_under_a "Fluorescent materials under A" "\`scenes/fluorescence/under_a.json\`: the same under incandescent light, which has little UV and blue to excite them."
+  section fluorescence_under_blacklight "Fluorescent materials under a UV black light" "\`scenes/fluorescence/under_blacklight.json\`: only reradiated light is visible; rgb and meyer see almost nothing, hero draws the excitation wavelengths from the matrix and is noisy under the narrow mercury lines."
   echo "### Samples needed"
   echo
   echo "Error against the number of wavelength samples per path, for full:STEP (40 nm to 1 nm), hero:N (1 to 16) and meyer (rgb for comparison), on the TCS chart under D65 and A, at the chart settings above. Solid: mean dE2000; dashed: the bias estimate where it is resolved (the part that more samples per pixel would not remove). full:5 is the reference's own representation with other seeds: its error is noise only; full:2 and full:1 integrate the interpolated tables more finely, which is not the CIE 5 nm quantity."
