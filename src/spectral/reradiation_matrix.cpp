@@ -23,7 +23,7 @@ std::vector<Token> tokens(std::string_view line) {
 
 class BfcReader {
  public:
-  BfcReader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {
+  BfcReader(std::string_view text, std::string file) : file_(std::move(file)) {
     size_t pos = 0;
     while (pos <= text.size()) {
       size_t end = text.find('\n', pos);
@@ -134,7 +134,6 @@ class BfcReader {
   }
 
  private:
-  std::string_view text_;
   std::string file_;
   std::vector<std::string_view> lines_;
 };

@@ -6,6 +6,7 @@
 #include "integrators/prepared_scene.h"
 #include "integrators/render.h"
 #include "integrators/scene_geometry.h"
+#include "sample_stats.h"
 #include "scene/scene_loader.h"
 #include "spectral/bins_representation.h"
 #include "spectral/cie.h"
@@ -64,17 +65,10 @@ double meanY(const RenderResult& r) {
 // The image mean within five standard errors of the pixel mean (pixels are independent
 // estimates of one uniform radiance).
 void expectHeroMean(const RenderResult& r, double expected) {
-  double sum = 0.0, sum2 = 0.0;
-  const int n = r.film.width() * r.film.height();
-  for (int y = 0; y < r.film.height(); ++y)
-    for (int x = 0; x < r.film.width(); ++x) {
-      double v = r.film.xyz(x, y).y;
-      sum += v;
-      sum2 += v * v;
-    }
-  double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1));
+  testing::MeanAndError s = testing::imageMeanY(r.film);
   EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
-  EXPECT_NEAR(mean, expected, 5.0 * se + 1e-3 * expected) << "standard error " << se;
+  EXPECT_NEAR(s.mean, expected, 5.0 * s.stderror + 1e-3 * expected)
+      << "standard error " << s.stderror;
 }
 
 TEST(Fluorescence, MeasuredBrightenerUnderD65MatchesTheMatrixProductInFull) {

@@ -14,6 +14,7 @@
 #include "geometry/shapes.h"
 #include "integrators/render.h"
 #include "materials/models/cook_torrance.h"
+#include "sample_stats.h"
 
 namespace prisme {
 namespace {
@@ -22,27 +23,6 @@ constexpr const char* kRepresentations[] = {"rgb", "meyer", "hero:4", "full:5"};
 
 CurvePtr constant(double v) {
   return std::make_shared<ConstantCurve>(v);
-}
-
-struct PixelStats {
-  double mean = 0.0, stderror = 0.0;
-};
-
-// Mean Y over the whole image and its standard error from the pixel scatter (pixels are
-// independent estimates of the same uniform radiance).
-PixelStats imageStats(const Film& film) {
-  double sum = 0.0, sum2 = 0.0;
-  const int n = film.width() * film.height();
-  for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) {
-      double v = film.xyz(x, y).y;
-      sum += v;
-      sum2 += v * v;
-    }
-  PixelStats s;
-  s.mean = sum / n;
-  s.stderror = std::sqrt(std::max(0.0, sum2 / n - s.mean * s.mean) / (n - 1));
-  return s;
 }
 
 enum class Enclosure { Sphere, Box };
@@ -118,7 +98,7 @@ void expectRadiance(const SceneDescription& scene, const char* repr, double expe
   o.representation = repr;
   RenderResult r = render(scene, o);
   EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << what << " " << repr;
-  PixelStats s = imageStats(r.film);
+  testing::MeanAndError s = testing::imageMeanY(r.film);
   EXPECT_NEAR(s.mean, expected, 5.0 * s.stderror + 2e-3 * expected)
       << what << " in " << repr << ": mean Y " << s.mean << " +- " << s.stderror << ", exact "
       << expected;

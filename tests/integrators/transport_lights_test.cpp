@@ -19,6 +19,7 @@
 
 #include "geometry/shapes.h"
 #include "integrators/render.h"
+#include "sample_stats.h"
 
 namespace prisme {
 namespace {
@@ -139,14 +140,10 @@ void expectMatchesExact(const SceneDescription& s, const Radiance& radiance,
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     const size_t groups = 6, per = lit.size() / groups;
     for (size_t g = 0; g < groups; ++g) {
-      double sum = 0.0, sum2 = 0.0;
-      for (size_t i = g * per; i < (g + 1) * per; ++i) {
-        sum += lit[i].second;
-        sum2 += lit[i].second * lit[i].second;
-      }
-      double mean = sum / per;
-      double se = std::sqrt(std::max(0.0, sum2 / per - mean * mean) / (per - 1));
-      EXPECT_NEAR(mean, 1.0, 5.0 * se + 3e-3)
+      std::vector<double> ratios;
+      for (size_t i = g * per; i < (g + 1) * per; ++i) ratios.push_back(lit[i].second);
+      testing::MeanAndError group = testing::meanAndError(ratios);
+      EXPECT_NEAR(group.mean, 1.0, 5.0 * group.stderror + 3e-3)
           << what << " " << repr << ": rendered / exact in group " << g << " (exact "
           << lit[g * per].first << " to " << lit[(g + 1) * per - 1].first << ")";
     }
