@@ -10,6 +10,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/suggest.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
 #include "spectral/dispersion.h"
@@ -406,6 +407,16 @@ void mix(json::ObjectReader& r, MaterialDescription& m) {
   m.mixA = m.mixB = -1;
 }
 
+// "unknown <what> 'name' (known: a, b, c); did you mean 'b'?"
+std::string unknownName(const std::string& what, const std::string& name,
+                        const std::vector<std::string>& known) {
+  std::string list;
+  for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+  const std::string* close = closestMatch(name, known);
+  return "unknown " + what + " '" + name + "' (known: " + list + ")" +
+         (close ? "; did you mean '" + *close + "'?" : "");
+}
+
 // Parametric: "preset", or "reflectance", "excitation", "emission" and "quantum_yield".
 void parametricFluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Value& at) {
   std::shared_ptr<const ParametricReradiation> p;
@@ -415,11 +426,8 @@ void parametricFluorescent(json::ObjectReader& r, MaterialDescription& m, const 
         throw k->error(std::string("'") + key + "' cannot be combined with 'preset'");
     p = reradiationPreset(preset->asString());
     if (!p) {
-      std::string known;
-      for (const std::string& n : reradiationPresetNames())
-        known += (known.empty() ? "" : ", ") + n;
-      throw preset->error("unknown fluorescent preset '" + preset->asString() +
-                          "' (known: " + known + ")");
+      throw preset->error(
+          unknownName("fluorescent preset", preset->asString(), reradiationPresetNames()));
     }
   } else {
     const json::Value* rv = r.optional("reflectance");
@@ -463,11 +471,8 @@ void fluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Valu
   } else {
     std::filesystem::path path = resolveScenePath(v, name);
     if (!std::filesystem::exists(path)) {
-      std::string known;
-      for (const std::string& n : measuredReradiationNames())
-        known += (known.empty() ? "" : ", ") + n;
-      throw v.error("'" + name + "' is neither a measured matrix (" + known +
-                    ") nor a BFC file (resolved to " + displayPath(path) + ")");
+      throw v.error(unknownName("reradiation matrix", name, measuredReradiationNames()) +
+                    "; nor is it a BFC file (resolved to " + displayPath(path) + ")");
     }
     try {
       matrix = std::make_shared<const ReradiationMatrix>(loadBfc(path.string()));

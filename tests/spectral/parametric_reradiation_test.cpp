@@ -100,6 +100,10 @@ TEST(ParametricReradiation, SceneMaterialsLoadAndBadOnesPointAtTheValue) {
   parseScene(sceneWith(R"({"type": "fluorescent", "preset": "chlorophyll"})"), "fl.json");
   expectSceneError(R"({"type": "fluorescent", "preset": "ruby"})",
                    "fl.json:1:", "unknown fluorescent preset 'ruby'");
+  expectSceneError(R"({"type": "fluorescent", "preset": "optical_brightner"})",
+                   "fl.json:1:", "did you mean 'optical_brightener'?");
+  expectSceneError(R"({"type": "fluorescent", "matrix": "ciba13"})",
+                   "fl.json:1:", "did you mean 'ciba12'?");
   expectSceneError(R"({"type": "fluorescent", "excitation": 0.5, "emission": 1,
                        "quantum_yield": 1.5})",
                    "fl.json:", "quantum yield 1.5");
