@@ -24,7 +24,7 @@ struct Options {
   std::optional<int> spp;
   std::optional<uint64_t> seed;
   int threads = 0;
-  bool xyz = false, spectral = false, noPng = false, quiet = false;
+  bool xyz = false, spectral = false, reradiated = false, noPng = false, quiet = false;
   std::string workingSpace = "rec709";
   bool workingSpaceGiven = false;
   std::optional<std::string> ocioConfig;
@@ -32,11 +32,26 @@ struct Options {
   float exposure = 0.0f;
 };
 
+// The reradiated layer needs something that reradiates and a representation that carries
+// it: anything else would be an all-zero layer that looks like a finding.
+void checkReradiatedLayer(const SceneDescription& scene, const RepresentationSpec& spec) {
+  bool fluorescent = false;
+  for (const MaterialDescription& m : scene.materials)
+    fluorescent = fluorescent || (m.reradiation && !m.diagonalOnly);
+  if (!fluorescent)
+    throw Error("prisme: error: --reradiated: " + scene.file +
+                " has no fluorescent material, so nothing is reradiated");
+  if (spec.kind != RepresentationSpec::Kind::Full && spec.kind != RepresentationSpec::Kind::Hero)
+    throw Error("prisme: error: --reradiated: " + spec.name() +
+                " cannot carry fluorescence (choose full:STEP or hero:N with --repr)");
+}
+
 void run(const Options& o) {
   // Every output problem that can be found is found here, before the scene is even loaded.
   RenderPathRequest request{o.scene, o.output, o.png, o.noPng, {}};
   if (o.xyz) request.exrOnlyOptions.push_back("--xyz");
   if (o.spectral) request.exrOnlyOptions.push_back("--spectral");
+  if (o.reradiated) request.exrOnlyOptions.push_back("--reradiated");
   if (o.workingSpaceGiven) request.exrOnlyOptions.push_back("--working-space");
   RenderPaths paths = planRenderPaths(request);
   SceneDescription scene = loadScene(o.scene);
@@ -45,10 +60,12 @@ void run(const Options& o) {
   if (o.spectral && spec.kind != RepresentationSpec::Kind::Full)
     throw Error("prisme: error: --spectral needs a full:STEP representation; " + spec.name() +
                 " has no spectral channels (choose one with --repr full:5)");
+  if (o.reradiated) checkReradiatedLayer(scene, spec);
   OutputOptions out;
   out.workingSpace = o.workingSpace == "acescg" ? WorkingSpace::AcesCg : WorkingSpace::Rec709;
   out.xyzChannels = o.xyz;
   out.spectralChannels = o.spectral;
+  out.reradiatedLayer = o.reradiated;
   out.exposure = o.exposure;
   out.display = o.display;
   out.view = o.view;
@@ -66,6 +83,7 @@ void run(const Options& o) {
   ro.threads = o.threads;
   ro.progress = !o.quiet;
   ro.spectralChannels = o.spectral;
+  ro.reradiatedLayer = o.reradiated;
   SceneGeometry geometry(scene);
   RenderResult r = render(scene, geometry, ro);
 
@@ -118,6 +136,9 @@ void addRenderCommand(CLI::App& app) {
       ->check(intRange(0, 1 << 16));
   cmd->add_flag("--xyz", o->xyz, "add X, Y, Z channels to the EXR");
   cmd->add_flag("--spectral", o->spectral, "add spectral channels S0.<nm> (full:STEP only)");
+  cmd->add_flag("--reradiated", o->reradiated,
+                "add the layer reradiated.R/G/B: the light fluorescence moved to another "
+                "wavelength (full:STEP and hero:N)");
   CLI::Option* workingSpace =
       cmd->add_option("--working-space", o->workingSpace, "EXR RGB primaries: rec709 or acescg")
           ->check(CLI::IsMember({"rec709", "acescg"}))

@@ -19,6 +19,12 @@ class Film {
         spectral_(static_cast<size_t>(width) * height * spectralChannels, 0.0) {}
 
   void add(int x, int y, const Vec3d& xyz) { xyz_[index(x, y)] += xyz; }
+  // The reradiated layer: the part of each pixel's XYZ that fluorescence moved from one
+  // wavelength to another. Off unless enabled.
+  void enableReradiatedLayer() { reradiated_.assign(xyz_.size(), Vec3d(0.0)); }
+  bool hasReradiatedLayer() const { return !reradiated_.empty(); }
+  void addReradiated(int x, int y, const Vec3d& xyz) { reradiated_[index(x, y)] += xyz; }
+  const Vec3d& reradiated(int x, int y) const { return reradiated_[index(x, y)]; }
   void addSpectral(int x, int y, int channel, double value) {
     spectral_[index(x, y) * channels_ + channel] += value;
   }
@@ -27,6 +33,7 @@ class Film {
   void normalisePixel(int x, int y, int samplesKept) {
     double s = samplesKept > 0 ? 1.0 / samplesKept : 0.0;
     xyz_[index(x, y)] *= s;
+    if (!reradiated_.empty()) reradiated_[index(x, y)] *= s;
     for (int c = 0; c < channels_; ++c) spectral_[index(x, y) * channels_ + c] *= s;
   }
 
@@ -44,7 +51,7 @@ class Film {
  private:
   size_t index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
   int width_, height_, channels_;
-  std::vector<Vec3d> xyz_;
+  std::vector<Vec3d> xyz_, reradiated_;
   std::vector<double> spectral_;
 };
 

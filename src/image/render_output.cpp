@@ -35,7 +35,7 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
     return img.channels.back();
   };
   // References into img.channels would dangle when it grows: reserve first.
-  img.channels.reserve(6 + film.spectralChannels());
+  img.channels.reserve(12 + film.spectralChannels());
   Mat3d m = toWorking(o.workingSpace);
   std::vector<float>& R = plane("R");
   std::vector<float>& G = plane("G");
@@ -62,6 +62,31 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
         (*Z)[i] = static_cast<float>(xyz.z);
       }
     }
+  if (o.reradiatedLayer && film.hasReradiatedLayer()) {
+    std::vector<float>* layer[6] = {&plane("reradiated.R"),
+                                    &plane("reradiated.G"),
+                                    &plane("reradiated.B"),
+                                    nullptr,
+                                    nullptr,
+                                    nullptr};
+    if (o.xyzChannels) {
+      layer[3] = &plane("reradiated.X");
+      layer[4] = &plane("reradiated.Y");
+      layer[5] = &plane("reradiated.Z");
+    }
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        size_t i = static_cast<size_t>(y) * img.width + x;
+        Vec3d xyz = film.reradiated(x, y), rgb = m * xyz;
+        for (int c = 0; c < 3; ++c) {
+          (*layer[c])[i] = static_cast<float>(rgb[c]);
+          if (layer[3 + c]) (*layer[3 + c])[i] = static_cast<float>(xyz[c]);
+        }
+      }
+    img.stringAttributes["prisme:reradiatedLayer"] =
+        "reradiated.*: the part of R, G, B (X, Y, Z) that fluorescence moved from an "
+        "excitation wavelength to a longer one; the rest is light that kept its wavelength";
+  }
   if (o.spectralChannels && film.spectralChannels() > 0) {
     for (int c = 0; c < film.spectralChannels(); ++c) {
       std::vector<float>& p = plane(emissiveChannelName(r.wavelengths[c]));

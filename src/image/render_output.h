@@ -18,6 +18,7 @@ struct OutputOptions {
   WorkingSpace workingSpace = WorkingSpace::Rec709;
   bool xyzChannels = false;
   bool spectralChannels = false;  // full:STEP only
+  bool reradiatedLayer = false;   // reradiated.R/G/B (and .X/Y/Z with xyzChannels)
   float exposure = 0.0f;          // stops, applied to the display image only
   std::string display, view;      // empty: the config's defaults
 };

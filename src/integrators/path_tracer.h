@@ -3,6 +3,7 @@
 // (power heuristic) between light sampling and BSDF sampling, Russian roulette and a
 // maximum depth (Veach 1997; pbrt-v4's PathIntegrator follows the same structure).
 // One path per call, for one set of wavelengths; the image loop lives in render_loop.h.
+#include <array>
 #include <cstdint>
 
 #include <vector>
@@ -42,7 +43,10 @@ class PathTracer {
 
   // `wl` may change: a dispersive refraction keeps one wavelength (terminateSecondary),
   // and the caller converts the result to XYZ with the updated wavelengths.
-  Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats) const {
+  // `reradiated`, when given, receives the part of the result that went through a change
+  // of wavelength at a fluorescent vertex (the EXR's reradiated layer).
+  Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats,
+                    Spectrum* reradiated = nullptr) const {
     const R& repr = s_.repr;
     const EmbreeScene& embree = s_.geometry.embree;
     EmissionCache emission(s_, wl);
@@ -57,6 +61,10 @@ class PathTracer {
     };
     std::vector<FluorescentVertex> fluorescent;
     float prefix = 1.0f;  // throughput bound before the last fluorescent vertex, for roulette
+    // Hero: L of each channel when it first changed wavelength (what it gathers from then on
+    // is reradiated light), and which channels have.
+    Spectrum beforeShift(0.0f);
+    std::array<bool, R::kCapacity> shifted{};
     bool specularBounce = true;  // the camera ray counts as specular: no MIS on direct hits
     float prevPdf = 0.0f, etaScale = 1.0f;
     Vec3 prevP(0.0f);
@@ -95,7 +103,7 @@ class PathTracer {
       int materialIndex = s_.shapeMaterial[si.shapeId];
       if (materialIndex < 0 || depth >= s_.desc.render.maxDepth) break;
 
-      const Material<R>& material = s_.materials[materialIndex];
+      const Material<R>& material = s_.materials[materialIndex].pick(rng);
       if (material.dispersive() && wl.keptChannel < 0) {
         // Each wavelength refracts its own way: continue with one of them (unbiased).
         float scale = repr.terminateSecondary(wl, rng.nextFloat());
@@ -111,6 +119,10 @@ class PathTracer {
             if (beta[c] == 0.0f) continue;
             ReradiationSample rs = rerad->sample(wl.nm[c], uChoice, uNm);
             beta[c] *= rs.weight;
+            if (rs.nm != wl.nm[c] && !shifted[c]) {
+              shifted[c] = true;
+              beforeShift[c] = L[c];
+            }
             wl.nm[c] = rs.nm;
           }
           emission.invalidate();
@@ -171,6 +183,24 @@ class PathTracer {
       }
       ray = Ray{offsetRayOrigin(si.p, ng, wi), wi};
       ++stats.extensionRays;
+    }
+    if (reradiated) {
+      if constexpr (R::kFixedWavelengths) {
+        // Split L = P + Q into light that kept its wavelength (P) and reradiated light (Q):
+        // through M = D + O, P' = L_v + β D P and Q' = β (M (P + Q) - D P).
+        Spectrum q(0.0f);
+        for (auto v = fluorescent.rbegin(); v != fluorescent.rend(); ++v) {
+          Spectrum kept = v->matrix->applyDiagonal(L);
+          Spectrum all = v->matrix->apply(L + q);
+          q = v->beta * (all - kept);
+          L = v->L + v->beta * kept;
+        }
+        *reradiated = q;
+        return L + q;
+      } else {
+        for (int c = 0; c < R::kCapacity; ++c)
+          (*reradiated)[c] = shifted[c] ? L[c] - beforeShift[c] : 0.0f;
+      }
     }
     for (auto v = fluorescent.rbegin(); v != fluorescent.rend(); ++v) {
       L = v->L + v->beta * v->matrix->apply(L);

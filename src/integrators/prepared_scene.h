@@ -28,9 +28,8 @@ struct PreparedScene {
     for (const MaterialDescription& m : d.materials)
       if (m.reradiation && !m.diagonalOnly) fluorescent_ = true;
     lowestNm_ = d.needsUvRange() ? kLambdaMinUv : kLambdaMin;
-    for (size_t i = 0; i < d.materials.size(); ++i)
-      materials.emplace_back(r, d.materials, static_cast<int>(i));
     std::vector<double> power;
+    std::vector<const SpectralCurve*> curves;  // per light, for the excitation importance
     for (size_t i = 0; i < d.shapes.size(); ++i) {
       const ShapeDescription& s = d.shapes[i];
       shapeMaterial.push_back(s.material);
@@ -46,6 +45,7 @@ struct PreparedScene {
       lights.push_back(l);
       power.push_back(lightPower(*s.emission->radiance) * l.shape->area() * kPi *
                       (l.twoSided ? 2.0 : 1.0));
+      curves.push_back(s.emission->radiance.get());
     }
     for (const LightDescription& ld : d.lights) {
       Light<R> l;
@@ -56,6 +56,7 @@ struct PreparedScene {
       l.cosFalloffStart = ld.cosFalloffStart;
       l.sceneRadius = g.radius;
       double y = lightPower(*ld.spectrum);
+      curves.push_back(ld.spectrum.get());
       double area = kPi * double(g.radius) * g.radius;
       switch (ld.kind) {
         case LightDescription::Kind::Point:
@@ -96,6 +97,10 @@ struct PreparedScene {
       lightCdf.push_back(static_cast<float>(run));
     }
     if (!lightCdf.empty()) lightCdf.back() = 1.0f;
+    std::vector<float> excitationImportance;
+    if (fluorescent_ && !R::kFixedWavelengths) excitationImportance = emittedSpectrum(curves);
+    for (size_t i = 0; i < d.materials.size(); ++i)
+      materials.emplace_back(r, d.materials, static_cast<int>(i), excitationImportance);
   }
 
   // Picks a light proportionally to power; returns its index (or -1) and probability.
@@ -116,6 +121,27 @@ struct PreparedScene {
     if (fluorescent_)
       return std::max(integrateProduct(c, ConstantCurve(1.0), lowestNm_, kLambdaMax), 0.0);
     return std::max(spectrumToXyz(c).y, 0.0);
+  }
+  // The scene's emitted power per nm on the hero reradiation grid (300 + k nm, each value
+  // the mean over the nanometre around it, so that narrow lines are not missed): each
+  // light's spectrum normalised to its share of the power. Hero draws excitation
+  // wavelengths partly by it.
+  std::vector<float> emittedSpectrum(const std::vector<const SpectralCurve*>& curves) const {
+    constexpr int kRows = ReradiationSampler::kRows;
+    const double lo = ReradiationSampler::kLo, step = ReradiationSampler::kStep;
+    std::vector<double> e(kRows, 0.0);
+    for (size_t l = 0; l < curves.size(); ++l) {
+      const ConstantCurve one(1.0);
+      double total = integrateProduct(*curves[l], one, lo, lo + step * (kRows - 1), 0.1);
+      if (!(total > 0.0)) continue;
+      for (int k = 0; k < kRows; ++k) {
+        double a = std::max(lo, lo + step * (k - 0.5)),
+               b = std::min(lo + step * (kRows - 1), lo + step * (k + 0.5));
+        e[k] += lightPmf[l] * std::max(0.0, integrateProduct(*curves[l], one, a, b, 0.1)) /
+                ((b - a) * total);
+      }
+    }
+    return std::vector<float>(e.begin(), e.end());
   }
   bool fluorescent_ = false;
   double lowestNm_ = kLambdaMin;

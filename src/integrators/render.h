@@ -18,6 +18,7 @@ struct RenderOptions {
   int threads = 0;                // 0: all cores
   bool progress = false;          // progress bar with ETA on stderr
   bool spectralChannels = false;  // full:STEP: keep per-bin radiance for the EXR
+  bool reradiatedLayer = false;   // keep the part of each pixel that fluorescence added
 };
 
 struct RenderResult {

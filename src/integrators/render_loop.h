@@ -15,6 +15,19 @@
 
 namespace prisme {
 
+// One camera path through `tracer`; with `reradiated`, also the part of it that changed
+// wavelength at a fluorescent vertex (zero for tracers that do not simulate fluorescence).
+template <class Tracer, class Spectrum, class Wl>
+Spectrum traceCameraPath(const Tracer& tracer, const Ray& ray, Wl& wl, Rng& rng, PathStats& stats,
+                         Spectrum* reradiated) {
+  if constexpr (requires { tracer.radiance(ray, wl, rng, stats, reradiated); }) {
+    return tracer.radiance(ray, wl, rng, stats, reradiated);
+  } else {
+    if (reradiated) *reradiated = Spectrum(0.0f);
+    return tracer.radiance(ray, wl, rng, stats);
+  }
+}
+
 // A tracer (PathTracer, or any type with the same radiance() call) follows one camera path
 // for one set of wavelengths; this loop owns the image.
 template <class R, class Tracer>
@@ -37,6 +50,8 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
   for (int i = 0; i < repr.channelCount(); ++i) result.wavelengths.push_back(fixedWl.nm[i]);
   result.film = Film(width, height, keepSpectral ? repr.channelCount() : 0);
   Film& film = result.film;
+  const bool keepReradiated = options.reradiatedLayer;
+  if (keepReradiated) film.enableReradiatedLayer();
 
   constexpr int kTile = 16;
   const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
@@ -50,25 +65,29 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                           for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
                             for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
                               uint64_t pixel = static_cast<uint64_t>(y) * width + x;
-                              Vec3d sum(0.0);
+                              Vec3d sum(0.0), reradiatedSum(0.0);
                               int kept = 0;
                               for (int s = 0; s < spp; ++s) {
                                 Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
                                 auto wl = repr.sampleWavelengths(rng.nextFloat());
                                 Ray ray =
                                     camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
-                                auto L = tracer.radiance(ray, wl, rng, local);
+                                typename R::Spectrum reradiated(0.0f);
+                                auto L = traceCameraPath(tracer, ray, wl, rng, local,
+                                                         keepReradiated ? &reradiated : nullptr);
                                 if (!L.allFinite()) {
                                   ++local.nonFiniteSamples;
                                   continue;
                                 }
                                 ++kept;
                                 sum += repr.toXyz(L, wl);
+                                if (keepReradiated) reradiatedSum += repr.toXyz(reradiated, wl);
                                 if (keepSpectral)
                                   for (int c = 0; c < repr.channelCount(); ++c)
                                     film.addSpectral(x, y, c, L[c]);
                               }
                               film.add(x, y, sum);
+                              if (keepReradiated) film.addReradiated(x, y, reradiatedSum);
                               film.normalisePixel(x, y, kept);
                             }
                           progress.tick();

@@ -25,6 +25,7 @@ class BandedReradiation {
       begin_[o] = lo;
       end_[o] = hi + 1;
       for (int i = lo; i <= hi; ++i) values_.push_back(m.rows[o][i]);
+      diagonal_[o] = m.rows[o][o];
     }
     for (int i = 0; i < N; ++i) {
       float s = 0.0f;
@@ -42,6 +43,13 @@ class BandedReradiation {
       for (int i = begin_[o]; i < end_[o]; ++i) s += row[i - begin_[o]] * in[i];
       out[o] = s;
     }
+    return out;
+  }
+
+  // The diagonal alone (light that keeps its wavelength): out[o] = M[o][o] in[o].
+  SampledSpectrum<N> applyDiagonal(const SampledSpectrum<N>& in) const {
+    SampledSpectrum<N> out(0.0f);
+    for (int o = 0; o < N; ++o) out[o] = diagonal_[o] * in[o];
     return out;
   }
 
@@ -65,6 +73,7 @@ class BandedReradiation {
  private:
   std::vector<float> values_;
   std::array<int, N> first_{}, begin_{}, end_{};
+  std::array<float, N> diagonal_{};
   float maxColumnSum_ = 0.0f;
 };
 

@@ -2,7 +2,10 @@
 // A material bound to a representation: it turns its spectral parameters into channel
 // values at the path's wavelengths and returns the BSDF for one hit. Mixes are flattened
 // into weighted components when the scene is prepared.
+#include <algorithm>
 #include <vector>
+
+#include "core/rng.h"
 
 #include "materials/banded_reradiation.h"
 #include "materials/bsdf.h"
@@ -19,10 +22,45 @@ class Material {
   using Wl = Wavelengths<R::kCapacity>;
   static constexpr int N = R::kCapacity;
 
-  Material(const R& repr, const std::vector<MaterialDescription>& all, int index) {
+  // `excitationImportance`: the scene's emitted spectrum on the hero reradiation grid
+  // (ReradiationSampler), or empty.
+  Material(const R& repr, const std::vector<MaterialDescription>& all, int index,
+           const std::vector<float>& excitationImportance = {})
+      : excitationImportance_(&excitationImportance) {
     flatten(repr, all, index, 1.0f, 0);
+    if (all[index].type == MaterialType::Mix && containsReradiation(all, index)) {
+      // A fluorescent layer in a mix: reradiation acts on the whole throughput at a
+      // vertex, so it cannot be one weighted lobe among others. Such a mix is resolved per
+      // hit instead: one leaf, chosen with probability its weight, shades the hit alone
+      // (unbiased, the expectation is the weighted sum; pbrt-v4's MixMaterial also picks one
+      // material per hit). The flattened lobes above, with fluorescent leaves as their
+      // diagonal, remain for callers that shade without choosing.
+      std::vector<std::pair<int, float>> leaves;
+      collectLeaves(all, index, 1.0f, 0, leaves);
+      float run = 0.0f;
+      for (auto [leaf, weight] : leaves) {
+        leaves_.emplace_back(repr, all, leaf, excitationImportance);
+        run += weight;
+        leafCdf_.push_back(run);
+        if (droppedFluorescence_.empty())
+          droppedFluorescence_ = leaves_.back().droppedFluorescence();
+      }
+      for (float& c : leafCdf_) c /= run;
+      leafCdf_.back() = 1.0f;
+    }
+    excitationImportance_ = nullptr;
     const MaterialDescription& d = all[index];
     if (d.ka) ka_ = SpectrumParam<R>(repr, d.ka, CurveRole::Reflectance);
+  }
+
+  // The material that shades one hit: itself, or for a mix with a fluorescent layer one of
+  // its leaves, drawn by weight (a random number is used only then).
+  const Material& pick(Rng& rng) const {
+    if (leaves_.empty()) return *this;
+    float u = rng.nextFloat();
+    size_t i = static_cast<size_t>(std::upper_bound(leafCdf_.begin(), leafCdf_.end(), u) -
+                                   leafCdf_.begin());
+    return leaves_[std::min(i, leaves_.size() - 1)];
   }
 
   // True when the material refracts with a wavelength-dependent index: only one
@@ -73,15 +111,14 @@ class Material {
       return;
     }
     if (!(weight > 0.0f)) return;
-    if (d.type == MaterialType::Fluorescent) {
-      if (depth > 0)
-        throw Error(d.where, "fluorescent material '" + d.name +
-                                 "' cannot be part of a mix: reradiation is applied to the "
-                                 "whole path throughput at the vertex");
+    // Inside a mix a fluorescent leaf is its diagonal here: its reradiation is that of the
+    // leaf material pick() chooses.
+    if (d.type == MaterialType::Fluorescent && depth == 0) {
       // The non-fluorescent twin (diagonal_only) renders its diagonal in every representation.
       std::string why;
       if (!d.diagonalOnly && !R::kFixedWavelengths) {
-        heroReradiation_ = std::make_shared<const ReradiationSampler>(*d.reradiation);
+        heroReradiation_ =
+            std::make_shared<const ReradiationSampler>(*d.reradiation, *excitationImportance_);
       } else if (!d.diagonalOnly) {
         if (auto m = repr.projectReradiation(*d.reradiation, why))
           reradiation_ = std::make_shared<const BandedReradiation<N>>(*m);
@@ -105,6 +142,28 @@ class Material {
         d.alphaX != d.alphaY)
       anisotropic_ = true;
     components_.push_back(std::move(c));
+  }
+
+  static bool containsReradiation(const std::vector<MaterialDescription>& all, int index) {
+    std::vector<std::pair<int, float>> leaves;
+    collectLeaves(all, index, 1.0f, 0, leaves);
+    for (auto [leaf, weight] : leaves)
+      if (all[leaf].type == MaterialType::Fluorescent && !all[leaf].diagonalOnly) return true;
+    return false;
+  }
+
+  // The non-mix materials of a mix tree with the product of the weights down to them.
+  static void collectLeaves(const std::vector<MaterialDescription>& all, int index, float weight,
+                            int depth, std::vector<std::pair<int, float>>& out) {
+    const MaterialDescription& d = all[index];
+    if (d.type != MaterialType::Mix) {
+      if (weight > 0.0f) out.emplace_back(index, weight);
+      return;
+    }
+    if (depth > 16 || d.mixA < 0 || d.mixB < 0)
+      throw Error("material '" + d.name + "': invalid or cyclic mix");
+    collectLeaves(all, d.mixA, weight * d.mixWeight, depth + 1, out);
+    collectLeaves(all, d.mixB, weight * (1.0f - d.mixWeight), depth + 1, out);
   }
 
   static Spectrum value(const SpectrumParam<R>& p, const R& repr, const Wl& wl, float fallback) {
@@ -217,8 +276,11 @@ class Material {
   }
 
   std::vector<Component> components_;
+  std::vector<Material> leaves_;  // a mix with a fluorescent layer: chosen per hit
+  std::vector<float> leafCdf_;
   std::shared_ptr<const BandedReradiation<N>> reradiation_;
   std::shared_ptr<const ReradiationSampler> heroReradiation_;
+  const std::vector<float>* excitationImportance_ = nullptr;  // during construction only
   std::string droppedFluorescence_;
   SpectrumParam<R> ka_;
   bool dispersive_ = false;

@@ -210,5 +210,92 @@ TEST(Fluorescence, ABlackLightIsChosenByItsPowerWhenSomethingFluoresces) {
   EXPECT_LT(lightShare(R"({"type": "lambert", "kd": 0.5})"), 0.2);
 }
 
+Vec3d meanReradiated(const Film& f) {
+  Vec3d s(0.0);
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x) s += f.reradiated(x, y);
+  return s / static_cast<double>(f.width() * f.height());
+}
+
+// The reradiated layer holds exactly what fluorescence adds: the fluorescent material minus
+// its non-fluorescent twin (the matrix's diagonal), and nothing for the twin itself.
+TEST(Fluorescence, ReradiatedLayerHoldsWhatTheDiagonalTwinLacks) {
+  SceneDescription f = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
+  SceneDescription twin =
+      litPlane(R"({"type": "fluorescent", "matrix": "ciba12", "diagonal_only": true})", R"("d65")");
+  RenderOptions o;
+  o.reradiatedLayer = true;
+  o.representation = "full:5";
+  RenderResult rf = render(f, o), rt = render(twin, o);
+  ASSERT_TRUE(rf.film.hasReradiatedLayer());
+  const double glow = meanY(rf) - meanY(rt);
+  ASSERT_GT(glow, 0.02 * meanY(rf));
+  EXPECT_NEAR(meanReradiated(rf.film).y, glow, 1e-4 * meanY(rf));
+  EXPECT_EQ(meanReradiated(rt.film).y, 0.0);
+  // The layer changes nothing else: the image is the one rendered without it.
+  EXPECT_EQ(meanY(rf), meanY(renderIn(f, "full:5")));
+  // Hero: the channels that changed wavelength, within a statistical bound of full:1's glow.
+  SceneDescription h = f;
+  h.camera.width = h.camera.height = 32;
+  h.render.spp = 64;
+  o.representation = "hero:4";
+  RenderResult rh = render(h, o);
+  std::vector<double> values;
+  for (int y = 0; y < rh.film.height(); ++y)
+    for (int x = 0; x < rh.film.width(); ++x) values.push_back(rh.film.reradiated(x, y).y);
+  testing::MeanAndError s = testing::meanAndError(values);
+  const double glow1 = meanY(renderIn(f, "full:1")) - meanY(renderIn(twin, "full:1"));
+  EXPECT_NEAR(s.mean, glow1, 5.0 * s.stderror + 1e-3 * glow1) << "+- " << s.stderror;
+}
+
+// Under a black light (spectra/blacklight_365.spd: a few mercury lines) hero draws excitation
+// wavelengths partly by the lights' spectrum; it must still find the brightness full:1 sums.
+TEST(Fluorescence, HeroUnderABlackLightMatchesFull) {
+  SceneDescription f =
+      litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("blacklight_365")");
+  const double expected = meanY(renderIn(f, "full:1"));
+  ASSERT_GT(expected, 0.0);
+  f.camera.width = f.camera.height = 32;
+  f.render.spp = 64;
+  expectHeroMean(renderIn(f, "hero:4"), expected);
+}
+
+// A fluorescent layer inside a mix: each hit is shaded by one of the mix's materials, drawn
+// by weight, so the image is the weighted mean of the two materials' images.
+TEST(Fluorescence, AMixWithAFluorescentLayerIsTheWeightedMeanOfItsMaterials) {
+  auto scene = [](const std::string& material) {
+    SceneDescription s = parseScene(R"({
+      "camera": {"position": [0, 3, 0], "look_at": [0, 0, 0], "up": [0, 0, 1], "fov": 20,
+                 "resolution": [32, 32]},
+      "render": {"spp": 64, "max_depth": 1},
+      "materials": {"paper": {"type": "fluorescent", "matrix": "ciba12"},
+                    "paint": {"type": "lambert", "kd": 0.2},
+                    "m": )" + material + R"(},
+      "shapes": [{"type": "quad", "material": "m",
+                  "vertices": [[-5, 0, -5], [-5, 0, 5], [5, 0, 5], [5, 0, -5]]}],
+      "lights": [{"type": "directional", "direction": [0, -1, 0], "irradiance": "d65"}]
+    })",
+                                    "<mix>");
+    return s;
+  };
+  SceneDescription mixed =
+      scene(R"({"type": "mix", "materials": ["paper", "paint"], "weight": 0.3})");
+  // Each material alone is noise-free in full (a plane under a directional light); hero
+  // estimates what full:1 sums.
+  SceneDescription paper = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
+  SceneDescription paint = litPlane(R"({"type": "lambert", "kd": 0.2})", R"("d65")");
+  for (const char* repr : {"full:5", "hero:4"}) {
+    const char* reference = std::string(repr) == "hero:4" ? "full:1" : repr;
+    const double expected =
+        0.3 * meanY(renderIn(paper, reference)) + 0.7 * meanY(renderIn(paint, reference));
+    RenderResult r = renderIn(mixed, repr);
+    EXPECT_TRUE(r.droppedEffects.empty()) << repr;
+    expectHeroMean(r, expected);
+  }
+  // Without reradiation the mix is its diagonal, and says so.
+  RenderResult rgb = renderIn(mixed, "rgb");
+  EXPECT_NE(rgb.droppedEffects.find("fluorescence"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace prisme
