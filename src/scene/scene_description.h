@@ -102,6 +102,11 @@ struct RenderSettings {
   // The light transport algorithm: path tracing (the lecture's local model and Whitted ray
   // tracing are not implemented yet).
   std::string integrator = "path";
+  // "effects": the light-transport effects the scene asks for (EffectSet bits,
+  // scene/scene_effects.h); unset: derived from its content.
+  std::optional<unsigned> effects;
+  // Whether the scene file names these (else the render plan may choose them).
+  bool representationGiven = false, integratorGiven = false;
 };
 
 struct SceneDescription {

@@ -1,0 +1,255 @@
+#include "scene/scene_effects.h"
+
+#include <cmath>
+
+#include "core/format.h"
+#include "scene/scene_description.h"
+#include "spectral/spectrum_library.h"
+
+namespace prisme {
+
+namespace {
+
+constexpr const char* kNames[] = {"shadows",    "reflection",   "refraction", "indirect",
+                                  "dispersion", "fluorescence", "spectral",   "uv"};
+
+int indexOf(Effect e) {
+  int i = 0;
+  for (unsigned b = static_cast<unsigned>(e); b > 1; b >>= 1) ++i;
+  return i;
+}
+
+// The materials shapes actually use, mixes resolved to their leaves (iteratively: the
+// loader has checked the mix graph for cycles, the visited marks bound the walk anyway).
+std::vector<const MaterialDescription*> usedLeaves(const SceneDescription& s) {
+  std::vector<char> seen(s.materials.size(), 0);
+  std::vector<int> stack;
+  for (const ShapeDescription& shape : s.shapes)
+    if (shape.material >= 0) stack.push_back(shape.material);
+  std::vector<const MaterialDescription*> out;
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    if (i < 0 || static_cast<size_t>(i) >= s.materials.size() || seen[i]) continue;
+    seen[i] = 1;
+    const MaterialDescription& m = s.materials[i];
+    if (m.type == MaterialType::Mix) {
+      stack.push_back(m.mixA);
+      stack.push_back(m.mixB);
+    } else {
+      out.push_back(&m);
+    }
+  }
+  return out;
+}
+
+// Flat over the visible range: a grey reflectance, an equal-energy light.
+bool isFlat(const SpectralCurve& c) {
+  double lo = c.eval(kLambdaMin), hi = lo;
+  for (double nm = kLambdaMin; nm <= kLambdaMax; nm += 5.0) {
+    lo = std::min(lo, c.eval(nm));
+    hi = std::max(hi, c.eval(nm));
+  }
+  return hi - lo <= 1e-6 * std::max(std::abs(hi), 1e-30);
+}
+
+// Proportional to D65 within 1% over 400-700 nm, where the observer weighs most.
+bool isD65Like(const SpectralCurve& c) {
+  CurvePtr d65 = namedSpectrum("d65");
+  double k = c.eval(560.0) / d65->eval(560.0);
+  if (!(k > 0.0)) return false;
+  for (double nm = 400.0; nm <= 700.0; nm += 10.0)
+    if (std::abs(c.eval(nm) - k * d65->eval(nm)) > 0.01 * k * d65->eval(nm)) return false;
+  return true;
+}
+
+// Reflectances, indices and emission curves given as numbers or RGB: what rgb carries as is.
+bool isRgbInput(const CurvePtr& c) {
+  return !c || c->sourceRgb().has_value() || isFlat(*c);
+}
+
+std::vector<const SpectralCurve*> lightCurves(const SceneDescription& s) {
+  std::vector<const SpectralCurve*> out;
+  for (const ShapeDescription& shape : s.shapes)
+    if (shape.emission && shape.emission->radiance) out.push_back(shape.emission->radiance.get());
+  for (const LightDescription& l : s.lights)
+    if (l.spectrum) out.push_back(l.spectrum.get());
+  return out;
+}
+
+// Whether some light emits where the material absorbs to reradiate: the excitation
+// response (the off-diagonal column sums of M) against each light's spectrum, every 5 nm.
+bool litInExcitationBand(const BispectralFunction& m,
+                         const std::vector<const SpectralCurve*>& lights) {
+  for (const SpectralCurve* e : lights)
+    for (double i = kLambdaMinUv; i < kLambdaMax; i += 5.0) {
+      if (!(e->eval(i) > 0.0)) continue;
+      for (double o = i + 5.0; o <= kLambdaMax; o += 5.0)
+        if (m.eval(o, i) > 0.0) return true;
+    }
+  return false;
+}
+
+bool isPlanar(const TriangleMesh& mesh) {
+  if (mesh.positions.size() < 4) return true;
+  // The normal of the first non-degenerate triangle, and every vertex against its plane.
+  Vec3 n(0.0f), p0 = mesh.positions[0];
+  for (const glm::uvec3& t : mesh.indices) {
+    Vec3 c = faceCross(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+    if (glm::length(c) > 0.0f) {
+      n = glm::normalize(c);
+      p0 = mesh.positions[t.x];
+      break;
+    }
+  }
+  float extent = 0.0f;
+  for (const Vec3& p : mesh.positions) extent = std::max(extent, glm::length(p - p0));
+  for (const Vec3& p : mesh.positions)
+    if (std::abs(glm::dot(p - p0, n)) > 1e-5f * extent) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string_view effectName(Effect e) {
+  return kNames[indexOf(e)];
+}
+
+std::optional<Effect> parseEffect(std::string_view name) {
+  for (Effect e : kAllEffects)
+    if (effectName(e) == name) return e;
+  return std::nullopt;
+}
+
+std::vector<std::string> effectNames() {
+  return std::vector<std::string>(std::begin(kNames), std::end(kNames));
+}
+
+std::string describeEffects(EffectSet s) {
+  std::string out;
+  for (Effect e : kAllEffects)
+    if (s.has(e)) out += (out.empty() ? "" : ", ") + std::string(effectName(e));
+  return out.empty() ? "none" : out;
+}
+
+SceneEffects analyseEffects(const SceneDescription& s) {
+  SceneEffects result;
+  result.findings.resize(std::size(kAllEffects));
+  for (size_t i = 0; i < std::size(kAllEffects); ++i) result.findings[i].effect = kAllEffects[i];
+  auto set = [&](Effect e, bool present, std::string why) {
+    EffectFinding& f = result.findings[indexOf(e)];
+    f.present = present;
+    f.why = std::move(why);
+    if (present) result.found.add(e);
+  };
+
+  const std::vector<const MaterialDescription*> leaves = usedLeaves(s);
+  const std::vector<const SpectralCurve*> lights = lightCurves(s);
+  size_t receivers = 0, meshes = 0, curved = 0;
+  for (const ShapeDescription& shape : s.shapes) {
+    if (shape.material >= 0) ++receivers;
+    if (shape.kind == ShapeDescription::Kind::Mesh) {
+      ++meshes;
+      if (!isPlanar(shape.mesh)) ++curved;
+    }
+  }
+  const bool anyLight = !lights.empty();
+
+  // Shadows: a second shape to stand in the light's way, or a mesh that can shade itself.
+  if (!anyLight)
+    set(Effect::Shadows, false, "no light");
+  else if (s.shapes.size() >= 2)
+    set(Effect::Shadows, true, std::to_string(s.shapes.size()) + " shapes: one can shade another");
+  else if (curved > 0)
+    set(Effect::Shadows, true, "a non-planar mesh can shade itself");
+  else
+    set(Effect::Shadows, false, "a single convex shape cannot shade itself");
+
+  auto firstOf = [&](auto predicate) -> const MaterialDescription* {
+    for (const MaterialDescription* m : leaves)
+      if (predicate(*m)) return m;
+    return nullptr;
+  };
+  const MaterialDescription* specular = firstOf([](const MaterialDescription& m) {
+    return m.type == MaterialType::Mirror || m.type == MaterialType::Conductor ||
+           m.type == MaterialType::Dielectric;
+  });
+  set(Effect::Reflection, specular != nullptr,
+      specular ? "material '" + specular->name + "' reflects specularly"
+               : "no mirror, conductor or glass");
+  const MaterialDescription* glass =
+      firstOf([](const MaterialDescription& m) { return m.type == MaterialType::Dielectric; });
+  set(Effect::Refraction, glass != nullptr,
+      glass ? "material '" + glass->name + "' is a dielectric" : "no dielectric");
+
+  // Interreflection: two reflecting shapes, or one that can see itself.
+  if (receivers >= 2)
+    set(Effect::IndirectLight, true,
+        std::to_string(receivers) + " shapes with materials reflect light onto each other");
+  else if (receivers == 1 && curved > 0)
+    set(Effect::IndirectLight, true, "a non-planar mesh can reflect light onto itself");
+  else
+    set(Effect::IndirectLight, false,
+        receivers == 0 ? "nothing reflects" : "a single convex shape sees no other surface");
+
+  const MaterialDescription* dispersive = firstOf([](const MaterialDescription& m) {
+    return m.type == MaterialType::Dielectric && m.dispersive;
+  });
+  set(Effect::Dispersion, dispersive != nullptr,
+      dispersive ? "the index of '" + dispersive->name + "' varies with wavelength"
+                 : (glass ? "every index of refraction is constant" : "no dielectric"));
+
+  const MaterialDescription* fluorescent = firstOf([](const MaterialDescription& m) {
+    return m.type == MaterialType::Fluorescent && m.reradiation && !m.diagonalOnly;
+  });
+  const MaterialDescription* lit = firstOf([&](const MaterialDescription& m) {
+    return m.type == MaterialType::Fluorescent && m.reradiation && !m.diagonalOnly &&
+           litInExcitationBand(*m.reradiation, lights);
+  });
+  set(Effect::Fluorescence, lit != nullptr,
+      lit ? "'" + lit->name + "' is lit in its excitation band"
+          : (fluorescent ? "no light reaches the excitation band of '" + fluorescent->name + "'"
+                         : "no fluorescent material"));
+
+  // Spectral colour: a reflectance or index given as a spectrum, or a light whose colour is
+  // not D65's on coloured surfaces (rgb projects reflectances under D65).
+  const MaterialDescription* spectralMaterial = firstOf([](const MaterialDescription& m) {
+    for (const CurvePtr* c : {&m.kd, &m.ks, &m.reflectance, &m.eta, &m.k})
+      if (!isRgbInput(*c)) return true;
+    return m.type == MaterialType::Fluorescent && !m.diagonalOnly;
+  });
+  const MaterialDescription* coloured = firstOf([](const MaterialDescription& m) {
+    for (const CurvePtr* c : {&m.kd, &m.ks, &m.reflectance})
+      if (*c && !isFlat(**c)) return true;
+    return false;
+  });
+  const SpectralCurve* oddLight = nullptr;
+  for (const SpectralCurve* c : lights)
+    if (!c->sourceRgb() && !isD65Like(*c) && !isFlat(*c)) oddLight = c;
+  if (spectralMaterial)
+    set(Effect::Spectral, true, "material '" + spectralMaterial->name + "' is given as a spectrum");
+  else if (oddLight && coloured)
+    set(Effect::Spectral, true,
+        "a light that is not D65-like white falls on coloured material '" + coloured->name + "'");
+  else
+    set(Effect::Spectral, false,
+        oddLight ? "lights are not D65-like, but every surface is grey"
+                 : "RGB or grey inputs under D65-like or RGB lights");
+
+  set(Effect::UvRange, s.needsUvRange(),
+      s.needsUvRange() ? "a light emits below 360 nm and a fluorescent material responds there"
+      : s.hasUvLight   ? "a light emits below 360 nm, but nothing turns it into visible light"
+                       : "no light emits below 360 nm");
+
+  result.needed = result.found;
+  if (s.render.effects) {
+    result.listed = true;
+    result.needed = EffectSet{*s.render.effects};
+    // The range follows the content: it is a consequence of fluorescence, not a choice.
+    if (result.found.has(Effect::UvRange) && result.needed.has(Effect::Fluorescence))
+      result.needed.add(Effect::UvRange);
+  }
+  return result;
+}
+
+}  // namespace prisme
