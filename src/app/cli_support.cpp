@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/suggest.h"
+#include "integrators/integrator_registry.h"
 
 namespace prisme::app {
 
@@ -34,6 +35,22 @@ CLI::Validator positiveNumber() {
         return {};
       },
       "POSITIVE");
+}
+
+CLI::Validator integratorName() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        return findIntegrator(input) ? std::string() : unknownIntegratorMessage(input);
+      },
+      "NAME");
+}
+
+std::string integratorHelp() {
+  std::string help = "light transport (default: the scene's):";
+  for (const IntegratorInfo& info : kIntegrators)
+    help += " " + std::string(info.name) + " = " + std::string(info.description) + ";";
+  help.pop_back();
+  return help;
 }
 
 namespace {

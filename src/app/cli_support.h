@@ -13,6 +13,11 @@ namespace prisme::app {
 CLI::Validator intRange(long long min, long long max);
 // A finite number > 0: "--white: -1 is out of range: expected a number greater than 0".
 CLI::Validator positiveNumber();
+// A name from integrators/integrator_registry.h: "--integrator: unknown integrator 'whited'
+// (known: path, local, whitted); did you mean 'whitted'?".
+CLI::Validator integratorName();
+// The integrators with their descriptions, for --help.
+std::string integratorHelp();
 
 // After a failed parse: when an argument was not recognised, a message naming it, the
 // command it was given to, the closest known option or subcommand ("did you mean

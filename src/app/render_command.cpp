@@ -21,6 +21,7 @@ struct Options {
   std::string output;
   std::string png;
   std::string representation;
+  std::string integrator;
   std::optional<int> spp;
   std::optional<uint64_t> seed;
   int threads = 0;
@@ -61,6 +62,7 @@ void run(const Options& o) {
 
   RenderOptions ro;
   ro.representation = o.representation;
+  ro.integrator = o.integrator;
   ro.spp = o.spp;
   ro.seed = o.seed;
   ro.threads = o.threads;
@@ -80,16 +82,17 @@ void run(const Options& o) {
   writeRenderFiles(paths.exr, exr ? &*exr : nullptr, paths.png, png ? &*png : nullptr);
   uint64_t samples = static_cast<uint64_t>(r.film.width()) * r.film.height() * r.spp;
   std::cout << "rendered " << scene.file << " (" << r.film.width() << "x" << r.film.height() << ", "
-            << r.spp << " spp, " << r.representation << ") in " << formatDuration(r.seconds) << ": "
-            << formatRate(samples / r.seconds, "samples") << ", "
-            << formatRate(static_cast<double>(r.stats.rays()) / r.seconds, "rays") << "\n";
+            << r.spp << " spp, " << r.representation << ", " << r.integrator << ") in "
+            << formatDuration(r.seconds) << ": " << formatRate(samples / r.seconds, "samples")
+            << ", " << formatRate(static_cast<double>(r.stats.rays()) / r.seconds, "rays") << "\n";
   std::cout << "wrote "
             << (paths.exr.empty()   ? paths.png
                 : paths.png.empty() ? paths.exr
                                     : paths.exr + " and " + paths.png)
             << "\n";
   if (!r.droppedEffects.empty())
-    std::cerr << "prisme: warning: " << r.representation << " drops " << r.droppedEffects << "\n";
+    std::cerr << "prisme: warning: " << r.representation << " with " << r.integrator << " drops "
+              << r.droppedEffects << "\n";
   if (r.stats.nonFiniteSamples > 0)
     std::cerr << "prisme: warning: " << r.stats.nonFiniteSamples
               << " samples were NaN or infinite and were dropped\n";
@@ -111,6 +114,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_flag("--no-png", o->noPng, "write no display PNG beside the EXR")->excludes(png);
   cmd->add_option("-r,--repr", o->representation,
                   "rgb, meyer, hero:N or full:STEP (default: the scene's)");
+  cmd->add_option("--integrator", o->integrator, integratorHelp())->check(integratorName());
   cmd->add_option("--spp", o->spp, "samples per pixel (default: the scene's)")
       ->check(intRange(1, 1 << 24));
   cmd->add_option("--seed", o->seed, "random seed (default: the scene's)");

@@ -76,6 +76,7 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
   auto& a = img.stringAttributes;
   a["prisme:version"] = PRISME_VERSION;
   a["prisme:representation"] = r.representation;
+  a["prisme:integrator"] = r.integrator.empty() ? "path" : r.integrator;
   a["prisme:wavelengths"] =
       r.representation.rfind("hero", 0) == 0 ? "stochastic (per path)" : wl.str();
   a["prisme:spp"] = std::to_string(r.spp);

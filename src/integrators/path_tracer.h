@@ -10,21 +10,11 @@
 #include "core/rng.h"
 #include "geometry/ray_offset.h"
 
+#include "integrators/path_stats.h"
 #include "integrators/prepared_scene.h"
+#include "integrators/shadow_ray.h"
 
 namespace prisme {
-
-struct PathStats {
-  uint64_t cameraRays = 0, extensionRays = 0, shadowRays = 0;
-  uint64_t nonFiniteSamples = 0;  // samples dropped because they were NaN or Inf
-  uint64_t rays() const { return cameraRays + extensionRays + shadowRays; }
-  void add(const PathStats& o) {
-    cameraRays += o.cameraRays;
-    extensionRays += o.extensionRays;
-    shadowRays += o.shadowRays;
-    nonFiniteSamples += o.nonFiniteSamples;
-  }
-};
 
 inline float powerHeuristic(float a, float b) {
   float a2 = a * a, b2 = b * b;
@@ -143,7 +133,7 @@ class PathTracer {
         if (ls && glm::dot(ls->wi, ng) > 0.0f) {
           Vec3 wiLocal = frame.toLocal(ls->wi);
           Spectrum f = bsdf.evalCos(woLocal, wiLocal);
-          if (!f.isZero() && unoccluded(si, ng, *ls, stats)) {
+          if (!f.isZero() && unoccluded(s_.geometry.embree, si.p, ng, *ls, stats)) {
             float w = ls->delta ? 1.0f : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));
             L.addProduct(beta, f, ls->radiance, w / (pmf * ls->pdf));
           }
@@ -209,25 +199,6 @@ class PathTracer {
     Spectrum scratch_;
     uint32_t filled_ = 0;
   };
-
-  bool unoccluded(const SurfaceInteraction& si, const Vec3& ng, const LightSample<R::kCapacity>& ls,
-                  PathStats& stats) const {
-    ++stats.shadowRays;
-    Ray shadow;
-    shadow.origin = offsetRayOrigin(si.p, ng, ls.wi);
-    if (std::isinf(ls.distance)) {
-      shadow.direction = ls.wi;
-    } else {
-      // Aim at the light point lifted off its own surface, and stop just short of it.
-      Vec3 target = ls.n == Vec3(0.0f) ? ls.p : offsetRayOrigin(ls.p, ls.n, -ls.wi);
-      Vec3 d = target - shadow.origin;
-      float len = glm::length(d);
-      if (!(len > 0.0f)) return true;
-      shadow.direction = d / len;
-      shadow.tMax = len * (1.0f - 1e-4f);
-    }
-    return !s_.geometry.embree.occluded(shadow);
-  }
 
   const PreparedScene<R>& s_;
 };

@@ -22,9 +22,11 @@ struct PreparedScene {
   std::vector<float> lightCdf;  // inclusive, normalised
   std::vector<float> lightPmf;
   int environment = -1;
+  SpectrumParam<R> ambient;  // Ia of the local and Whitted models; invalid = 0
 
   PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g)
       : repr(r), desc(d), geometry(g) {
+    if (d.ambient) ambient = SpectrumParam<R>(r, d.ambient, CurveRole::Emission);
     for (const MaterialDescription& m : d.materials)
       if (m.reradiation && !m.diagonalOnly) fluorescent_ = true;
     lowestNm_ = d.needsUvRange() ? kLambdaMinUv : kLambdaMin;

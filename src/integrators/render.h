@@ -13,6 +13,7 @@ namespace prisme {
 
 struct RenderOptions {
   std::string representation;     // empty: the scene's own
+  std::string integrator;         // empty: the scene's own (integrator_registry.h)
   std::optional<int> spp;         // overrides the scene
   std::optional<uint64_t> seed;   // overrides the scene
   int threads = 0;                // 0: all cores
@@ -23,12 +24,14 @@ struct RenderOptions {
 struct RenderResult {
   Film film{1, 1};
   std::string representation;      // canonical name, e.g. "full:5"
+  std::string integrator;          // "path", "local", "whitted"
   std::vector<float> wavelengths;  // of the spectral channels (full) or of the channels
   PathStats stats;
   int spp = 0;
   uint64_t seed = 0;
   double seconds = 0.0;  // wall time of the render loop (not of scene loading)
-  // Effects the scene has that this representation cannot simulate, and why ("" if none).
+  // Effects the scene has that this representation or integrator cannot simulate, and why
+  // ("" if none; several are separated by "; ").
   std::string droppedEffects;
   MeshReport meshReport;
 };

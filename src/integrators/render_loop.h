@@ -9,14 +9,19 @@
 #include <chrono>
 #include <mutex>
 
+#include "integrators/integrator_registry.h"
+#include "integrators/local_integrator.h"
+#include "integrators/path_tracer.h"
 #include "integrators/progress.h"
 #include "integrators/render.h"
+#include "integrators/whitted_integrator.h"
 #include "scene/camera.h"
 
 namespace prisme {
 
-// A tracer (PathTracer, or any type with the same radiance() call) follows one camera path
-// for one set of wavelengths; this loop owns the image.
+// A tracer (any integrator of integrators/integrator_registry.h: the same radiance() call)
+// follows one camera ray and what it spawns, for one set of wavelengths; this loop owns the
+// image.
 template <class R, class Tracer>
 RenderResult renderImage(const R& repr, const SceneDescription& scene,
                          const SceneGeometry& geometry, const RenderOptions& options,
@@ -81,20 +86,38 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
   return result;
 }
 
+// The integrator options.integrator names, else the scene's.
+inline std::string_view integratorName(const SceneDescription& scene,
+                                       const RenderOptions& options) {
+  return options.integrator.empty() ? std::string_view(scene.render.integrator)
+                                    : std::string_view(options.integrator);
+}
+
 template <class R>
 RenderResult renderWith(const R& repr, const SceneDescription& scene, const SceneGeometry& geometry,
                         const RenderOptions& options) {
   auto start = std::chrono::steady_clock::now();  // scene preparation counts as render time
+  std::string_view integrator = integratorName(scene, options);
+  if (!findIntegrator(integrator)) throw Error(unknownIntegratorMessage(integrator));
   PreparedScene<R> prepared(repr, scene, geometry);
-  if (scene.render.integrator != "path")
-    throw Error("unknown integrator '" + scene.render.integrator + "'");
-  RenderResult result = renderImage(repr, scene, geometry, options, PathTracer<R>(prepared), start);
+  RenderResult result = withIntegrator<R>(integrator, prepared, [&](const auto& tracer) {
+    return renderImage(repr, scene, geometry, options, tracer, start);
+  });
+  result.integrator = std::string(integrator);
+  std::vector<std::string> dropped;
   for (const Material<R>& m : prepared.materials)
     if (!m.droppedFluorescence().empty()) {
-      result.droppedEffects =
-          "fluorescence (rendered as the diagonal reflectance: " + m.droppedFluorescence() + ")";
+      dropped.push_back(
+          "fluorescence (rendered as the diagonal reflectance: " + m.droppedFluorescence() + ")");
       break;
     }
+  if (integrator == "path" && scene.ambient &&
+      integrateProduct(*scene.ambient, ConstantCurve(1.0), kLambdaMin, kLambdaMax) > 0.0)
+    dropped.push_back(
+        "the scene's ambient term (the path integrator computes indirect light instead; "
+        "ambient is for the local and whitted integrators)");
+  for (const std::string& d : dropped)
+    result.droppedEffects += (result.droppedEffects.empty() ? "" : "; ") + d;
   return result;
 }
 

@@ -38,6 +38,9 @@ class Bsdf {
  public:
   using Spectrum = SampledSpectrum<N>;
   static constexpr int kMaxComponents = 4;
+  // A smooth dielectric has two delta lobes (reflection and refraction), every other
+  // model at most one.
+  static constexpr int kMaxDeltaLobes = 2 * kMaxComponents;
 
   Bsdf() = default;
   template <class Model>
@@ -127,6 +130,26 @@ class Bsdf {
             },
             components_[i].model);
     return p;
+  }
+
+  // Every delta lobe at `wo`, each weighted by its component's weight (mix weights
+  // multiply), written to `out`; returns how many. The integrator then follows all of
+  // them instead of sampling one (Whitted ray tracing). Models without delta lobes list none.
+  int deltaLobes(const Vec3& wo, DeltaLobe<N> (&out)[kMaxDeltaLobes]) const {
+    int n = 0;
+    for (int i = 0; i < count_; ++i) {
+      if (!(componentLobes_[i] & kLobeSpecular)) continue;
+      std::visit(
+          [&](const auto& m) {
+            if constexpr (requires { m.deltaLobes(wo, out); }) {
+              int added = m.deltaLobes(wo, out + n);
+              for (int j = n; j < n + added; ++j) out[j].weight *= weights_[i];
+              n += added;
+            }
+          },
+          components_[i].model);
+    }
+    return n;
   }
 
   // A component is chosen with probability proportional to its weight; `uLobe` is reused

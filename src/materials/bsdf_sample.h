@@ -27,4 +27,19 @@ struct BsdfSample {
   bool isTransmission() const { return (lobe & kLobeTransmission) != 0; }
 };
 
+// One delta component of a BSDF, listed in full rather than sampled: what an integrator
+// that follows every specular branch (Whitted 1980) needs. `weight` is what the radiance
+// arriving along wi is multiplied by (f·|cos θi| integrated over the delta: the reflectance
+// for a mirror, F for a dielectric's reflection, (1 - F)/η'² for its refraction in
+// radiance transport); `eta` is η' = η_t/η_i of a refraction (1 otherwise), so the
+// transmitted power fraction is weight·η'².
+template <int N>
+struct DeltaLobe {
+  Vec3 wi{0.0f};  // local frame
+  SampledSpectrum<N> weight{};
+  uint32_t lobe = kLobeNone;  // kLobeSpecular with kLobeReflection or kLobeTransmission
+  float eta = 1.0f;
+  bool isTransmission() const { return (lobe & kLobeTransmission) != 0; }
+};
+
 }  // namespace prisme

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "integrators/integrator_registry.h"
 #include "scene/json_reader.h"
 #include "scene/transform_value.h"
 #include "spectral/representation_dispatch.h"
@@ -132,8 +133,8 @@ RenderSettings parseRender(const json::Value& value) {
   }
   if (const json::Value* integrator = r.optional("integrator")) {
     s.integrator = integrator->asString();
-    if (s.integrator != "path")
-      throw integrator->error("unknown integrator '" + s.integrator + "'; available: path");
+    if (!findIntegrator(s.integrator))
+      throw integrator->error(unknownIntegratorMessage(s.integrator));
   }
   if (const json::Value* rep = r.optional("representation")) {
     s.representation = rep->asString();

@@ -99,8 +99,8 @@ struct RenderSettings {
   int rouletteDepth = 3;  // Russian roulette starts after this many bounces
   uint64_t seed = 0;
   std::string representation = "full:5";
-  // The light transport algorithm: path tracing (the lecture's local model and Whitted ray
-  // tracing are not implemented yet).
+  // The light transport algorithm, one of integrators/integrator_registry.h: "path",
+  // "local" (the lecture's local model) or "whitted".
   std::string integrator = "path";
 };
 
@@ -111,6 +111,9 @@ struct SceneDescription {
   std::vector<ShapeDescription> shapes;
   std::vector<LightDescription> lights;
   RenderSettings render;
+  // The ambient intensity Ia of the lecture's models (local and whitted add Ia·ka at every
+  // surface); null = 0. Path tracing computes indirect light instead and ignores it.
+  CurvePtr ambient;
   // Some emitter has power below 360 nm, where the default range of the representations
   // (360-830 nm) ends.
   bool hasUvLight = false;

@@ -7,6 +7,7 @@
 #include "scene/light_value.h"
 #include "scene/material_value.h"
 #include "scene/shape_value.h"
+#include "scene/spectrum_value.h"
 
 namespace prisme {
 namespace {
@@ -27,6 +28,7 @@ SceneDescription build(const json::Document& doc) {
   const json::Value* materials = r.optional("materials");
   const json::Value* shapes = r.optional("shapes");
   const json::Value* lights = r.optional("lights");
+  const json::Value* ambient = r.optional("ambient");
   r.finish();
   if (!camera) r.required("camera");
 
@@ -34,6 +36,8 @@ SceneDescription build(const json::Document& doc) {
   scene.file = doc.fileName();
   scene.camera = parseCamera(*camera);
   if (render) scene.render = parseRender(*render);
+  // Ia is a light: an RGB triplet means what it means for emitters.
+  if (ambient) scene.ambient = parseSpectrum(*ambient, SpectrumRole::Emission);
   // Materials before shapes: shapes name them.
   if (materials) scene.materials = parseMaterials(*materials);
   if (shapes)

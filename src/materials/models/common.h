@@ -140,6 +140,15 @@ struct DiffuseAndHalfVectorLobes {
     return self().pdfWith(wi, h ? *h : HalfVector{Vec3(0.0f), 0.0f});
   }
 
+  // Below the roughness threshold the glossy lobe is a mirror weighted by its specular
+  // limit: listed for integrators that follow every delta branch.
+  int deltaLobes(const Vec3& wo, DeltaLobe<N>* out) const {
+    const Model& m = self();
+    if (wo.z <= 0.0f || !isSpecular() || m.ks.isZero()) return 0;
+    out[0] = {reflectZ(wo), m.specularLimit(wo), kLobeReflection | kLobeSpecular, 1.0f};
+    return 1;
+  }
+
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float uLobe, Vec2 u) const {
     const Model& m = self();
     if (wo.z <= 0.0f || lobes() == kLobeNone) return std::nullopt;

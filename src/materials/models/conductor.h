@@ -24,6 +24,11 @@ struct Conductor {
     if (wo.z <= 0.0f) return std::nullopt;
     return makeDeltaSample<N>(reflectZ(wo), reflectance(wo.z), 1.0f, kLobeReflection);
   }
+  int deltaLobes(const Vec3& wo, DeltaLobe<N>* out) const {
+    if (wo.z <= 0.0f) return 0;
+    out[0] = {reflectZ(wo), reflectance(wo.z), kLobeReflection | kLobeSpecular, 1.0f};
+    return 1;
+  }
 };
 
 }  // namespace prisme::models

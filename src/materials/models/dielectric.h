@@ -49,6 +49,24 @@ struct Dielectric {
     float scale = mode == TransportMode::Radiance ? 1.0f / sqr(etaRatio(wo, *wt)) : 1.0f;
     return makeDeltaSample<N>(*wt, Spectrum(scale), 1.0f - F, kLobeTransmission);
   }
+
+  // Both branches at once, Fresnel-weighted rather than chosen (Whitted 1980): reflection
+  // with F, refraction with (1 - F)/η'² (radiance) or 1 - F (importance); under total
+  // internal reflection F = 1 and only the reflection is listed. The same F and refract()
+  // as sample(), so the two never disagree about TIR.
+  int deltaLobes(const Vec3& wo, DeltaLobe<N>* out) const {
+    if (wo.z == 0.0f || !std::isfinite(wo.z)) return 0;
+    float F = reflectance(wo.z);
+    int n = 0;
+    if (F > 0.0f) out[n++] = {reflectZ(wo), Spectrum(F), kLobeReflection | kLobeSpecular, 1.0f};
+    std::optional<Vec3> wt = refract(wo, eta);
+    if (wt && F < 1.0f) {
+      float ratio = etaRatio(wo, *wt);
+      float scale = mode == TransportMode::Radiance ? 1.0f / sqr(ratio) : 1.0f;
+      out[n++] = {*wt, Spectrum((1.0f - F) * scale), kLobeTransmission | kLobeSpecular, ratio};
+    }
+    return n;
+  }
 };
 
 }  // namespace prisme::models

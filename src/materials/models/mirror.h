@@ -19,6 +19,12 @@ struct Mirror {
     if (wo.z <= 0.0f || r.isZero()) return std::nullopt;
     return makeDeltaSample<N>(reflectZ(wo), r, 1.0f, kLobeReflection);
   }
+  // The one delta lobe, for integrators that follow every branch (Bsdf::deltaLobes).
+  int deltaLobes(const Vec3& wo, DeltaLobe<N>* out) const {
+    if (wo.z <= 0.0f || r.isZero()) return 0;
+    out[0] = {reflectZ(wo), r, kLobeReflection | kLobeSpecular, 1.0f};
+    return 1;
+  }
 };
 
 }  // namespace prisme::models

@@ -1,0 +1,87 @@
+#pragma once
+// The lecture's local illumination model ("Illumination et ombrage"): what a surface point
+// sends towards the viewer from the lights alone, with no interaction between objects,
+//   I = Ia ka + Σ_lights Ip (kd cos θ + ks cos^n α),
+// generalised to any material by the BSDF: I = Ia ka + Σ_lights f(wo, wi) cos θi Li, where
+// Li is what the light delivers at the point (Ip / r² for point and spot lights, the
+// irradiance of a directional light). phong_classic's evalCos is exactly the bracket, so
+// that material gives the lecture's formula term for term. Delta lobes (mirror, glass) have
+// no direct term: such materials show Ia ka only.
+//
+// Area and environment lights are integrated by the path tracer's light sampling, one
+// sample per light and call (so they are noisy and converge with spp); point, spot and
+// directional lights are exact with their one sample. Visibility is the caller's: the local
+// integrator tests none, Whitted's traces a shadow ray.
+#include "core/frame.h"
+#include "core/rng.h"
+#include "integrators/prepared_scene.h"
+
+namespace prisme {
+
+// The frame the BSDF is evaluated in, as the path tracer builds it: one-sided models see
+// the side the viewer is on (the shading normal turned towards it), transmissive ones keep
+// the normal's own side so that inside and outside differ. `ngFacing` is the geometric
+// normal on the viewer's side.
+template <int N>
+Frame shadingFrame(const Bsdf<N>& bsdf, const Vec3& ns, const Vec3& ngFacing,
+                   const Vec3* tangent = nullptr) {
+  Vec3 n = bsdf.isTwoSided() ? ns : (glm::dot(ns, ngFacing) < 0.0f ? -ns : ns);
+  return tangent ? Frame(n, *tangent) : Frame(n);
+}
+
+// Ia ka plus every light's direct term, with `visible(lightSample)` deciding whether a
+// light point is seen (the local model: always; Whitted: a shadow ray).
+template <class R, class Visible>
+typename R::Spectrum localRadianceWith(const PreparedScene<R>& s, const Vec3& p, const Frame& frame,
+                                       const Vec3& woLocal, const Bsdf<R::kCapacity>& bsdf,
+                                       const typename R::Spectrum& ka,
+                                       const Wavelengths<R::kCapacity>& wl, Rng& rng,
+                                       Visible&& visible) {
+  using Spectrum = typename R::Spectrum;
+  Spectrum L(0.0f);
+  if (s.ambient.valid()) L = ka * s.ambient(s.repr, wl);
+  if (!bsdf.hasNonDeltaLobes()) return L;
+  for (const Light<R>& light : s.lights) {
+    Vec2 u(0.5f);
+    float uc = 0.5f;
+    if (light.kind == LightKind::Area || light.kind == LightKind::Environment) {
+      u = Vec2(rng.nextFloat(), rng.nextFloat());
+      uc = rng.nextFloat();
+    }
+    auto ls = light.sample(light.spectrum(s.repr, wl), p, u, uc);
+    if (!ls) continue;
+    Spectrum f = bsdf.evalCos(woLocal, frame.toLocal(ls->wi));
+    if (f.isZero() || !visible(*ls)) continue;
+    L += f * ls->radiance * (1.0f / ls->pdf);
+  }
+  return L;
+}
+
+// The local model at a point given only its shading normal, for callers that have no
+// surface hit (Gouraud shading evaluates it at a triangle's vertices): no visibility, the
+// shading normal as the only normal, and no tangent (anisotropic lobes get an arbitrary one).
+template <class R>
+typename R::Spectrum localRadianceAt(const PreparedScene<R>& s, const Vec3& p, const Vec3& ns,
+                                     const Vec3& wo, const Material<R>& material,
+                                     const Wavelengths<R::kCapacity>& wl, Rng& rng) {
+  auto bsdf = material.bsdf(s.repr, wl, wl.keptChannel);
+  Frame frame = shadingFrame(bsdf, ns, glm::dot(ns, wo) < 0.0f ? -ns : ns);
+  return localRadianceWith(s, p, frame, frame.toLocal(wo), bsdf, material.ambient(s.repr, wl), wl,
+                           rng, [](const auto&) { return true; });
+}
+
+// The lecture's models stop at reflection: a fluorescent material that the representation
+// carries (its reradiation matrix or sampler) would need the path tracer's handling of the
+// whole path throughput, so these integrators refuse it rather than render it white.
+template <class R>
+void rejectReradiation(const PreparedScene<R>& s, std::string_view integrator) {
+  for (size_t i = 0; i < s.materials.size(); ++i)
+    if (s.materials[i].reradiation() || s.materials[i].heroReradiation())
+      throw Error(s.desc.materials[i].where,
+                  "fluorescent material '" + s.desc.materials[i].name + "': the " +
+                      std::string(integrator) +
+                      " integrator does not simulate reradiation; render with the path "
+                      "integrator, or set diagonal_only");
+}
+
+}  // namespace prisme
