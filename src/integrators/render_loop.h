@@ -60,8 +60,11 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                               for (int s = 0; s < spp; ++s) {
                                 Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
                                 auto wl = repr.sampleWavelengths(rng.nextFloat());
-                                Ray ray =
-                                    camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
+                                // Drawn in sequence (as function arguments their order
+                                // would be unspecified): y first, the order of every
+                                // image rendered before it was made explicit.
+                                float jitterY = rng.nextFloat(), jitterX = rng.nextFloat();
+                                Ray ray = camera.generateRay(x + jitterX, y + jitterY);
                                 auto L = tracer.radiance(ray, wl, rng, local);
                                 if (!L.allFinite()) {
                                   ++local.nonFiniteSamples;

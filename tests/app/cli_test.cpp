@@ -338,3 +338,19 @@ TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
 }
 
 }  // namespace
+
+TEST_F(Cli, IntegratorOptionOverridesTheSceneAndRejectsUnknownNamesWithASuggestion) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string exr = (dir_ / "local.exr").string();
+  CommandResult r = runPrisme("render " + scene + " -q --no-png --integrator local -o " + exr);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(", local) in "), std::string::npos) << r.output;
+  EXPECT_EQ(prisme::readExr(exr).stringAttributes.at("prisme:integrator"), "local");
+
+  std::string out = (dir_ / "out").string();
+  fs::create_directories(out);
+  CommandResult bad = runPrisme("render " + scene + " -q --integrator whited -o " + out + "/x.exr");
+  EXPECT_NE(bad.exitCode, 0) << bad.output;
+  EXPECT_NE(bad.output.find("did you mean 'whitted'?"), std::string::npos) << bad.output;
+  EXPECT_TRUE(fs::is_empty(out));
+}

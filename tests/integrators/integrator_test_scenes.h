@@ -1,0 +1,43 @@
+#pragma once
+// Shared by the local and Whitted integrator tests: flat spectra (every representation
+// then agrees exactly) and the camera sample the render loop draws for a pixel, so that a
+// closed form can be evaluated at the very point the renderer shaded.
+#include "core/rng.h"
+#include "scene/camera.h"
+#include "scene/scene_description.h"
+#include "spectral/spectrum_param.h"
+
+namespace prisme::testing {
+
+inline CurvePtr flat(double v) {
+  return std::make_shared<ConstantCurve>(v);
+}
+
+// The render loop's first sample of a pixel (render_loop.h): the stream keyed by (seed,
+// pixel, 0), whose first number picks the wavelengths and the next two the film position
+// (y, then x). With spp = 1 this is the only camera ray of the pixel.
+template <class R>
+struct PixelSample {
+  Wavelengths<R::kCapacity> wl;
+  Ray ray;
+};
+
+template <class R>
+PixelSample<R> firstSample(const R& repr, const SceneDescription& s, int x, int y) {
+  uint64_t pixel = static_cast<uint64_t>(y) * s.camera.width + x;
+  Rng rng(hashMix(s.render.seed, pixel, 0), pixel);
+  PixelSample<R> p;
+  p.wl = repr.sampleWavelengths(rng.nextFloat());
+  float jitterY = rng.nextFloat(), jitterX = rng.nextFloat();
+  p.ray = Camera(s.camera).generateRay(x + jitterX, y + jitterY);
+  return p;
+}
+
+// A curve's channel values as the renderer binds them.
+template <class R>
+typename R::Spectrum channels(const R& repr, const CurvePtr& curve, CurveRole role,
+                              const Wavelengths<R::kCapacity>& wl) {
+  return SpectrumParam<R>(repr, curve, role)(repr, wl);
+}
+
+}  // namespace prisme::testing
