@@ -9,8 +9,12 @@
 #include <chrono>
 #include <mutex>
 
+#include "integrators/integrator_registry.h"
+#include "integrators/local_integrator.h"
+#include "integrators/path_tracer.h"
 #include "integrators/progress.h"
 #include "integrators/render.h"
+#include "integrators/whitted_integrator.h"
 #include "scene/camera.h"
 
 namespace prisme {
@@ -28,8 +32,9 @@ Spectrum traceCameraPath(const Tracer& tracer, const Ray& ray, Wl& wl, Rng& rng,
   }
 }
 
-// A tracer (PathTracer, or any type with the same radiance() call) follows one camera path
-// for one set of wavelengths; this loop owns the image.
+// A tracer (any integrator of integrators/integrator_registry.h: the same radiance() call)
+// follows one camera ray and what it spawns, for one set of wavelengths; this loop owns the
+// image.
 template <class R, class Tracer>
 RenderResult renderImage(const R& repr, const SceneDescription& scene,
                          const SceneGeometry& geometry, const RenderOptions& options,
@@ -70,8 +75,11 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                               for (int s = 0; s < spp; ++s) {
                                 Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
                                 auto wl = repr.sampleWavelengths(rng.nextFloat());
-                                Ray ray =
-                                    camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
+                                // Drawn in sequence (as function arguments their order
+                                // would be unspecified): y first, the order of every
+                                // image rendered before it was made explicit.
+                                float jitterY = rng.nextFloat(), jitterX = rng.nextFloat();
+                                Ray ray = camera.generateRay(x + jitterX, y + jitterY);
                                 typename R::Spectrum reradiated(0.0f);
                                 auto L = traceCameraPath(tracer, ray, wl, rng, local,
                                                          keepReradiated ? &reradiated : nullptr);
@@ -100,20 +108,38 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
   return result;
 }
 
+// The integrator options.integrator names, else the scene's.
+inline std::string_view integratorName(const SceneDescription& scene,
+                                       const RenderOptions& options) {
+  return options.integrator.empty() ? std::string_view(scene.render.integrator)
+                                    : std::string_view(options.integrator);
+}
+
 template <class R>
 RenderResult renderWith(const R& repr, const SceneDescription& scene, const SceneGeometry& geometry,
                         const RenderOptions& options) {
   auto start = std::chrono::steady_clock::now();  // scene preparation counts as render time
+  std::string_view integrator = integratorName(scene, options);
+  if (!findIntegrator(integrator)) throw Error(unknownIntegratorMessage(integrator));
   PreparedScene<R> prepared(repr, scene, geometry);
-  if (scene.render.integrator != "path")
-    throw Error("unknown integrator '" + scene.render.integrator + "'");
-  RenderResult result = renderImage(repr, scene, geometry, options, PathTracer<R>(prepared), start);
+  RenderResult result = withIntegrator<R>(integrator, prepared, [&](const auto& tracer) {
+    return renderImage(repr, scene, geometry, options, tracer, start);
+  });
+  result.integrator = std::string(integrator);
+  std::vector<std::string> dropped;
   for (const Material<R>& m : prepared.materials)
     if (!m.droppedFluorescence().empty()) {
-      result.droppedEffects =
-          "fluorescence (rendered as the diagonal reflectance: " + m.droppedFluorescence() + ")";
+      dropped.push_back(
+          "fluorescence (rendered as the diagonal reflectance: " + m.droppedFluorescence() + ")");
       break;
     }
+  if (integrator == "path" && scene.ambient &&
+      integrateProduct(*scene.ambient, ConstantCurve(1.0), kLambdaMin, kLambdaMax) > 0.0)
+    dropped.push_back(
+        "the scene's ambient term (the path integrator computes indirect light instead; "
+        "ambient is for the local and whitted integrators)");
+  for (const std::string& d : dropped)
+    result.droppedEffects += (result.droppedEffects.empty() ? "" : "; ") + d;
   return result;
 }
 

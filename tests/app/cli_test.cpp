@@ -257,7 +257,7 @@ TEST_F(Cli, SummaryPrintsTimesAndRatesWithUnitsAndNoExponent) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   // At most three significant digits per number, each followed by its unit.
   const std::string n = R"(([1-9][0-9]{0,2}|[1-9]\.[0-9]{1,2}|[1-9][0-9]\.[0-9]))";
-  const std::regex summary("spp, full:5\\) in " + n + " (ns|µs|ms|s): " + n +
+  const std::regex summary("spp, full:5, path\\) in " + n + " (ns|µs|ms|s): " + n +
                            "( [kMGTP])? samples/s, " + n + "( [kMGTP])? rays/s\n");
   EXPECT_TRUE(std::regex_search(r.output, summary)) << r.output;
   EXPECT_EQ(r.output.find("e+"), std::string::npos) << r.output;
@@ -338,3 +338,19 @@ TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
 }
 
 }  // namespace
+
+TEST_F(Cli, IntegratorOptionOverridesTheSceneAndRejectsUnknownNamesWithASuggestion) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string exr = (dir_ / "local.exr").string();
+  CommandResult r = runPrisme("render " + scene + " -q --no-png --integrator local -o " + exr);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(", local) in "), std::string::npos) << r.output;
+  EXPECT_EQ(prisme::readExr(exr).stringAttributes.at("prisme:integrator"), "local");
+
+  std::string out = (dir_ / "out").string();
+  fs::create_directories(out);
+  CommandResult bad = runPrisme("render " + scene + " -q --integrator whited -o " + out + "/x.exr");
+  EXPECT_NE(bad.exitCode, 0) << bad.output;
+  EXPECT_NE(bad.output.find("did you mean 'whitted'?"), std::string::npos) << bad.output;
+  EXPECT_TRUE(fs::is_empty(out));
+}
