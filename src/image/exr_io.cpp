@@ -4,6 +4,7 @@
 #include <OpenEXR/ImfCompression.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
@@ -36,6 +37,7 @@ void validate(const std::string& path, const ExrImage& image) {
     fail("invalid size " + std::to_string(image.width) + "x" + std::to_string(image.height));
   }
   if (image.channelNames.empty()) fail("the image has no channels");
+  if (image.uintChannelNames.size() != image.uintChannels.size()) fail("unpaired uint channels");
   if (image.channelNames.size() != image.channels.size()) {
     fail(std::to_string(image.channelNames.size()) + " channel names but " +
          std::to_string(image.channels.size()) + " channel planes");
@@ -51,13 +53,31 @@ void validate(const std::string& path, const ExrImage& image) {
            " values, expected " + std::to_string(pixels));
     }
   }
+  for (std::size_t i = 0; i < image.uintChannels.size(); ++i) {
+    const std::string& name = image.uintChannelNames[i];
+    if (name.empty() || !seen.insert(name).second) fail("bad or duplicate channel '" + name + "'");
+    if (image.uintChannels[i].size() != pixels) fail("channel '" + name + "' has the wrong size");
+  }
 }
+
+// OpenEXR's own file stream opens by name; this one writes to the descriptor AtomicOutput
+// created with O_EXCL | O_NOFOLLOW (Imf::OStream: write, tellp, seekp; OpenEXR 3.1 ImfIO.h).
+class AtomicOStream : public Imf::OStream {
+ public:
+  explicit AtomicOStream(AtomicOutput& out) : Imf::OStream(out.finalPath().c_str()), out_(out) {}
+  void write(const char c[], int n) override { out_.write(c, static_cast<std::size_t>(n)); }
+  uint64_t tellp() override { return out_.position(); }
+  void seekp(uint64_t pos) override { out_.seek(pos); }
+
+ private:
+  AtomicOutput& out_;
+};
 
 }  // namespace
 
-void writeExr(const std::string& path, const ExrImage& image) {
+void writeExr(AtomicOutput& out, const ExrImage& image) {
+  const std::string path = out.finalPath().string();
   validate(path, image);
-  AtomicOutput out(path);
   try {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -67,25 +87,37 @@ void writeExr(const std::string& path, const ExrImage& image) {
       header.insert(name, Imf::StringAttribute(value));
     }
     Imf::FrameBuffer frameBuffer;
-    const std::size_t xStride = sizeof(float);
-    const std::size_t yStride = xStride * static_cast<std::size_t>(image.width);
+    const std::size_t yStride = sizeof(float) * static_cast<std::size_t>(image.width);
     for (std::size_t i = 0; i < image.channels.size(); ++i) {
       header.channels().insert(image.channelNames[i], Imf::Channel(Imf::FLOAT));
       // Slice wants a mutable pointer for both directions; OutputFile only reads it.
       char* base = reinterpret_cast<char*>(const_cast<float*>(image.channels[i].data()));
-      frameBuffer.insert(image.channelNames[i], Imf::Slice(Imf::FLOAT, base, xStride, yStride));
+      frameBuffer.insert(image.channelNames[i],
+                         Imf::Slice(Imf::FLOAT, base, sizeof(float), yStride));
     }
-    {
-      // The file must be closed (destructor) before the rename publishes it.
-      Imf::OutputFile file(out.tempPath().c_str(), header);
-      file.setFrameBuffer(frameBuffer);
-      file.writePixels(image.height);
+    for (std::size_t i = 0; i < image.uintChannels.size(); ++i) {
+      header.channels().insert(image.uintChannelNames[i], Imf::Channel(Imf::UINT));
+      char* base = reinterpret_cast<char*>(const_cast<uint32_t*>(image.uintChannels[i].data()));
+      frameBuffer.insert(image.uintChannelNames[i],
+                         Imf::Slice(Imf::UINT, base, sizeof(uint32_t), yStride));
     }
+    AtomicOStream stream(out);
+    // The OutputFile writes its offset table in its destructor: close it before the caller
+    // finishes the file.
+    Imf::OutputFile file(stream, header);
+    file.setFrameBuffer(frameBuffer);
+    file.writePixels(image.height);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
     throw Error("cannot write EXR '" + path + "': " + e.what());
   }
+}
+
+void writeExr(const std::string& path, const ExrImage& image) {
+  validate(path, image);
+  AtomicOutput out(path);
+  writeExr(out, image);
   out.commit();
 }
 
@@ -100,10 +132,19 @@ ExrImage readExr(const std::string& path) {
     const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
 
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
-      image.channelNames.emplace_back(it.name());
-      image.channels.emplace_back(pixels, 0.0f);
+      if (it.channel().type == Imf::UINT) {
+        image.uintChannelNames.emplace_back(it.name());
+        image.uintChannels.emplace_back(pixels, 0u);
+      } else {
+        image.channelNames.emplace_back(it.name());
+        image.channels.emplace_back(pixels, 0.0f);
+      }
     }
     Imf::FrameBuffer frameBuffer;
+    for (std::size_t i = 0; i < image.uintChannels.size(); ++i) {
+      frameBuffer.insert(image.uintChannelNames[i],
+                         Imf::Slice::Make(Imf::UINT, image.uintChannels[i].data(), dataWindow));
+    }
     for (std::size_t i = 0; i < image.channels.size(); ++i) {
       // Slice::Make offsets the base pointer for a data window not starting at (0,0)
       // without forming an out-of-range pointer ourselves; FLOAT converts half/uint.

@@ -37,7 +37,24 @@ bool isAscii(const std::string& s) {
   return true;
 }
 
-bool writeStream(std::FILE* file, const std::uint8_t* rgb, int w, int h,
+// libpng's write callback: AtomicOutput::write throws, which must not unwind through
+// libpng's C frames, so the message is copied out of the handler and reported through
+// png_error (a longjmp to writeStream's setjmp).
+void writeToOutput(png_structp png, png_bytep data, size_t length) {
+  auto* out = static_cast<AtomicOutput*>(png_get_io_ptr(png));
+  char message[256] = "";
+  try {
+    out->write(data, length);
+    return;
+  } catch (const std::exception& e) {
+    std::snprintf(message, sizeof message, "%s", e.what());
+  }
+  png_error(png, message);
+}
+
+void flushNothing(png_structp) {}
+
+bool writeStream(AtomicOutput& out, const std::uint8_t* rgb, int w, int h,
                  std::vector<png_text>& texts, PngErrorContext& context) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, onPngError, onPngWarning);
@@ -51,7 +68,7 @@ bool writeStream(std::FILE* file, const std::uint8_t* rgb, int w, int h,
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, &out, writeToOutput, flushNothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -120,10 +137,9 @@ std::string osError() {
   return std::strerror(errno);
 }
 
-}  // namespace
-
-void writePng8(const std::string& path, const std::uint8_t* rgb, int w, int h,
-               const std::map<std::string, std::string>& textChunks) {
+// Checks the image and its text keys, before any file is created.
+std::vector<png_text> makeTexts(const std::string& path, const std::uint8_t* rgb, int w, int h,
+                                const std::map<std::string, std::string>& textChunks) {
   if (rgb == nullptr || w <= 0 || h <= 0) {
     throw Error("cannot write PNG '" + path + "': invalid image " + std::to_string(w) + "x" +
                 std::to_string(h));
@@ -147,22 +163,26 @@ void writePng8(const std::string& path, const std::uint8_t* rgb, int w, int h,
     }
     texts.push_back(entry);
   }
+  return texts;
+}
 
+}  // namespace
+
+void writePng8(const std::string& path, const std::uint8_t* rgb, int w, int h,
+               const std::map<std::string, std::string>& textChunks) {
+  makeTexts(path, rgb, w, h, textChunks);
   AtomicOutput out(path);
-  std::FILE* file = std::fopen(out.tempPath().c_str(), "wb");
-  if (file == nullptr) {
-    throw Error("cannot write PNG '" + path + "': cannot create '" + out.tempPath().string() +
-                "': " + osError());
-  }
-  PngErrorContext context;
-  const bool ok = writeStream(file, rgb, w, h, texts, context);
-  // fclose flushes the last buffered bytes, so its failure (e.g. disk full) is a failed
-  // write too.
-  const bool writeFailed = std::ferror(file) != 0;
-  const bool closeFailed = std::fclose(file) != 0;
-  if (!ok) throw Error("cannot write PNG '" + path + "': " + context.message);
-  if (writeFailed || closeFailed) throw Error("cannot write PNG '" + path + "': " + osError());
+  writePng8(out, rgb, w, h, textChunks);
   out.commit();
+}
+
+void writePng8(AtomicOutput& out, const std::uint8_t* rgb, int w, int h,
+               const std::map<std::string, std::string>& textChunks) {
+  const std::string path = out.finalPath().string();
+  std::vector<png_text> texts = makeTexts(path, rgb, w, h, textChunks);
+  PngErrorContext context;
+  if (!writeStream(out, rgb, w, h, texts, context))
+    throw Error("cannot write PNG '" + path + "': " + context.message);
 }
 
 std::vector<std::uint8_t> readPng8(const std::string& path, int& w, int& h,

@@ -1,6 +1,7 @@
 #include "image/render_output.h"
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -109,21 +110,22 @@ std::vector<uint8_t> makeDisplayImage(const RenderResult& r, const DisplayTransf
 
 void writeRenderFiles(const std::string& exrPath, const ExrImage* exr, const std::string& pngPath,
                       const DisplayImage* png) {
-  // writeExr and writePng8 are atomic on their own; writing each onto the temporary of an
-  // outer AtomicOutput defers the publication of both until both are complete.
+  // Every temporary is written and made durable first; only then are they renamed into
+  // place. If any write fails, the destructors remove every temporary and every earlier
+  // file stays as it was.
   std::optional<AtomicOutput> exrOut, pngOut;
+  if (exr && png &&
+      std::filesystem::absolute(exrPath).lexically_normal() ==
+          std::filesystem::absolute(pngPath).lexically_normal())
+    throw Error("cannot write the EXR and the PNG both to '" + pngPath + "'");
   if (exr) exrOut.emplace(exrPath);
-  if (png) {
-    pngOut.emplace(pngPath);
-    if (exrOut && std::filesystem::absolute(exrOut->finalPath()).lexically_normal() ==
-                      std::filesystem::absolute(pngOut->finalPath()).lexically_normal())
-      throw Error("cannot write the EXR and the PNG both to '" + pngPath + "'");
-  }
-  if (exr) writeExr(exrOut->tempPath().string(), *exr);
-  if (png)
-    writePng8(pngOut->tempPath().string(), png->rgb.data(), png->width, png->height, png->text);
-  if (exrOut) exrOut->commit();
-  if (pngOut) pngOut->commit();
+  if (png) pngOut.emplace(pngPath);
+  if (exr) writeExr(*exrOut, *exr);
+  if (png) writePng8(*pngOut, png->rgb.data(), png->width, png->height, png->text);
+  if (exrOut) exrOut->finish();
+  if (pngOut) pngOut->finish();
+  if (exrOut) exrOut->publish();
+  if (pngOut) pngOut->publish();
 }
 
 }  // namespace prisme

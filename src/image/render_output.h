@@ -37,7 +37,8 @@ struct DisplayImage {
 
 // Writes the files of one render as a unit: each goes to a hidden temporary beside its
 // final name (AtomicOutput), and the renames into place follow only once every file is
-// complete, so a failed write leaves the files of an earlier run untouched. A null image
+// complete and fsync()ed, so a failed write leaves the files of an earlier run untouched
+// and no temporary behind. A null image
 // is not written. Throws prisme::Error naming the file that failed.
 void writeRenderFiles(const std::string& exrPath, const ExrImage* exr, const std::string& pngPath,
                       const DisplayImage* png);

@@ -11,8 +11,8 @@ Progress::Progress(size_t total, bool enabled)
   start_ = lastDraw_ = std::chrono::steady_clock::now();
 }
 
-void Progress::tick() {
-  size_t done = ++done_;
+void Progress::tick(size_t count) {
+  size_t done = done_ += count;
   if (!enabled_) return;
   auto now = std::chrono::steady_clock::now();
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);

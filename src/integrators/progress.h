@@ -10,7 +10,7 @@ namespace prisme {
 class Progress {
  public:
   Progress(size_t total, bool enabled);
-  void tick();
+  void tick(size_t count = 1);
   void finish();
 
  private:

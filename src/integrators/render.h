@@ -1,15 +1,20 @@
 #pragma once
 // Rendering a scene in a named representation: the non-template entry point. The
 // representation is resolved in representation_dispatch.h, the only place that names them.
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "image/film.h"
+#include "image/film_sums.h"
 #include "integrators/path_tracer.h"
 #include "scene/scene_description.h"
 
 namespace prisme {
+
+struct RenderResult;
 
 struct RenderOptions {
   std::string representation;     // empty: the scene's own
@@ -18,6 +23,15 @@ struct RenderOptions {
   int threads = 0;                // 0: all cores
   bool progress = false;          // progress bar with ETA on stderr
   bool spectralChannels = false;  // full:STEP: keep per-bin radiance for the EXR
+  // Non-zero: stop at the next tile; the unfinished pass is dropped, so the result holds
+  // the same number of samples in every pixel (RenderResult::spp < sppTarget).
+  const std::atomic<int>* cancel = nullptr;
+  // Continue from these sums (resume.sppDone samples per pixel, drawn with the same seed).
+  const FilmSums* resume = nullptr;
+  // > 0: onCheckpoint gets the render so far at the first pass boundary after each
+  // interval of this many seconds.
+  double checkpointSeconds = 0.0;
+  std::function<void(const RenderResult&)> onCheckpoint;
 };
 
 struct RenderResult {
@@ -25,12 +39,15 @@ struct RenderResult {
   std::string representation;      // canonical name, e.g. "full:5"
   std::vector<float> wavelengths;  // of the spectral channels (full) or of the channels
   PathStats stats;
-  int spp = 0;
+  int spp = 0;        // samples per pixel done
+  int sppTarget = 0;  // samples per pixel asked for
+  FilmSums sums;      // what film was computed from, for resumable files
   uint64_t seed = 0;
   double seconds = 0.0;  // wall time of the render loop (not of scene loading)
   // Effects the scene has that this representation cannot simulate, and why ("" if none).
   std::string droppedEffects;
   MeshReport meshReport;
+  bool complete() const { return spp == sppTarget; }
 };
 
 struct SceneGeometry;

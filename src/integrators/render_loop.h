@@ -5,10 +5,13 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
 
+#include "core/error.h"
+#include "image/film_sums.h"
 #include "integrators/progress.h"
 #include "integrators/render.h"
 #include "scene/camera.h"
@@ -17,67 +20,117 @@ namespace prisme {
 
 // A tracer (PathTracer, or any type with the same radiance() call) follows one camera path
 // for one set of wavelengths; this loop owns the image.
+//
+// The samples are drawn in passes over the whole image (samples [begin, end) of every
+// pixel), so a render stopped between passes has the same number of samples in every
+// pixel; one stopped inside a pass drops that pass. Each pixel adds its samples onto its
+// double sums in sample order whatever the pass boundaries are, and sample s always uses
+// the Rng keyed by (seed, pixel, s), so a render continued from stored sums is
+// bit-identical to one that was never interrupted. Passes grow until one takes about a
+// second, which bounds the work an interruption throws away.
 template <class R, class Tracer>
 RenderResult renderImage(const R& repr, const SceneDescription& scene,
                          const SceneGeometry& geometry, const RenderOptions& options,
                          const Tracer& tracer, std::chrono::steady_clock::time_point start) {
+  using Clock = std::chrono::steady_clock;
   Camera camera(scene.camera);
   const int width = camera.width(), height = camera.height();
   const int spp = options.spp.value_or(scene.render.spp);
   const uint64_t seed = options.seed.value_or(scene.render.seed);
   const bool keepSpectral =
       options.spectralChannels && R::kFixedWavelengths && repr.channelCount() > 4;
+  const int channels = keepSpectral ? repr.channelCount() : 0;
 
   RenderResult result;
   result.representation = repr.name();
-  result.spp = spp;
+  result.sppTarget = spp;
   result.seed = seed;
   result.meshReport = geometry.meshReport;
   const Wavelengths<R::kCapacity> fixedWl = repr.sampleWavelengths(0.5f);
   for (int i = 0; i < repr.channelCount(); ++i) result.wavelengths.push_back(fixedWl.nm[i]);
-  result.film = Film(width, height, keepSpectral ? repr.channelCount() : 0);
-  Film& film = result.film;
+
+  FilmSums acc = options.resume ? *options.resume : FilmSums(width, height, channels);
+  if (acc.width != width || acc.height != height || acc.spectralChannels != channels)
+    throw Error("cannot resume: the stored sums are " + std::to_string(acc.width) + "x" +
+                std::to_string(acc.height) + " with " + std::to_string(acc.spectralChannels) +
+                " spectral channels, this render is " + std::to_string(width) + "x" +
+                std::to_string(height) + " with " + std::to_string(channels));
+  result.stats.nonFiniteSamples = acc.nonFiniteSamples;
+  const auto cancelled = [&] { return options.cancel && options.cancel->load() != 0; };
+  const auto snapshot = [&] {
+    result.spp = acc.sppDone;
+    result.sums = acc;
+    result.film = acc.film();
+    result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  };
 
   constexpr int kTile = 16;
   const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
-  Progress progress(static_cast<size_t>(tilesX) * tilesY, options.progress);
+  Progress progress(static_cast<size_t>(tilesX) * tilesY * std::max(0, spp - acc.sppDone),
+                    options.progress);
   std::mutex statsMutex;
-  tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
-                    [&](const tbb::blocked_range2d<int>& tiles) {
-                      PathStats local;
-                      for (int ty = tiles.rows().begin(); ty < tiles.rows().end(); ++ty)
-                        for (int tx = tiles.cols().begin(); tx < tiles.cols().end(); ++tx) {
-                          for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-                            for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
-                              uint64_t pixel = static_cast<uint64_t>(y) * width + x;
-                              Vec3d sum(0.0);
-                              int kept = 0;
-                              for (int s = 0; s < spp; ++s) {
-                                Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
-                                auto wl = repr.sampleWavelengths(rng.nextFloat());
-                                Ray ray =
-                                    camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
-                                auto L = tracer.radiance(ray, wl, rng, local);
-                                if (!L.allFinite()) {
-                                  ++local.nonFiniteSamples;
-                                  continue;
-                                }
-                                ++kept;
-                                sum += repr.toXyz(L, wl);
-                                if (keepSpectral)
-                                  for (int c = 0; c < repr.channelCount(); ++c)
-                                    film.addSpectral(x, y, c, L[c]);
-                              }
-                              film.add(x, y, sum);
-                              film.normalisePixel(x, y, kept);
+  FilmSums before;  // the sums at the start of the pass, restored if the pass is dropped
+  int passSpp = 1;
+  Clock::time_point lastCheckpoint = Clock::now();
+  while (acc.sppDone < spp && !cancelled()) {
+    const int begin = acc.sppDone, end = std::min(spp, begin + passSpp);
+    if (options.cancel) before = acc;
+    PathStats pass;
+    std::atomic<bool> dropped{false};
+    const Clock::time_point passStart = Clock::now();
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+                      [&](const tbb::blocked_range2d<int>& tiles) {
+                        PathStats local;
+                        for (int ty = tiles.rows().begin(); ty < tiles.rows().end(); ++ty)
+                          for (int tx = tiles.cols().begin(); tx < tiles.cols().end(); ++tx) {
+                            if (cancelled()) {
+                              dropped = true;
+                              continue;
                             }
-                          progress.tick();
-                        }
-                      std::lock_guard<std::mutex> lock(statsMutex);
-                      result.stats.add(local);
-                    });
+                            for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
+                              for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
+                                uint64_t pixel = static_cast<uint64_t>(y) * width + x;
+                                for (int s = begin; s < end; ++s) {
+                                  Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
+                                  auto wl = repr.sampleWavelengths(rng.nextFloat());
+                                  Ray ray =
+                                      camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat());
+                                  auto L = tracer.radiance(ray, wl, rng, local);
+                                  if (!L.allFinite()) {
+                                    ++local.nonFiniteSamples;
+                                    continue;
+                                  }
+                                  ++acc.kept[pixel];
+                                  acc.xyz[pixel] += repr.toXyz(L, wl);
+                                  for (int c = 0; c < channels; ++c)
+                                    acc.spectral[pixel * channels + c] += L[c];
+                                }
+                              }
+                            progress.tick(static_cast<size_t>(end - begin));
+                          }
+                        std::lock_guard<std::mutex> lock(statsMutex);
+                        pass.add(local);
+                      });
+    if (dropped) {
+      acc = std::move(before);
+      break;
+    }
+    acc.sppDone = end;
+    acc.nonFiniteSamples += pass.nonFiniteSamples;
+    result.stats.add(pass);
+    const double passSeconds = std::chrono::duration<double>(Clock::now() - passStart).count();
+    passSpp = std::max(
+        1, static_cast<int>(std::min(2.0 * passSpp, passSpp / std::max(passSeconds, 1e-3))));
+    if (options.onCheckpoint && options.checkpointSeconds > 0.0 && acc.sppDone < spp &&
+        std::chrono::duration<double>(Clock::now() - lastCheckpoint).count() >=
+            options.checkpointSeconds) {
+      snapshot();
+      options.onCheckpoint(result);
+      lastCheckpoint = Clock::now();
+    }
+  }
   progress.finish();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  snapshot();
   return result;
 }
 
