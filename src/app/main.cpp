@@ -5,6 +5,7 @@
 #include "app/cli_support.h"
 #include "app/compare_command.h"
 #include "app/diff_command.h"
+#include "app/interrupt.h"
 #include "app/montage_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
       }
     }
     return app.exit(e);
+  } catch (const prisme::app::ExitRequest& e) {
+    std::cerr << e.what() << "\n";
+    return e.exitStatus;
   } catch (const prisme::Error& e) {
     std::cerr << e.what() << "\n";
     return 1;

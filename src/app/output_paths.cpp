@@ -32,6 +32,13 @@ bool sameFile(const fs::path& a, const fs::path& b) {
   return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
 }
 
+// A character device or FIFO (after symlinks): /dev/null, /dev/stdout, a named pipe.
+bool isSpecialFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  return !ec && (fs::is_character_file(st) || fs::is_fifo(st));
+}
+
 }  // namespace
 
 ImageKind imageKind(const std::string& path, std::string_view option,
@@ -88,6 +95,10 @@ RenderPaths planRenderPaths(const RenderPathRequest& r) {
   RenderPaths p;
   if (r.output.empty()) {
     p.exr = fs::path(r.scene).stem().string() + ".exr";
+  } else if (isSpecialFile(r.output) && lower(fs::path(r.output).extension().string()) != ".png") {
+    // A device or pipe has no extension to follow: it gets the EXR (and no PNG "beside"
+    // it unless --png names one), so `-o /dev/null` renders and discards honestly.
+    p.exr = r.output;
   } else if (imageKind(r.output, "-o", {ImageKind::Exr, ImageKind::Png}) == ImageKind::Exr) {
     p.exr = r.output;
   }
@@ -105,9 +116,9 @@ RenderPaths planRenderPaths(const RenderPathRequest& r) {
       refuse(list + (r.exrOnlyOptions.size() > 1 ? " apply" : " applies") + " to the EXR only");
     }
     p.png = r.output;
-  } else if (!r.noPng) {
+  } else if (!r.noPng && !(r.png.empty() && isSpecialFile(p.exr))) {
     p.png = r.png.empty() ? fs::path(p.exr).replace_extension(".png").string() : r.png;
-    if (!r.png.empty()) imageKind(r.png, "--png", {ImageKind::Png});
+    if (!r.png.empty() && !isSpecialFile(r.png)) imageKind(r.png, "--png", {ImageKind::Png});
   }
   const char* exrOption = r.output.empty() ? "output" : "-o";
   const char* pngOption = !r.png.empty() ? "--png" : exrOption;

@@ -6,9 +6,11 @@
 #include <iostream>
 
 #include "app/cli_support.h"
+#include "app/interrupt.h"
 #include "app/output_paths.h"
 #include "core/format.h"
 #include "image/render_output.h"
+#include "image/resume_data.h"
 #include "integrators/scene_geometry.h"
 #include "scene/scene_loader.h"
 #include "spectral/representation_dispatch.h"
@@ -30,7 +32,39 @@ struct Options {
   std::optional<std::string> ocioConfig;
   std::string display, view;
   float exposure = 0.0f;
+  std::string resume;  // --resume: a partial EXR to continue
+  double checkpointMinutes = 0.0;
 };
+
+// The partial render in `resumePath`, checked against this render: everything that decides
+// the samples must be the same, or the continuation would not be the render asked for.
+FilmSums loadResume(const std::string& resumePath, const SceneDescription& scene,
+                    const std::string& representation, uint64_t seed, const std::string& digest,
+                    int& sppTarget, bool sppGiven) {
+  ResumeHeader h;
+  ExrImage image = readExr(resumePath);
+  FilmSums sums = readResumeData(image, resumePath, h);
+  const std::string where = "prisme: error: --resume '" + resumePath + "': ";
+  if (h.representation != representation)
+    throw Error(where + "it was rendered in " + h.representation + ", this render is in " +
+                representation + " (continue it with --repr " + h.representation + ")");
+  if (h.seed != std::to_string(seed))
+    throw Error(where + "it was rendered with seed " + h.seed + ", this render uses seed " +
+                std::to_string(seed) + " (continue it with --seed " + h.seed + ")");
+  if (h.sceneDigest != digest)
+    throw Error(where + "the scene '" + scene.file +
+                "' is not the one it was rendered from (file digest " + digest + ", stored " +
+                h.sceneDigest + ")");
+  if (image.width != scene.camera.width || image.height != scene.camera.height)
+    throw Error(where + "it is " + std::to_string(image.width) + "x" +
+                std::to_string(image.height) + ", the scene renders " +
+                std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height));
+  if (!sppGiven) sppTarget = h.sppTarget;
+  if (h.sppDone >= sppTarget)
+    throw Error(where + "it already has " + std::to_string(h.sppDone) +
+                " samples per pixel; ask for more with --spp");
+  return sums;
+}
 
 void run(const Options& o) {
   // Every output problem that can be found is found here, before the scene is even loaded.
@@ -39,9 +73,13 @@ void run(const Options& o) {
   if (o.spectral) request.exrOnlyOptions.push_back("--spectral");
   if (o.workingSpaceGiven) request.exrOnlyOptions.push_back("--working-space");
   RenderPaths paths = planRenderPaths(request);
+  if (o.checkpointMinutes > 0.0 && paths.exr.empty())
+    throw Error("prisme: error: --checkpoint writes a resumable EXR; -o '" + o.output +
+                "' writes only a display PNG (use -o NAME.exr)");
   SceneDescription scene = loadScene(o.scene);
   RepresentationSpec spec = RepresentationSpec::parse(
       o.representation.empty() ? scene.render.representation : o.representation);
+  spec.uv = scene.needsUvRange();  // as render() resolves it, for the canonical name
   if (o.spectral && spec.kind != RepresentationSpec::Kind::Full)
     throw Error("prisme: error: --spectral needs a full:STEP representation; " + spec.name() +
                 " has no spectral channels (choose one with --repr full:5)");
@@ -66,8 +104,59 @@ void run(const Options& o) {
   ro.threads = o.threads;
   ro.progress = !o.quiet;
   ro.spectralChannels = o.spectral;
+  const std::string digest = fileDigest(o.scene);
+  std::optional<FilmSums> resumed;
+  if (!o.resume.empty()) {
+    int target = o.spp.value_or(scene.render.spp);
+    resumed = loadResume(o.resume, scene, spec.name(), o.seed.value_or(scene.render.seed), digest,
+                         target, o.spp.has_value());
+    ro.spp = target;
+    ro.resume = &*resumed;
+  }
+  // Resumable EXR of a render so far; its PNG only with the finished render.
+  const auto writePartial = [&](const RenderResult& partial) {
+    ExrImage image = makeExr(partial, scene, out);
+    addResumeData(image, partial.sums, partial.sppTarget, digest);
+    writeRenderFiles(paths.exr, &image, "", nullptr);
+  };
+  if (o.checkpointMinutes > 0.0) {
+    ro.checkpointSeconds = o.checkpointMinutes * 60.0;
+    ro.onCheckpoint = [&](const RenderResult& partial) {
+      try {
+        writePartial(partial);
+        if (!o.quiet)
+          std::cerr << "\nprisme: checkpoint: " << partial.spp << " of " << partial.sppTarget
+                    << " spp in " << paths.exr << "\n";
+      } catch (const Error& e) {
+        // A failed checkpoint costs only the protection it would have given.
+        std::cerr << "\nprisme: warning: checkpoint not written: " << e.what() << "\n";
+      }
+    };
+  }
+  installInterruptHandlers();
+  ro.cancel = &interruptSignal();
+  if (!o.quiet)
+    std::cerr << "prisme: rendering " << scene.file << " to " << ro.spp.value_or(scene.render.spp)
+              << " spp (Ctrl-C stops and keeps the samples done so far)\n";
   SceneGeometry geometry(scene);
   RenderResult r = render(scene, geometry, ro);
+  if (!r.complete()) {
+    const int signo = interruptSignal().load();
+    const std::string resumeHint =
+        "prisme render " + o.scene + " --resume " + paths.exr + " -o " + paths.exr;
+    if (r.spp == (resumed ? resumed->sppDone : 0))
+      throw ExitRequest(128 + signo,
+                        "prisme: interrupted before a sample pass was complete; "
+                        "nothing written, earlier files kept");
+    if (paths.exr.empty())
+      throw ExitRequest(128 + signo, "prisme: interrupted after " + std::to_string(r.spp) + " of " +
+                                         std::to_string(r.sppTarget) +
+                                         " spp; a PNG-only render keeps nothing");
+    writePartial(r);
+    throw ExitRequest(128 + signo, "prisme: interrupted after " + std::to_string(r.spp) + " of " +
+                                       std::to_string(r.sppTarget) + " spp; wrote " + paths.exr +
+                                       " (continue with: " + resumeHint + ")");
+  }
 
   std::optional<ExrImage> exr;
   if (!paths.exr.empty()) exr = makeExr(r, scene, out);
@@ -78,7 +167,9 @@ void run(const Options& o) {
                        r.film.height(),
                        {{"Software", "prisme " PRISME_VERSION}, {"Source", scene.file}}};
   writeRenderFiles(paths.exr, exr ? &*exr : nullptr, paths.png, png ? &*png : nullptr);
-  uint64_t samples = static_cast<uint64_t>(r.film.width()) * r.film.height() * r.spp;
+  // This run's samples only: a resumed render's earlier ones took earlier time.
+  uint64_t samples = static_cast<uint64_t>(r.film.width()) * r.film.height() *
+                     static_cast<uint64_t>(r.spp - (resumed ? resumed->sppDone : 0));
   std::cout << "rendered " << scene.file << " (" << r.film.width() << "x" << r.film.height() << ", "
             << r.spp << " spp, " << r.representation << ") in " << formatDuration(r.seconds) << ": "
             << formatRate(samples / r.seconds, "samples") << ", "
@@ -95,6 +186,9 @@ void run(const Options& o) {
               << " samples were NaN or infinite and were dropped\n";
   if (!r.meshReport.clean())
     std::cerr << "prisme: note: meshes: " << r.meshReport.summary() << "\n";
+  // A signal during the final write: the files are complete, but the exit tells the truth.
+  if (int signo = interruptSignal().load())
+    throw ExitRequest(128 + signo, "prisme: interrupted after the render was complete");
 }
 
 }  // namespace
@@ -128,6 +222,13 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--view", o->view, "OCIO view for the PNG");
   cmd->add_option("--exposure", o->exposure, "exposure in stops for the PNG");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
+  cmd->add_option("--resume", o->resume,
+                  "continue the interrupted or checkpointed render in this EXR (same scene, "
+                  "representation and seed) to --spp or its original target")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--checkpoint", o->checkpointMinutes,
+                  "write a resumable EXR of the render so far every MINUTES")
+      ->check(CLI::PositiveNumber);
   cmd->callback([o, workingSpace] {
     o->workingSpaceGiven = workingSpace->count() > 0;
     run(*o);

@@ -1,0 +1,127 @@
+#include "image/resume_data.h"
+
+#include <bit>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+
+#include "core/error.h"
+
+namespace prisme {
+namespace {
+
+const char* const kPrefix = "prisme.resume.";
+
+void addDoubles(ExrImage& image, const std::string& name, const std::vector<double>& values) {
+  std::vector<std::uint32_t> hi(values.size()), lo(values.size());
+  for (size_t i = 0; i < values.size(); ++i) {
+    const auto bits = std::bit_cast<std::uint64_t>(values[i]);
+    hi[i] = static_cast<std::uint32_t>(bits >> 32);
+    lo[i] = static_cast<std::uint32_t>(bits);
+  }
+  image.uintChannelNames.push_back(kPrefix + name + ".hi");
+  image.uintChannels.push_back(std::move(hi));
+  image.uintChannelNames.push_back(kPrefix + name + ".lo");
+  image.uintChannels.push_back(std::move(lo));
+}
+
+const std::vector<std::uint32_t>& channel(const ExrImage& image, const std::string& name,
+                                          const std::string& path) {
+  for (size_t i = 0; i < image.uintChannelNames.size(); ++i)
+    if (image.uintChannelNames[i] == kPrefix + name) return image.uintChannels[i];
+  throw Error("cannot resume from '" + path + "': the channel " + kPrefix + name + " is missing");
+}
+
+std::vector<double> readDoubles(const ExrImage& image, const std::string& name,
+                                const std::string& path) {
+  const auto& hi = channel(image, name + ".hi", path);
+  const auto& lo = channel(image, name + ".lo", path);
+  std::vector<double> values(hi.size());
+  for (size_t i = 0; i < values.size(); ++i)
+    values[i] = std::bit_cast<double>(static_cast<std::uint64_t>(hi[i]) << 32 | lo[i]);
+  return values;
+}
+
+int intAttribute(const ExrImage& image, const std::string& name, const std::string& path) {
+  auto it = image.stringAttributes.find(name);
+  try {
+    if (it != image.stringAttributes.end()) return std::stoi(it->second);
+  } catch (const std::exception&) {
+  }
+  throw Error("cannot resume from '" + path + "': the attribute " + name +
+              " is missing or not a number");
+}
+
+}  // namespace
+
+void addResumeData(ExrImage& image, const FilmSums& sums, int sppTarget,
+                   const std::string& sceneDigest) {
+  const size_t n = sums.xyz.size();
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> plane(n);
+    for (size_t i = 0; i < n; ++i) plane[i] = sums.xyz[i][c];
+    addDoubles(image, std::string(1, "XYZ"[c]), plane);
+  }
+  for (int c = 0; c < sums.spectralChannels; ++c) {
+    std::vector<double> plane(n);
+    for (size_t i = 0; i < n; ++i) plane[i] = sums.spectral[i * sums.spectralChannels + c];
+    addDoubles(image, "S" + std::to_string(c), plane);
+  }
+  image.uintChannelNames.push_back(std::string(kPrefix) + "kept");
+  image.uintChannels.push_back(sums.kept);
+  auto& a = image.stringAttributes;
+  a["prisme:resumable"] = "yes";
+  a["prisme:spp"] = std::to_string(sums.sppDone);
+  a["prisme:sppTarget"] = std::to_string(sppTarget);
+  a["prisme:sceneDigest"] = sceneDigest;
+  a["prisme:resumeSpectralChannels"] = std::to_string(sums.spectralChannels);
+  a["prisme:nonFiniteSamples"] = std::to_string(sums.nonFiniteSamples);
+}
+
+FilmSums readResumeData(const ExrImage& image, const std::string& path, ResumeHeader& header) {
+  const auto& a = image.stringAttributes;
+  if (auto it = a.find("prisme:resumable"); it == a.end() || it->second != "yes")
+    throw Error("cannot resume from '" + path +
+                "': it holds no resume data (only interrupted and checkpointed renders do)");
+  const auto get = [&](const std::string& name) {
+    auto it = a.find(name);
+    return it == a.end() ? std::string() : it->second;
+  };
+  header.representation = get("prisme:representation");
+  header.seed = get("prisme:seed");
+  header.sceneDigest = get("prisme:sceneDigest");
+  header.sppDone = intAttribute(image, "prisme:spp", path);
+  header.sppTarget = intAttribute(image, "prisme:sppTarget", path);
+  FilmSums sums(image.width, image.height,
+                intAttribute(image, "prisme:resumeSpectralChannels", path));
+  sums.sppDone = header.sppDone;
+  sums.nonFiniteSamples =
+      std::stoull(get("prisme:nonFiniteSamples").empty() ? "0" : get("prisme:nonFiniteSamples"));
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> plane = readDoubles(image, std::string(1, "XYZ"[c]), path);
+    for (size_t i = 0; i < plane.size(); ++i) sums.xyz[i][c] = plane[i];
+  }
+  for (int c = 0; c < sums.spectralChannels; ++c) {
+    std::vector<double> plane = readDoubles(image, "S" + std::to_string(c), path);
+    for (size_t i = 0; i < plane.size(); ++i)
+      sums.spectral[i * sums.spectralChannels + c] = plane[i];
+  }
+  sums.kept = channel(image, "kept", path);
+  return sums;
+}
+
+std::string fileDigest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read '" + path + "'");
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis and prime (Fowler, Noll, Vo)
+  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
+    h ^= static_cast<unsigned char>(*it);
+    h *= 1099511628211ull;
+  }
+  static const char kHex[] = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) s[i] = kHex[h & 15];
+  return s;
+}
+
+}  // namespace prisme
