@@ -3,7 +3,10 @@
 #include "image/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <filesystem>
 #include <fstream>
@@ -66,9 +69,89 @@ TEST_F(AtomicFile, MissingDirectoryAndFileAsDirectoryAreRefused) {
   EXPECT_NE(errorOf(dir_ / "file" / "x.exr").find("is not a directory"), std::string::npos);
 }
 
-TEST_F(AtomicFile, DeviceIsRefusedRatherThanReplaced) {
-  ASSERT_TRUE(fs::exists("/dev/null"));
-  EXPECT_NE(errorOf("/dev/null").find("not a regular file"), std::string::npos);
+TEST_F(AtomicFile, DeviceIsWrittenInPlaceAndStaysADevice) {
+  ASSERT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(errorOf("/dev/null"), "");
+  {
+    AtomicOutput out("/dev/null");
+    EXPECT_TRUE(out.direct());
+    out.write("image", 5);
+    out.commit();
+  }
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status("/dev/null")));
+}
+
+TEST_F(AtomicFile, LongestLegalNameWorksBecauseTheTemporaryNameIsShort) {
+  const fs::path target = dir_ / (std::string(245, 'n') + ".exr");  // 249 of NAME_MAX 255
+  AtomicOutput out(target);
+  EXPECT_EQ(out.tempPath().filename().string().size(), 22u) << out.tempPath();
+  out.write("data", 4);
+  out.commit();
+  EXPECT_EQ(fs::file_size(target), 4u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFile, TemporaryNamesAreUnpredictable) {
+  AtomicOutput a(dir_ / "x.exr"), b(dir_ / "x.exr");
+  // Nothing of the final name or the process id is in them.
+  for (const AtomicOutput* o : {&a, &b}) {
+    const std::string name = o->tempPath().filename().string();
+    EXPECT_EQ(name.find("x.exr"), std::string::npos) << name;
+    EXPECT_EQ(name.find(std::to_string(::getpid())), std::string::npos) << name;
+  }
+  EXPECT_NE(a.tempPath(), b.tempPath());
+}
+
+TEST_F(AtomicFile, SymlinkNamedByTheUserIsFollowedAndKept) {
+  std::ofstream(dir_ / "real.exr") << "old";
+  fs::create_symlink("real.exr", dir_ / "link.exr");
+  {
+    AtomicOutput out(dir_ / "link.exr");
+    out.write("new", 3);
+    out.commit();
+  }
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.exr"));
+  std::ifstream in(dir_ / "real.exr");
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "new");
+}
+
+TEST_F(AtomicFile, NewFileModeIsTheUmasksAndAReplacedFileKeepsItsMode) {
+  const mode_t old = ::umask(027);
+  {
+    AtomicOutput out(dir_ / "new.exr");
+    out.commit();
+  }
+  EXPECT_EQ(fs::status(dir_ / "new.exr").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  fs::permissions(dir_ / "new.exr",
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
+  {
+    AtomicOutput out(dir_ / "new.exr");
+    out.commit();
+  }
+  ::umask(old);
+  EXPECT_EQ(fs::status(dir_ / "new.exr").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
+}
+
+TEST_F(AtomicFile, FailedWriteIsReportedAndNeverPublished) {
+  setWriteFaultForTesting([](const fs::path&) { return ENOSPC; });
+  std::ofstream(dir_ / "x.exr") << "old";
+  try {
+    AtomicOutput out(dir_ / "x.exr");
+    EXPECT_THROW(out.write("new", 3), Error);
+    // Even if the writer swallowed the exception, finish() refuses.
+    EXPECT_THROW(out.commit(), Error);
+  } catch (...) {
+  }
+  setWriteFaultForTesting({});
+  std::ifstream in(dir_ / "x.exr");
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
 TEST_F(AtomicFile, PathWithoutFileNameIsRefused) {

@@ -247,14 +247,33 @@ TEST(SpectralChannels, LayoutAttributes) {
   EXPECT_EQ(image.stringAttributes.at("emissiveUnits"), "W.m^-2.sr^-1");
 }
 
+TEST(ExrIo, UintChannelsRoundTripBitExact) {
+  ScratchDir dir;
+  const std::string path = (dir / "u.exr").string();
+  ExrImage image;
+  image.width = 2;
+  image.height = 2;
+  image.channelNames = {"R"};
+  image.channels = {{0.f, 1.f, 2.f, 3.f}};
+  image.uintChannelNames = {"prisme.resume.kept"};
+  image.uintChannels = {{0u, 1u, 0xffffffffu, 0x7fc00001u}};
+  writeExr(path, image);
+  ExrImage back = readExr(path);
+  EXPECT_EQ(back.channelNames, image.channelNames);
+  EXPECT_EQ(back.uintChannelNames, image.uintChannelNames);
+  EXPECT_EQ(back.uintChannels, image.uintChannels);
+}
+
 TEST(AtomicOutput, TemporaryIsHiddenUniqueAndInTheSameDirectory) {
   ScratchDir dir;
   const fs::path target = dir / "render.exr";
   AtomicOutput a(target);
   AtomicOutput b(target);
   EXPECT_EQ(a.tempPath().parent_path(), target.parent_path());
-  EXPECT_EQ(a.tempPath().filename().string().rfind(".render.exr.tmp-", 0), 0u) << a.tempPath();
+  EXPECT_EQ(a.tempPath().filename().string().rfind(".prisme-", 0), 0u) << a.tempPath();
   EXPECT_NE(a.tempPath(), b.tempPath());
+  // Created exclusively at construction, as a regular file (never through a symlink).
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(a.tempPath())));
 }
 
 TEST(AtomicOutput, FailedWriteLeavesNeitherFinalFileNorTemporary) {
@@ -306,9 +325,10 @@ TEST(AtomicOutput, ErrorsNameThePathAndTheReason) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(missingDir.string()), std::string::npos) << e.what();
   }
-  // Committing when the writer never produced the temporary reports the OS error.
+  // Committing after the temporary vanished reports the OS error with both names.
   const fs::path target = dir / "y.exr";
   AtomicOutput out(target);
+  fs::remove(out.tempPath());
   try {
     out.commit();
     ADD_FAILURE() << "expected an error";

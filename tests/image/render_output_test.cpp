@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "image/atomic_file.h"
 #include "image/png_io.h"
 
 namespace fs = std::filesystem;
@@ -71,6 +73,35 @@ TEST_F(RenderOutput, FailedPngLeavesTheEarlierExrAndPngUntouched) {
   EXPECT_EQ(read("x.exr"), "old exr");
   EXPECT_EQ(read("x.png"), "old png");
   EXPECT_EQ(fileCount(), 2u) << "a temporary was left behind";
+}
+
+// A full disk while the PNG is written (injected through the write seam, since root
+// ignores a read-only directory): neither file is replaced and no temporary stays.
+TEST_F(RenderOutput, WriteFailureOfThePngKeepsEveryOldFileAndNoTemporary) {
+  std::ofstream(dir_ / "x.exr") << "old exr";
+  std::ofstream(dir_ / "x.png") << "old png";
+  setWriteFaultForTesting([](const fs::path& p) { return p.extension() == ".png" ? ENOSPC : 0; });
+  try {
+    writeRenderFiles(path("x.exr"), &exr_, path("x.png"), &png_);
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("No space left"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x.png"), std::string::npos) << e.what();
+  }
+  setWriteFaultForTesting({});
+  EXPECT_EQ(read("x.exr"), "old exr");
+  EXPECT_EQ(read("x.png"), "old png");
+  EXPECT_EQ(fileCount(), 2u) << "a temporary was left behind";
+}
+
+TEST_F(RenderOutput, WriteFailureOfTheExrKeepsEveryOldFileAndNoTemporary) {
+  std::ofstream(dir_ / "x.exr") << "old exr";
+  setWriteFaultForTesting([](const fs::path& p) { return p.extension() == ".exr" ? EIO : 0; });
+  EXPECT_THROW(writeRenderFiles(path("x.exr"), &exr_, path("x.png"), &png_), Error);
+  setWriteFaultForTesting({});
+  EXPECT_EQ(read("x.exr"), "old exr");
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+  EXPECT_EQ(fileCount(), 1u) << "a temporary was left behind";
 }
 
 TEST_F(RenderOutput, SameNameForBothIsRefusedBeforeWriting) {

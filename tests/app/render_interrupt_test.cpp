@@ -1,0 +1,204 @@
+// The real prisme binary interrupted: SIGINT or SIGTERM writes a resumable EXR of the
+// passes done and exits 128 + signal; two signals leave the old file and no temporary;
+// --resume finishes bit-identically to an uninterrupted render; --checkpoint survives a
+// kill.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "image/exr_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scene that takes minutes at its spp, so it is always interrupted.
+const char* kSlowScene = R"({
+  "camera": {"position": [0, 0, -3], "look_at": [0, 0, 0], "fov": 40, "resolution": [48, 32]},
+  "render": {"spp": 1000000, "representation": "rgb", "seed": 3},
+  "materials": {"grey": {"type": "lambert", "kd": 0.5}},
+  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "grey"}],
+  "lights": [{"type": "environment", "radiance": "d65"}]
+})";
+
+struct Child {
+  pid_t pid = -1;
+  FILE* err = nullptr;  // the child's stderr
+};
+
+Child start(const std::vector<std::string>& args) {
+  int pipeFds[2];
+  if (::pipe(pipeFds) != 0) return {};
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipeFds[1], STDERR_FILENO);
+    ::close(pipeFds[0]);
+    ::close(pipeFds[1]);
+    std::vector<char*> argv{const_cast<char*>(PRISME_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(PRISME_BINARY, argv.data());
+    ::_exit(127);
+  }
+  ::close(pipeFds[1]);
+  return {pid, ::fdopen(pipeFds[0], "r")};
+}
+
+// Reads the child's stderr until a line containing `text`; false at end of file.
+bool waitForLine(Child& c, const std::string& text) {
+  char line[4096];
+  while (std::fgets(line, sizeof line, c.err))
+    if (std::string(line).find(text) != std::string::npos) return true;
+  return false;
+}
+
+// Exit status (or 1000 + signal if it died of one); drains stderr first.
+int finish(Child& c) {
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, c.err)) {
+  }
+  std::fclose(c.err);
+  int status = 0;
+  ::waitpid(c.pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+}
+
+class RenderInterrupt : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("prisme_interrupt_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "slow.json") << kSlowScene;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  // Renders the slow scene and sends `signo` once at least a pass is surely done.
+  int interrupted(int signo, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args{"render", path("slow.json"), "-o", path("out.exr"), "--no-png"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Child c = start(args);
+    EXPECT_TRUE(waitForLine(c, "prisme: rendering"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ::kill(c.pid, signo);
+    return finish(c);
+  }
+  fs::path dir_;
+};
+
+TEST_F(RenderInterrupt, SigintWritesAValidResumableExrOfWholePassesAndExits130) {
+  EXPECT_EQ(interrupted(SIGINT), 130);
+  prisme::ExrImage img = prisme::readExr(path("out.exr"));
+  const int spp = std::stoi(img.stringAttributes.at("prisme:spp"));
+  EXPECT_GE(spp, 1);
+  EXPECT_LT(spp, 1000000);
+  EXPECT_EQ(img.stringAttributes.at("prisme:sppTarget"), "1000000");
+  EXPECT_EQ(img.stringAttributes.at("prisme:resumable"), "yes");
+  // Every pixel holds the same number of samples: the unfinished pass was dropped.
+  bool sawKept = false;
+  for (size_t i = 0; i < img.uintChannelNames.size(); ++i)
+    if (img.uintChannelNames[i] == "prisme.resume.kept") {
+      sawKept = true;
+      for (uint32_t k : img.uintChannels[i]) ASSERT_EQ(k, static_cast<uint32_t>(spp));
+    }
+  EXPECT_TRUE(sawKept);
+  EXPECT_EQ(names(), (std::vector<std::string>{"out.exr", "slow.json"})) << "a temporary stayed";
+}
+
+TEST_F(RenderInterrupt, SigtermExits143WithTheExr) {
+  EXPECT_EQ(interrupted(SIGTERM), 143);
+  EXPECT_GE(std::stoi(prisme::readExr(path("out.exr")).stringAttributes.at("prisme:spp")), 1);
+}
+
+// Two different signals cannot merge into one pending signal, so the second is sure to
+// arrive while the first is handled or right after: the abort path.
+TEST_F(RenderInterrupt, SecondSignalAbortsKeepingTheOldFileAndNoTemporary) {
+  std::ofstream(dir_ / "out.exr") << "old render";
+  Child c = start({"render", path("slow.json"), "-o", path("out.exr"), "--no-png"});
+  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  ::kill(c.pid, SIGINT);
+  ::kill(c.pid, SIGTERM);
+  const int status = finish(c);
+  EXPECT_TRUE(status == 130 || status == 143) << status;
+  std::ifstream in(dir_ / "out.exr");
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "old render");
+  EXPECT_EQ(names(), (std::vector<std::string>{"out.exr", "slow.json"})) << "a temporary stayed";
+}
+
+TEST_F(RenderInterrupt, ResumeFinishesBitIdenticalToAnUninterruptedRender) {
+  ASSERT_EQ(interrupted(SIGINT), 130);
+  const int done = std::stoi(prisme::readExr(path("out.exr")).stringAttributes.at("prisme:spp"));
+  const std::string target = std::to_string(done + 3);
+  Child resume = start({"render", path("slow.json"), "--resume", path("out.exr"), "--spp", target,
+                        "-o", path("resumed.exr"), "--no-png", "-q"});
+  ASSERT_EQ(finish(resume), 0);
+  Child whole = start(
+      {"render", path("slow.json"), "--spp", target, "-o", path("whole.exr"), "--no-png", "-q"});
+  ASSERT_EQ(finish(whole), 0);
+  prisme::ExrImage a = prisme::readExr(path("resumed.exr"));
+  prisme::ExrImage b = prisme::readExr(path("whole.exr"));
+  EXPECT_EQ(a.stringAttributes.at("prisme:spp"), target);
+  ASSERT_EQ(a.channelNames, b.channelNames);
+  EXPECT_EQ(a.channels, b.channels) << "resumed render differs from the uninterrupted one";
+  EXPECT_TRUE(a.uintChannels.empty()) << "a finished render carries no resume data";
+}
+
+TEST_F(RenderInterrupt, ResumeWithAnotherSeedOrRepresentationIsRefused) {
+  ASSERT_EQ(interrupted(SIGINT), 130);
+  Child seed = start({"render", path("slow.json"), "--resume", path("out.exr"), "--seed", "4", "-o",
+                      path("x.exr"), "-q"});
+  EXPECT_TRUE(waitForLine(seed, "rendered with seed 3, this render uses seed 4"));
+  EXPECT_EQ(finish(seed), 1);
+  Child repr = start({"render", path("slow.json"), "--resume", path("out.exr"), "--repr", "meyer",
+                      "-o", path("x.exr"), "-q"});
+  EXPECT_TRUE(waitForLine(repr, "it was rendered in rgb, this render is in meyer"));
+  EXPECT_EQ(finish(repr), 1);
+  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+}
+
+TEST_F(RenderInterrupt, CheckpointLeavesAResumableExrWhenTheProcessIsKilled) {
+  Child c = start(
+      {"render", path("slow.json"), "-o", path("out.exr"), "--no-png", "--checkpoint", "0.005"});
+  ASSERT_TRUE(waitForLine(c, "prisme: checkpoint:"));
+  ::kill(c.pid, SIGKILL);
+  EXPECT_EQ(finish(c), 1000 + SIGKILL);
+  prisme::ExrImage img = prisme::readExr(path("out.exr"));
+  EXPECT_EQ(img.stringAttributes.at("prisme:resumable"), "yes");
+  EXPECT_GE(std::stoi(img.stringAttributes.at("prisme:spp")), 1);
+}
+
+TEST_F(RenderInterrupt, DevNullAsOutputStaysADeviceAndTheRenderSucceeds) {
+  std::ofstream(dir_ / "tiny.json") << R"({
+    "camera": {"position": [0, 0, -3], "look_at": [0, 0, 0], "fov": 40, "resolution": [8, 8]},
+    "render": {"spp": 2, "representation": "rgb"},
+    "materials": {"grey": {"type": "lambert", "kd": 0.5}},
+    "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "grey"}],
+    "lights": [{"type": "environment", "radiance": "d65"}]
+  })";
+  Child c = start({"render", path("tiny.json"), "-o", "/dev/null", "-q"});
+  EXPECT_EQ(finish(c), 0);
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status("/dev/null")));
+  EXPECT_FALSE(fs::exists("/dev/null.png"));
+}
+
+}  // namespace
