@@ -42,8 +42,14 @@ FilmSums loadResume(const std::string& resumePath, const SceneDescription& scene
                     const std::string& representation, uint64_t seed, const std::string& digest,
                     int& sppTarget, bool sppGiven) {
   ResumeHeader h;
-  ExrImage image = readExr(resumePath);
-  FilmSums sums = readResumeData(image, resumePath, h);
+  ExrImage image;
+  FilmSums sums;
+  try {
+    image = readExr(resumePath);
+    sums = readResumeData(image, resumePath, h);
+  } catch (const Error& e) {
+    throw Error(std::string("prisme: error: --resume: ") + e.what());
+  }
   const std::string where = "prisme: error: --resume '" + resumePath + "': ";
   if (h.representation != representation)
     throw Error(where + "it was rendered in " + h.representation + ", this render is in " +

@@ -70,8 +70,11 @@ Target resolve(const fs::path& finalPath) {
   const fs::path dir = t.path.parent_path();
   std::error_code ec;
   if (!dir.empty() && !fs::is_directory(dir, ec)) {
-    fail(finalPath, fs::exists(dir, ec) ? "'" + dir.string() + "' is not a directory"
-                                        : "directory '" + dir.string() + "' does not exist");
+    // Built piecewise: `"'" + std::string` trips GCC 12's false -Wrestrict (PR 105329).
+    std::string why = fs::exists(dir, ec) ? "'" : "directory '";
+    why += dir.string();
+    why += fs::exists(dir, ec) ? "' is not a directory" : "' does not exist";
+    fail(finalPath, why);
   }
   return t;
 }

@@ -12,6 +12,14 @@ namespace {
 
 const char* const kPrefix = "prisme.resume.";
 
+// "S<c>", built piecewise: `spectralName(c)` trips GCC 12's false -Wrestrict
+// (PR 105329).
+std::string spectralName(int c) {
+  std::string name = "S";
+  name += std::to_string(c);
+  return name;
+}
+
 void addDoubles(ExrImage& image, const std::string& name, const std::vector<double>& values) {
   std::vector<std::uint32_t> hi(values.size()), lo(values.size());
   for (size_t i = 0; i < values.size(); ++i) {
@@ -65,7 +73,7 @@ void addResumeData(ExrImage& image, const FilmSums& sums, int sppTarget,
   for (int c = 0; c < sums.spectralChannels; ++c) {
     std::vector<double> plane(n);
     for (size_t i = 0; i < n; ++i) plane[i] = sums.spectral[i * sums.spectralChannels + c];
-    addDoubles(image, "S" + std::to_string(c), plane);
+    addDoubles(image, spectralName(c), plane);
   }
   image.uintChannelNames.push_back(std::string(kPrefix) + "kept");
   image.uintChannels.push_back(sums.kept);
@@ -102,7 +110,7 @@ FilmSums readResumeData(const ExrImage& image, const std::string& path, ResumeHe
     for (size_t i = 0; i < plane.size(); ++i) sums.xyz[i][c] = plane[i];
   }
   for (int c = 0; c < sums.spectralChannels; ++c) {
-    std::vector<double> plane = readDoubles(image, "S" + std::to_string(c), path);
+    std::vector<double> plane = readDoubles(image, spectralName(c), path);
     for (size_t i = 0; i < plane.size(); ++i)
       sums.spectral[i * sums.spectralChannels + c] = plane[i];
   }
