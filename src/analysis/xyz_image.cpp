@@ -1,5 +1,7 @@
 #include "analysis/xyz_image.h"
 
+#include <cmath>
+
 #include "core/error.h"
 #include "spectral/colorimetry.h"
 
@@ -43,11 +45,27 @@ XyzImage fromExr(const ExrImage& exr, const std::string& prefix) {
 
 XyzImage readXyzExr(const std::string& path) {
   ExrImage exr = readExr(path);
+  XyzImage image;
   try {
-    return fromExr(exr);
+    image = fromExr(exr);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   }
+  // A colour difference with a NaN is NaN, and statistics that skip it (or a max that
+  // compares false) would report a perfect match: such an image is refused, with a count.
+  size_t bad = 0, first = 0;
+  for (size_t i = 0; i < image.size(); ++i) {
+    const Vec3d& p = image.pixels[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) continue;
+    if (bad++ == 0) first = i;
+  }
+  if (bad > 0)
+    throw Error(path + ": " + std::to_string(bad) + " of " + std::to_string(image.size()) +
+                " pixels are NaN or infinite (the first at x " +
+                std::to_string(first % static_cast<size_t>(image.width)) + ", y " +
+                std::to_string(first / static_cast<size_t>(image.width)) +
+                "); colour differences are undefined there");
+  return image;
 }
 
 void addXyzChannels(ExrImage& exr, const XyzImage& image, const std::string& prefix) {

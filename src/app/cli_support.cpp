@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "core/suggest.h"
 
@@ -34,6 +35,25 @@ CLI::Validator positiveNumber() {
         return {};
       },
       "POSITIVE");
+}
+
+CLI::Validator numberRange(double min, double max) {
+  auto text = [](double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  };
+  std::string expected = "expected a number from " + text(min) + " to " + text(max);
+  return CLI::Validator(
+      [min, max, expected](std::string& input) -> std::string {
+        char* end = nullptr;
+        double v = std::strtod(input.c_str(), &end);
+        if (input.empty() || *end != '\0') return "'" + input + "' is not a number";
+        if (!std::isfinite(v)) return input + " is not a finite number";
+        if (v < min || v > max) return input + " is out of range: " + expected;
+        return {};
+      },
+      "NUMBER in [" + text(min) + ", " + text(max) + "]");
 }
 
 namespace {

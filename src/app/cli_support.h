@@ -13,6 +13,9 @@ namespace prisme::app {
 CLI::Validator intRange(long long min, long long max);
 // A finite number > 0: "--white: -1 is out of range: expected a number greater than 0".
 CLI::Validator positiveNumber();
+// A finite number in [min, max]; "nan", "inf" and 1e999 are refused: "--exposure: nan is not a
+// finite number".
+CLI::Validator numberRange(double min, double max);
 
 // After a failed parse: when an argument was not recognised, a message naming it, the
 // command it was given to, the closest known option or subcommand ("did you mean

@@ -126,7 +126,9 @@ void addRenderCommand(CLI::App& app) {
                   "OpenColorIO config (default: $OCIO, else built in)");
   cmd->add_option("--display", o->display, "OCIO display for the PNG");
   cmd->add_option("--view", o->view, "OCIO view for the PNG");
-  cmd->add_option("--exposure", o->exposure, "exposure in stops for the PNG");
+  // 2^64 already turns every pixel white; beyond +-126 stops the float scale overflows.
+  cmd->add_option("--exposure", o->exposure, "exposure in stops for the PNG")
+      ->check(numberRange(-64.0, 64.0));
   cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
   cmd->callback([o, workingSpace] {
     o->workingSpaceGiven = workingSpace->count() > 0;

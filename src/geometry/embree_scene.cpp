@@ -1,5 +1,7 @@
 #include "geometry/embree_scene.h"
 
+#include <atomic>
+#include <cmath>
 #include <cstring>
 #include <iterator>
 #include <mutex>
@@ -28,6 +30,13 @@ RTCRay toEmbreeRay(const Ray& ray) {
           /*id*/ 0, /*flags*/ 0};
 }
 
+// What Embree asserts on in debug builds (RTCRay::valid) and may crash on otherwise: a ray
+// with a NaN or infinite origin or direction, or an empty or NaN interval.
+bool traceable(const Ray& ray) {
+  return isFinite(ray.origin) && isFinite(ray.direction) && ray.tMin >= 0.0f &&
+         !(ray.tMax < ray.tMin) && !std::isnan(ray.tMax);
+}
+
 // A tangent for surfaces whose parameterisation gives none (degenerate uvs, poles).
 Vec3 fallbackTangent(const Vec3& n) {
   return Frame(n).s;
@@ -45,6 +54,7 @@ struct EmbreeScene::State {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<Shape> shapes;
+  std::atomic<uint64_t> untraceableRays{0};
   std::mutex errorMutex;
   std::string firstError;  // recorded by the callback, thrown by check()
 
@@ -158,6 +168,12 @@ void EmbreeScene::commit() {
 }
 
 bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
+  // Never handed to Embree: counted and reported as a miss. Integrators turn the sample that
+  // traced it into a non-finite sample, which the render loop drops and counts.
+  if (!traceable(ray)) {
+    s_->untraceableRays.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -172,6 +188,11 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {
+  // A shadow ray that cannot be traced carries no light: treated as blocked.
+  if (!traceable(ray)) {
+    s_->untraceableRays.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay r = toEmbreeRay(ray);
@@ -250,6 +271,10 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray
   if (!(std::abs(det) > 1e-20f) || !isFinite(si.dpdu) || glm::dot(si.dpdu, si.dpdu) == 0.0f)
     si.dpdu = fallbackTangent(si.ng);
   return si;
+}
+
+uint64_t EmbreeScene::untraceableRays() const {
+  return s_->untraceableRays.load(std::memory_order_relaxed);
 }
 
 RTCScene EmbreeScene::handle() const {

@@ -56,8 +56,12 @@ class EmbreeScene {
   // Builds the BVH (robust traversal, high build quality). Call again after adding shapes.
   void commit();
 
+  // A ray with a non-finite origin or direction (or a NaN interval) is not given to Embree,
+  // which would abort on it: intersect() reports a miss, occluded() a blocked ray, and both
+  // count it (untraceableRays).
   bool intersect(const Ray& ray, Hit& hit) const;  // closest hit in [tMin, tMax]
   bool occluded(const Ray& ray) const;             // any hit in [tMin, tMax]
+  uint64_t untraceableRays() const;                // so far, over all threads
   // withTangents = false skips the uv and dpdu computation of meshes (dpdu is then an
   // arbitrary tangent): for isotropic, untextured shading, which is most hits.
   SurfaceInteraction interaction(const Ray& ray, const Hit& hit, bool withTangents = true) const;

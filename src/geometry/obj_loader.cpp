@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "geometry/polygon_triangulation.h"
 
 namespace prisme {
 
@@ -82,6 +83,10 @@ class ObjValidator {
     }
   }
 
+  // Corners per face in file order: tinyobjloader stores the count of an untriangulated face
+  // in an unsigned char, which wraps for faces of more than 255 corners.
+  const std::vector<uint32_t>& faceCorners() const { return faceCorners_; }
+
  private:
   [[noreturn]] void fail(int column, const std::string& message) const {
     throw Error(SourceLocation{file_, lineNo_, column}, message, raw_);
@@ -101,9 +106,10 @@ class ObjValidator {
     }
   }
 
-  void face(const std::vector<Token>& tok) const {
+  void face(const std::vector<Token>& tok) {
     if (tok.size() < 4)
       fail(0, "a face needs at least 3 vertices, found " + std::to_string(tok.size() - 1));
+    faceCorners_.push_back(static_cast<uint32_t>(tok.size() - 1));
     for (size_t i = 1; i < tok.size(); ++i) {
       std::string_view ref = tok[i].text;
       int column = tok[i].column;
@@ -144,9 +150,10 @@ class ObjValidator {
   std::string_view raw_;
   int lineNo_ = 0;
   long counts_[3] = {0, 0, 0};  // v, vt, vn
+  std::vector<uint32_t> faceCorners_;
 };
 
-void validateObj(const std::string& text, const std::string& file) {
+std::vector<uint32_t> validateObj(const std::string& text, const std::string& file) {
   ObjValidator validator(file);
   int lineNo = 1;
   for (size_t start = 0; start <= text.size(); ++lineNo) {
@@ -158,6 +165,7 @@ void validateObj(const std::string& text, const std::string& file) {
     if (nl == std::string::npos) break;
     start = nl + 1;
   }
+  return validator.faceCorners();
 }
 
 struct CornerKey {
@@ -174,36 +182,55 @@ struct CornerHash {
 };
 
 TriangleMesh buildMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
-                       const std::string& file) {
+                       const std::vector<uint32_t>& faceCorners, const std::string& file) {
   TriangleMesh mesh;
   mesh.name = std::filesystem::path(file).stem().string();
   std::unordered_map<CornerKey, uint32_t, CornerHash> vertexOf;
   std::vector<int> objPosition, objNormal;  // per output vertex; -1 = none
   bool anyUv = false;
+  auto vertex = [&](const tinyobj::index_t& c) {
+    CornerKey key{c.vertex_index, c.normal_index, c.texcoord_index};
+    auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
+    if (inserted) {
+      const float* p = &attrib.vertices[3 * size_t(c.vertex_index)];
+      mesh.positions.emplace_back(p[0], p[1], p[2]);
+      Vec2 uv(0.0f);
+      if (c.texcoord_index >= 0) {
+        uv = Vec2(attrib.texcoords[2 * size_t(c.texcoord_index)],
+                  attrib.texcoords[2 * size_t(c.texcoord_index) + 1]);
+        anyUv = true;
+      }
+      mesh.uvs.push_back(uv);
+      objPosition.push_back(c.vertex_index);
+      objNormal.push_back(c.normal_index);
+    }
+    return it->second;
+  };
+  // Faces as the file gives them (tinyobjloader's own triangulation is a fan, wrong for
+  // non-convex polygons, and slow for long ones): ear clipping in the face's plane.
+  std::vector<Vec3> polygon;
+  size_t face = 0;
   for (const tinyobj::shape_t& shape : shapes) {
     const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
-    for (size_t i = 0; i + 2 < idx.size(); i += 3) {
-      glm::uvec3 tri;
-      for (int k = 0; k < 3; ++k) {
-        const tinyobj::index_t& c = idx[i + k];
-        CornerKey key{c.vertex_index, c.normal_index, c.texcoord_index};
-        auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
-        if (inserted) {
-          const float* p = &attrib.vertices[3 * size_t(c.vertex_index)];
-          mesh.positions.emplace_back(p[0], p[1], p[2]);
-          Vec2 uv(0.0f);
-          if (c.texcoord_index >= 0) {
-            uv = Vec2(attrib.texcoords[2 * size_t(c.texcoord_index)],
-                      attrib.texcoords[2 * size_t(c.texcoord_index) + 1]);
-            anyUv = true;
-          }
-          mesh.uvs.push_back(uv);
-          objPosition.push_back(c.vertex_index);
-          objNormal.push_back(c.normal_index);
+    size_t offset = 0;
+    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face) {
+      size_t count = face < faceCorners.size() ? faceCorners[face] : 0;
+      if (count % 256 != shape.mesh.num_face_vertices[f] || offset + count > idx.size())
+        throw Error(SourceLocation{file}, "faces as read by tinyobjloader do not match the file");
+      if (count == 3) {
+        mesh.indices.emplace_back(vertex(idx[offset]), vertex(idx[offset + 1]),
+                                  vertex(idx[offset + 2]));
+      } else {
+        polygon.clear();
+        for (size_t k = 0; k < count; ++k) {
+          const float* p = &attrib.vertices[3 * size_t(idx[offset + k].vertex_index)];
+          polygon.emplace_back(p[0], p[1], p[2]);
         }
-        tri[k] = it->second;
+        for (const auto& t : triangulatePolygon(polygon))
+          mesh.indices.emplace_back(vertex(idx[offset + t[0]]), vertex(idx[offset + t[1]]),
+                                    vertex(idx[offset + t[2]]));
       }
-      mesh.indices.push_back(tri);
+      offset += count;
     }
   }
   if (mesh.indices.empty()) throw Error(SourceLocation{file}, "the OBJ file has no faces");
@@ -247,14 +274,14 @@ TriangleMesh buildMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyob
 }  // namespace
 
 TriangleMesh parseObj(const std::string& text, const std::string& fileName) {
-  validateObj(text, fileName);
+  std::vector<uint32_t> faceCorners = validateObj(text, fileName);
   tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
+  config.triangulate = false;  // buildMesh triangulates, correctly for non-convex faces
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   if (!reader.ParseFromString(text, "", config))
     throw Error(SourceLocation{fileName}, "tinyobjloader: " + reader.Error());
-  return buildMesh(reader.GetAttrib(), reader.GetShapes(), fileName);
+  return buildMesh(reader.GetAttrib(), reader.GetShapes(), faceCorners, fileName);
 }
 
 TriangleMesh loadObj(const std::string& path) {

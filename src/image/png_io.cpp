@@ -6,8 +6,11 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <string>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "image/atomic_file.h"
 
 namespace prisme {
@@ -65,6 +68,15 @@ bool writeStream(std::FILE* file, const std::uint8_t* rgb, int w, int h,
   return true;
 }
 
+// Outside readStream, which holds a setjmp and so must not create objects with destructors.
+bool decodeBufferFits(png_uint_32 w, png_uint_32 h, PngErrorContext& context) {
+  std::optional<std::string> why = exceedsMemory(
+      saturatingBytes(saturatingBytes(w, h), 3),
+      "its header's " + std::to_string(w) + "x" + std::to_string(h) + " pixels", "decoding");
+  if (why) std::snprintf(context.message, sizeof context.message, "%s", why->c_str());
+  return !why;
+}
+
 bool readStream(std::FILE* file, std::vector<std::uint8_t>& pixels, png_uint_32& w, png_uint_32& h,
                 std::map<std::string, std::string>* text, PngErrorContext& context) {
   png_structp png =
@@ -94,6 +106,11 @@ bool readStream(std::FILE* file, std::vector<std::uint8_t>& pixels, png_uint_32&
   h = png_get_image_height(png, info);
   if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) {
     png_error(png, "unsupported pixel format after conversion to 8-bit RGB");
+  }
+  // The header alone can ask for 2^31 x 2^31 pixels: refused before the buffer is allocated.
+  if (!decodeBufferFits(w, h, context)) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
   }
   const std::size_t stride = static_cast<std::size_t>(w) * 3;
   pixels.assign(stride * h, 0);

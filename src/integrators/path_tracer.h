@@ -4,6 +4,7 @@
 // maximum depth (Veach 1997; pbrt-v4's PathIntegrator follows the same structure).
 // One path per call, for one set of wavelengths; the image loop lives in render_loop.h.
 #include <cstdint>
+#include <limits>
 
 #include <vector>
 #include "core/frame.h"
@@ -62,6 +63,10 @@ class PathTracer {
     Vec3 prevP(0.0f);
     ++stats.cameraRays;
     for (int depth = 0;; ++depth) {
+      // A NaN direction from a sampling routine: EmbreeScene refuses to trace it, and the
+      // sample is returned non-finite so that the render loop drops and counts it.
+      if (!isFinite(ray.origin) || !isFinite(ray.direction))
+        return Spectrum(std::numeric_limits<float>::quiet_NaN());
       Hit hit;
       if (!embree.intersect(ray, hit)) {
         if (s_.environment >= 0) {

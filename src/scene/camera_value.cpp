@@ -1,9 +1,11 @@
 #include "scene/camera_value.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
+#include "core/memory_budget.h"
 #include "scene/json_reader.h"
 #include "scene/transform_value.h"
 #include "spectral/representation_dispatch.h"
@@ -43,6 +45,15 @@ void parseResolution(const json::Value& v, CameraDescription& camera) {
   }
   camera.width = size[0];
   camera.height = size[1];
+  // Per pixel the film accumulates XYZ in double precision (24 bytes) and the outputs hold
+  // RGBA floats for the EXR, the display image and its 8-bit copy (16 + 12 + 3 bytes).
+  constexpr uint64_t kBytesPerPixel = 24 + 16 + 12 + 3;
+  uint64_t pixels = static_cast<uint64_t>(size[0]) * static_cast<uint64_t>(size[1]);
+  if (auto why =
+          exceedsMemory(saturatingBytes(pixels, kBytesPerPixel),
+                        "resolution " + std::to_string(size[0]) + "x" + std::to_string(size[1]),
+                        "the film and its output images"))
+    throw v.error(*why);
 }
 
 }  // namespace
@@ -50,29 +61,38 @@ void parseResolution(const json::Value& v, CameraDescription& camera) {
 CameraDescription parseCamera(const json::Value& value) {
   json::ObjectReader r(value, "camera");
   CameraDescription camera;
-  camera.position = r.vec3("position", camera.position);
+  camera.position = r.point("position", camera.position);
 
   const json::Value* lookAt = r.optional("look_at");
   const json::Value* direction = r.optional("direction");
   if (lookAt && direction)
     throw value.keyError("direction", "give the camera either 'look_at' or 'direction', not both");
   if (lookAt) {
-    camera.lookAt = r.vec3("look_at", camera.lookAt);
+    camera.lookAt = r.point("look_at", camera.lookAt);
     if (camera.lookAt == camera.position)
       throw lookAt->error(
           "the camera looks at its own position: 'look_at' must differ from "
           "'position'");
   } else {
-    Vec3 d = r.vec3("direction", Vec3(0.0f, 0.0f, 1.0f));
-    if (!(glm::length(d) > 0.0f)) throw direction->error("camera direction must not be zero");
-    camera.lookAt = camera.position + glm::normalize(d);
+    Vec3 d = r.direction("direction", Vec3(0.0f, 0.0f, 1.0f));
+    // One unit ahead would round back onto a position far from the origin (1e12 + 1 == 1e12
+    // in float), so the point looked at is as far ahead as the position is from the origin.
+    float reach = std::max({1.0f, std::abs(camera.position.x), std::abs(camera.position.y),
+                            std::abs(camera.position.z)});
+    camera.lookAt = camera.position + reach * d;
   }
 
-  camera.up = r.vec3("up", camera.up);
+  const json::Value* up = r.optional("up");
+  if (up) camera.up = r.direction("up", camera.up);
+  // What the Camera will compute, in the same float arithmetic: a view direction or a right
+  // vector that is not finite would reach Embree as a NaN ray.
   Vec3 view = glm::normalize(camera.lookAt - camera.position);
-  if (!(glm::length(camera.up) > 0.0f) ||
-      glm::length(glm::cross(view, glm::normalize(camera.up))) < 1e-3f)
-    throw(value.find("up") ? *value.find("up") : value)
+  Vec3 right = glm::cross(view, glm::normalize(camera.up));
+  if (!isFinite(view))
+    throw(lookAt ? *lookAt : value)
+        .error("the camera's view direction is not finite in single precision");
+  if (!(glm::length(right) >= 1e-3f))
+    throw(up ? *up : value)
         .error("the camera 'up' vector must be non-zero and not parallel to the view direction");
 
   const json::Value* fov = r.optional("fov");

@@ -4,6 +4,8 @@
 
 #include <charconv>
 #include <cstdint>
+#include <string>
+#include <unordered_map>
 
 namespace prisme::json {
 namespace {
@@ -253,9 +255,12 @@ class Parser {
     advance();
     skipSpace();
     if (peek() == close) return advance();
+    // Keys seen so far with the index of their member, for the duplicate check: a linear
+    // search per key would make an object of 60,000 materials take minutes.
+    std::unordered_map<std::string, size_t> keys;
     for (;;) {
       Value& element =
-          isObject ? parseKey(v, open) : std::get<std::vector<Value>>(v.data_).emplace_back();
+          isObject ? parseKey(v, open, keys) : std::get<std::vector<Value>>(v.data_).emplace_back();
       parseValue(element, depth + 1);
       skipSpace();
       if (peek() == close) return advance();
@@ -270,14 +275,18 @@ class Parser {
   }
 
   // Parses `"key":` and returns the member's value, still to be filled.
-  Value& parseKey(Value& object, const Cursor& open) {
+  Value& parseKey(Value& object, const Cursor& open,
+                  std::unordered_map<std::string, size_t>& keys) {
     if (peek() != '"') expected("a key in double quotes", &open);
     Cursor keyAt = cur_;
     Member member{parseString(), keyAt.line, keyAt.column, {}};
-    if (const Member* first = object.findMember(member.key))
+    auto& members = std::get<std::vector<Member>>(object.data_);
+    if (auto [it, inserted] = keys.try_emplace(member.key, members.size()); !inserted) {
+      const Member& first = members[it->second];
       fail(keyAt, "duplicate key '" + member.key + "'; first defined at line " +
-                      std::to_string(first->keyLine) + ", column " +
-                      std::to_string(first->keyColumn));
+                      std::to_string(first.keyLine) + ", column " +
+                      std::to_string(first.keyColumn));
+    }
     skipSpace();
     if (peek() != ':') expected("':' after key '" + member.key + "'");
     advance();

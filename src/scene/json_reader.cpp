@@ -214,6 +214,59 @@ Vec3 ObjectReader::vec3(std::string_view key, Vec3 fallback) {
   return result;
 }
 
+namespace {
+
+// The three numbers of `v`, checked for shape and type only.
+Vec3d threeNumbers(const Value& v, std::string_view what) {
+  if (!v.isArray() || v.size() != 3)
+    throw v.error(
+        "expected an array of 3 numbers for '" + std::string(what) + "', found " +
+        (v.isArray() ? "an array of " + std::to_string(v.size()) + " elements" : foundText(v)));
+  Vec3d result;
+  for (int i = 0; i < 3; ++i) {
+    const Value& e = v[i];
+    if (!e.isNumber())
+      throw mismatch(e, "a number", std::string(what) + "[" + std::to_string(i) + "]");
+    result[i] = e.asNumber();
+  }
+  return result;
+}
+
+}  // namespace
+
+Vec3 pointValue(const Value& v, std::string_view what) {
+  Vec3d p = threeNumbers(v, what);
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(p[i]) <= kMaxCoordinate))
+      throw v[i].error("coordinate " + formatNumber(p[i]) + " of '" + std::string(what) +
+                       "' is beyond +-" + formatNumber(kMaxCoordinate) +
+                       ", the largest coordinate whose distances and products stay finite in "
+                       "single precision (scale the scene down)");
+  return Vec3(p);
+}
+
+Vec3 unitDirectionValue(const Value& v, std::string_view what) {
+  Vec3d d = threeNumbers(v, what);
+  // Scaled by the largest component first, so that the squared length cannot overflow even in
+  // double precision (components up to 1.8e308 are valid JSON numbers).
+  double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!(largest > 0.0) || !std::isfinite(largest))
+    throw v.error("'" + std::string(what) + "' must be a non-zero direction");
+  d /= largest;
+  Vec3 unit(d / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
+  return unit;
+}
+
+Vec3 ObjectReader::point(std::string_view key, Vec3 fallback) {
+  const Value* v = optional(key);
+  return v ? pointValue(*v, key) : fallback;
+}
+
+Vec3 ObjectReader::direction(std::string_view key, Vec3 fallback) {
+  const Value* v = optional(key);
+  return v ? unitDirectionValue(*v, key) : fallback;
+}
+
 void ObjectReader::finish() const {
   for (const Member& m : object_.members()) {
     if (std::find(allowed_.begin(), allowed_.end(), m.key) != allowed_.end()) continue;

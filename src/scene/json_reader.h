@@ -19,6 +19,20 @@
 
 namespace prisme::json {
 
+// The largest coordinate a scene may place anything at. Validating each number as a float is
+// not enough: Embree's ray-triangle test multiplies three coordinate differences (a triple
+// product), the camera and the lights subtract and square them, and any of these overflowing
+// to Inf aborts the renderer or silently loses a light. (2 * 1e12)^3 = 8e36 still fits a float
+// (FLT_MAX = 3.4e38), with room for the sums around it.
+inline constexpr double kMaxCoordinate = 1e12;
+
+// `v` as a point: 3 numbers, each within +-kMaxCoordinate. `what` names it in messages.
+Vec3 pointValue(const Value& v, std::string_view what);
+// `v` as a direction, normalised in double precision before it becomes a float (components
+// of 1e38 are a valid direction whose float squared length would be Inf); refuses a zero or
+// non-finite vector. The result has unit length in float.
+Vec3 unitDirectionValue(const Value& v, std::string_view what);
+
 class ObjectReader {
  public:
   // `what` names the object in messages: "camera", "material 'glass'". Throws unless
@@ -43,6 +57,9 @@ class ObjectReader {
   int integer(std::string_view key, int fallback, int min, int max);
   // The value must be an array of 3 numbers that fit a float.
   Vec3 vec3(std::string_view key, Vec3 fallback);
+  // pointValue and unitDirectionValue of the member `key`, or the fallback when absent.
+  Vec3 point(std::string_view key, Vec3 fallback);
+  Vec3 direction(std::string_view key, Vec3 fallback);
 
   // Throws at the first member (in file order) whose key was never asked for.
   void finish() const;

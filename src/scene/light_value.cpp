@@ -26,11 +26,10 @@ CurvePtr scaledSpectrum(json::ObjectReader& r, const char* key) {
   return scale == 1.0 ? curve : std::make_shared<ScaledCurve>(curve, scale);
 }
 
+// Normalised in double precision: a direction such as [1e38, 1e38, 0] is valid, and
+// normalising it in float would give NaN and a light that silently vanishes.
 Vec3 unitDirection(json::ObjectReader& r, const char* key) {
-  Vec3 d = r.vec3(key, Vec3(0.0f));
-  if (!(glm::length(d) > 0.0f))
-    throw r.object().find(key)->error(std::string("'") + key + "' must not be zero");
-  return glm::normalize(d);
+  return r.direction(key, Vec3(0.0f));
 }
 
 double angle(json::ObjectReader& r, const char* key, double fallback, double max) {
@@ -50,7 +49,7 @@ void parseSpot(json::ObjectReader& r, LightDescription& light) {
   if (!lookAt && !direction)
     throw v.error("a spot light needs 'look_at' or 'direction' to know where it points");
   if (lookAt) {
-    Vec3 target = r.vec3("look_at", Vec3(0.0f));
+    Vec3 target = r.point("look_at", Vec3(0.0f));
     if (target == light.position) throw lookAt->error("the spot light looks at its own position");
     light.direction = glm::normalize(target - light.position);
   } else {
@@ -96,7 +95,7 @@ LightDescription parseLight(const json::Value& value, size_t index) {
   if (type == "point" || type == "spot") {
     light.kind = type == "point" ? LightDescription::Kind::Point : LightDescription::Kind::Spot;
     r.required("position");
-    light.position = r.vec3("position", Vec3(0.0f));
+    light.position = r.point("position", Vec3(0.0f));
     light.spectrum = scaledSpectrum(r, "intensity");
     if (light.kind == LightDescription::Kind::Spot) parseSpot(r, light);
   } else if (type == "directional") {

@@ -8,11 +8,14 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <string_view>
 #include <system_error>
+#include <unordered_map>
 
 #include "core/suggest.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
+#include "spectral/curve_checks.h"
 #include "spectral/dispersion.h"
 #include "spectral/parametric_reradiation.h"
 #include "spectral/spectrum_library.h"
@@ -26,6 +29,9 @@ namespace {
 constexpr double kMaxRoughness = 10.0;
 // What a microfacet or Ward material gets without "roughness": a clearly glossy lobe.
 constexpr double kDefaultRoughness = 0.1;
+// The renderer flattens a mix into its leaves recursively and refuses to go deeper than this
+// (materials/material.h); refused here, at the mix, with its location.
+constexpr int kMaxMixNesting = 16;
 
 const char* const kTypes =
     "lambert, phong, phong_classic, blinn_phong, mirror, dielectric, conductor, cook_torrance, "
@@ -89,8 +95,11 @@ CurvePtr reflectance(json::ObjectReader& r, const char* key, bool required,
 // representation samples bounds the albedo by 1.
 void checkEnergy(const std::string& type, const SpectralCurve& kd, const SpectralCurve& ks,
                  const json::Value& at) {
+  // The sum of two piecewise-linear curves is linear between the knots of either.
+  std::vector<double> where = checkWavelengths(kd), ksWhere = checkWavelengths(ks);
+  where.insert(where.end(), ksWhere.begin(), ksWhere.end());
   double worst = -1.0, worstNm = 0.0;
-  for (double nm = kLambdaMinUv; nm <= kLambdaMax; nm += 1.0) {
+  for (double nm : where) {
     double sum = kd.eval(nm) + ks.eval(nm);
     if (sum > worst) worst = sum, worstNm = nm;
   }
@@ -134,10 +143,27 @@ bool signOk(double x, Sign sign) {
   return std::isfinite(x) && (sign == Sign::Positive ? x > 0.0 : x >= 0.0);
 }
 
-void checkSign(const SpectralCurve& curve, const json::Value& at, const char* key, Sign sign) {
-  for (double nm = kLambdaMinUv; nm <= kLambdaMax; nm += 1.0) {
+// The renderer computes with the index as a float, and the Fresnel and Snell formulas use
+// η², 1/η² (seen from inside) and k²: each must be finite and 1/η² must not underflow, or a
+// valid-looking index (1e20) turns into NaN directions that reach Embree.
+bool fitsFloatArithmetic(double x) {
+  float f = static_cast<float>(x);
+  if (f == 0.0f) return true;  // k = 0; a zero eta is refused as non-positive
+  float inverse = 1.0f / f;
+  return std::isfinite(f * f) && inverse * inverse >= FLT_MIN;
+}
+
+void checkSign(const SpectralCurve& curve, const json::Value& at, const char* key, Sign sign,
+               double extraNm = -1.0) {
+  std::vector<double> where = checkWavelengths(curve);
+  if (extraNm >= kLambdaMinUv && extraNm <= kLambdaMax) where.push_back(extraNm);
+  for (double nm : where) {
     double x = curve.eval(nm);
     if (!signOk(x, sign)) throw signError(at, key, sign, x, nm);
+    if (!fitsFloatArithmetic(x))
+      throw at.error(std::string(key) + " " + formatNumber(x) + " at " + formatNumber(nm) +
+                     " nm is out of range: its square or inverse square does not fit a float "
+                     "(indices of real materials are below 100)");
   }
 }
 
@@ -185,7 +211,8 @@ CurvePtr cauchy(const json::Value& object) {
   std::vector<double> a =
       finiteNumbers(c, 2, 3, "[A, B] or [A, B, C] (n = A + B/λ² + C/λ⁴, λ in µm)");
   CurvePtr curve = std::make_shared<CauchyCurve>(a[0], a[1], a.size() > 2 ? a[2] : 0.0);
-  checkSign(*curve, c, "eta", Sign::Positive);
+  // A Cauchy curve with B and C of opposite signs turns once, possibly between grid points.
+  checkSign(*curve, c, "eta", Sign::Positive, cauchyExtremumNm(a[1], a.size() > 2 ? a[2] : 0.0));
   return curve;
 }
 
@@ -205,7 +232,10 @@ CurvePtr sellmeier(const json::Value& object) {
                         " must be >= 0: it is the square of a resonance wavelength in µm");
   // SellmeierCurve clamps n² to keep its square root real; a resonance inside the band would
   // thus pass as a tiny index instead of an error, so n² is checked here unclamped.
-  for (double nm = kLambdaMinUv; nm <= kLambdaMax; nm += 1.0) {
+  // A 0.1 nm grid: n² changes sign only across a resonance, where it runs off to +-Inf within
+  // a few tenths of a nm of √Cᵢ.
+  for (int step = 0; step <= 5300; ++step) {
+    double nm = kLambdaMinUv + 0.1 * step;
     double l2 = sqr(nm * 1e-3), n2 = 1.0;
     for (size_t i = 0; i < 3; ++i) n2 += b[i] * l2 / (l2 - c[i]);
     if (!(n2 > 0.0) || !std::isfinite(n2))
@@ -213,8 +243,10 @@ CurvePtr sellmeier(const json::Value& object) {
                     formatNumber(nm) +
                     " nm (a resonance, some √Cᵢ, lies in or next to 300-830 nm)");
   }
-  return std::make_shared<SellmeierCurve>(std::array<double, 3>{b[0], b[1], b[2]},
-                                          std::array<double, 3>{c[0], c[1], c[2]});
+  CurvePtr curve = std::make_shared<SellmeierCurve>(std::array<double, 3>{b[0], b[1], b[2]},
+                                                    std::array<double, 3>{c[0], c[1], c[2]});
+  checkSign(*curve, s, "eta", Sign::Positive);
+  return curve;
 }
 
 // A dielectric's eta: a glass preset, a dispersion law, or any SPECTRUM.
@@ -586,6 +618,10 @@ std::vector<MaterialDescription> parseMaterials(const json::Value& materials) {
     for (const MaterialDescription& m : result) list += (list.empty() ? "" : ", ") + m.name;
     return list;
   };
+  // Names to indices once, so that resolving the references of many mixes is linear.
+  std::unordered_map<std::string_view, size_t> indexOf;
+  indexOf.reserve(result.size());
+  for (size_t j = 0; j < result.size(); ++j) indexOf.emplace(result[j].name, j);
   // Where each mix's references are, to point at the one that is wrong.
   std::vector<std::array<const json::Value*, 2>> refs(result.size(), {nullptr, nullptr});
   for (size_t i = 0; i < result.size(); ++i) {
@@ -594,42 +630,70 @@ std::vector<MaterialDescription> parseMaterials(const json::Value& materials) {
     for (size_t slot = 0; slot < 2; ++slot) {
       const json::Value& ref = names[slot];
       refs[i][slot] = &ref;
-      int index = -1;
-      for (size_t j = 0; j < result.size(); ++j)
-        if (result[j].name == ref.asString()) index = static_cast<int>(j);
-      if (index < 0)
+      auto found = indexOf.find(ref.asString());
+      if (found == indexOf.end())
         throw ref.error("unknown material '" + ref.asString() + "' in mix '" + result[i].name +
                         "'; defined materials: " + defined());
-      if (static_cast<size_t>(index) == i)
-        throw ref.error("mix '" + result[i].name + "' refers to itself");
-      (slot == 0 ? result[i].mixA : result[i].mixB) = index;
+      if (found->second == i) throw ref.error("mix '" + result[i].name + "' refers to itself");
+      (slot == 0 ? result[i].mixA : result[i].mixB) = static_cast<int>(found->second);
     }
   }
-  // A cycle through several mixes would make the renderer recurse forever: depth-first
-  // search, reporting the reference that closes the cycle along with the whole loop.
+  // A cycle through several mixes would make the renderer recurse forever, and a chain deeper
+  // than the renderer flattens is refused there without a location: depth-first search,
+  // reporting the reference that closes a cycle along with the whole loop. Iterative, with
+  // its own stack, since a chain of 30,000 mixes would overflow the call stack.
   enum class Mark { New, Open, Done };
   std::vector<Mark> mark(result.size(), Mark::New);
-  std::vector<size_t> path;
-  auto visit = [&](auto&& self, size_t i) -> void {
-    mark[i] = Mark::Open;
-    path.push_back(i);
-    for (size_t slot = 0; slot < 2; ++slot) {
-      size_t j = static_cast<size_t>(slot == 0 ? result[i].mixA : result[i].mixB);
-      if (result[j].type != MaterialType::Mix || mark[j] == Mark::Done) continue;
+  std::vector<int> levels(result.size(), 0);  // mixes nested inside, counting itself
+  struct Frame {
+    size_t material, slot;
+  };
+  std::vector<Frame> stack;
+  auto child = [&](size_t i, size_t slot) {
+    return static_cast<size_t>(slot == 0 ? result[i].mixA : result[i].mixB);
+  };
+  for (size_t root = 0; root < result.size(); ++root) {
+    if (result[root].type != MaterialType::Mix || mark[root] != Mark::New) continue;
+    mark[root] = Mark::Open;
+    stack.push_back({root, 0});
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      size_t i = top.material;
+      if (top.slot == 2) {
+        int deepest = 0;
+        for (size_t slot = 0; slot < 2; ++slot) deepest = std::max(deepest, levels[child(i, slot)]);
+        levels[i] = deepest + 1;
+        mark[i] = Mark::Done;
+        stack.pop_back();
+        if (levels[i] > kMaxMixNesting) {
+          const json::Value& at =
+              stack.empty() ? *values[i] : *refs[stack.back().material][stack.back().slot];
+          throw at.error("mix '" + result[i].name + "' nests " + std::to_string(levels[i]) +
+                         " mixes inside one another; at most " + std::to_string(kMaxMixNesting) +
+                         " are supported");
+        }
+        if (!stack.empty()) ++stack.back().slot;
+        continue;
+      }
+      size_t j = child(i, top.slot);
+      if (result[j].type != MaterialType::Mix || mark[j] == Mark::Done) {
+        ++top.slot;
+        continue;
+      }
       if (mark[j] == Mark::Open) {
         std::string loop;
-        for (auto it = std::find(path.begin(), path.end(), j); it != path.end(); ++it)
-          loop += "'" + result[*it].name + "' -> ";
-        throw refs[i][slot]->error("mix '" + result[i].name + "' contains itself: " + loop + "'" +
-                                   result[j].name + "'; a mix may contain other mixes, not a loop");
+        auto first = std::find_if(stack.begin(), stack.end(),
+                                  [j](const Frame& f) { return f.material == j; });
+        for (auto it = first; it != stack.end(); ++it)
+          loop += "'" + result[it->material].name + "' -> ";
+        throw refs[i][top.slot]->error("mix '" + result[i].name + "' contains itself: " + loop +
+                                       "'" + result[j].name +
+                                       "'; a mix may contain other mixes, not a loop");
       }
-      self(self, j);
+      mark[j] = Mark::Open;
+      stack.push_back({j, 0});
     }
-    path.pop_back();
-    mark[i] = Mark::Done;
-  };
-  for (size_t i = 0; i < result.size(); ++i)
-    if (result[i].type == MaterialType::Mix && mark[i] == Mark::New) visit(visit, i);
+  }
   return result;
 }
 

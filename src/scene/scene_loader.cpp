@@ -36,12 +36,26 @@ SceneDescription build(const json::Document& doc) {
   if (render) scene.render = parseRender(*render);
   // Materials before shapes: shapes name them.
   if (materials) scene.materials = parseMaterials(*materials);
-  if (shapes)
+  if (shapes) {
+    MaterialLookup lookup = materialLookup(scene.materials);
     for (size_t i = 0; i < shapes->items().size(); ++i)
-      scene.shapes.push_back(parseShape((*shapes)[i], i, scene.materials));
-  if (lights)
-    for (size_t i = 0; i < lights->items().size(); ++i)
+      scene.shapes.push_back(parseShape((*shapes)[i], i, scene.materials, lookup));
+  }
+  if (lights) {
+    const json::Value* environment = nullptr;
+    for (size_t i = 0; i < lights->items().size(); ++i) {
       scene.lights.push_back(parseLight((*lights)[i], i));
+      // The renderer has one environment (pbrt-v4 and Mitsuba allow one too); a second would
+      // silently replace the first. Two constant environments are one with the summed radiance.
+      if (scene.lights.back().kind != LightDescription::Kind::Environment) continue;
+      if (environment)
+        throw(*lights)[i].error(
+            "a second environment light; a scene has at most one (the first is at line " +
+            std::to_string(environment->line()) +
+            "): give one environment whose radiance is the sum");
+      environment = &(*lights)[i];
+    }
+  }
 
   for (const ShapeDescription& s : scene.shapes)
     if (s.emission && hasUvPower(*s.emission->radiance)) scene.hasUvLight = true;

@@ -1,5 +1,6 @@
 #include "scene/shape_value.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
@@ -29,7 +30,7 @@ std::vector<Vec3> parseVec3List(const json::Value& list, const std::string& what
   std::vector<Vec3> points;
   points.reserve(list.size());
   for (size_t i = 0; i < list.size(); ++i)
-    points.push_back(parseVec3(list[i], what + "[" + std::to_string(i) + "]"));
+    points.push_back(json::pointValue(list[i], what + "[" + std::to_string(i) + "]"));
   return points;
 }
 
@@ -95,10 +96,10 @@ TriangleMesh parseObjShape(json::ObjectReader& r) {
   }
 }
 
-int materialIndex(const json::Value& v, const std::vector<MaterialDescription>& materials) {
+int materialIndex(const json::Value& v, const std::vector<MaterialDescription>& materials,
+                  const MaterialLookup& lookup) {
   const std::string& name = v.asString();
-  for (size_t i = 0; i < materials.size(); ++i)
-    if (materials[i].name == name) return static_cast<int>(i);
+  if (auto it = lookup.find(name); it != lookup.end()) return it->second;
   std::string defined;
   for (const MaterialDescription& m : materials) defined += (defined.empty() ? "" : ", ") + m.name;
   throw v.error(
@@ -120,6 +121,26 @@ void applyShading(json::ObjectReader& r, TriangleMesh& mesh) {
   }
 }
 
+// Every world-space coordinate of the shape within +-kMaxCoordinate (json_reader.h says why).
+void checkWorldExtent(const ShapeDescription& shape, const json::Value& at) {
+  double largest = 0.0;
+  auto include = [&largest](const Vec3& p) {
+    for (int i = 0; i < 3; ++i)
+      largest = std::isnan(p[i]) ? INFINITY : std::max(largest, std::abs(double(p[i])));
+  };
+  if (shape.kind == ShapeDescription::Kind::Sphere) {
+    include(shape.center + Vec3(shape.radius));
+    include(shape.center - Vec3(shape.radius));
+  } else {
+    for (const Vec3& p : shape.mesh.positions) include(p);
+  }
+  if (!(largest <= json::kMaxCoordinate))
+    throw at.error("the shape reaches coordinate " + formatNumber(largest) + ", beyond +-" +
+                   formatNumber(json::kMaxCoordinate) +
+                   " (the largest whose distances and products stay finite in single "
+                   "precision)");
+}
+
 }  // namespace
 
 EmissionDescription parseEmission(const json::Value& value) {
@@ -135,8 +156,22 @@ EmissionDescription parseEmission(const json::Value& value) {
   return e;
 }
 
+MaterialLookup materialLookup(const std::vector<MaterialDescription>& materials) {
+  MaterialLookup lookup;
+  lookup.reserve(materials.size());
+  for (size_t i = 0; i < materials.size(); ++i)
+    lookup.emplace(materials[i].name, static_cast<int>(i));
+  return lookup;
+}
+
 ShapeDescription parseShape(const json::Value& value, size_t index,
                             const std::vector<MaterialDescription>& materials) {
+  return parseShape(value, index, materials, materialLookup(materials));
+}
+
+ShapeDescription parseShape(const json::Value& value, size_t index,
+                            const std::vector<MaterialDescription>& materials,
+                            const MaterialLookup& lookup) {
   std::string what = listItemName(value, "shape", index);
 
   json::ObjectReader r(value, what);
@@ -172,11 +207,12 @@ ShapeDescription parseShape(const json::Value& value, size_t index,
     shape.mesh = parseObjShape(r);
   } else if (type == "sphere") {
     shape.kind = ShapeDescription::Kind::Sphere;
-    shape.center = r.vec3("center", Vec3(0.0f));
+    shape.center = r.point("center", Vec3(0.0f));
     double radius = r.requiredNumber("radius");
-    if (!(radius > 0.0 && radius <= FLT_MAX))
+    if (!(radius > 0.0 && radius <= json::kMaxCoordinate))
       throw value.find("radius")->error("sphere radius " + formatNumber(radius) +
-                                        " must be positive");
+                                        " must be in (0, " + formatNumber(json::kMaxCoordinate) +
+                                        "]");
     shape.radius = static_cast<float>(radius);
   }
   if (shape.kind == ShapeDescription::Kind::Mesh) {
@@ -203,8 +239,14 @@ ShapeDescription parseShape(const json::Value& value, size_t index,
     }
   }
 
+  // A transform can carry a shape far beyond the coordinates its own numbers were checked
+  // against (a scale of 1e30), so what Embree will see is checked after it.
+  // OBJ files are read as floats, unchecked against it, too.
+  const json::Value* t = value.find("transform");
+  checkWorldExtent(shape, t ? *t : value.find("file") ? *value.find("file") : value);
+
   const json::Value* material = r.optional("material");
-  if (material) shape.material = materialIndex(*material, materials);
+  if (material) shape.material = materialIndex(*material, materials, lookup);
   if (const json::Value* e = r.optional("emission")) shape.emission = parseEmission(*e);
   if (!material && !shape.emission)
     throw value.error(what +

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/json_reader.h"
+#include "spectral/curve_checks.h"
 #include "spectral/rgb_upsampling.h"
 #include "spectral/spectrum_library.h"
 
@@ -245,8 +246,8 @@ CurvePtr parseSpectrum(const json::Value& value, SpectrumRole role) {
   CurvePtr curve = build(value, role);
   // Spectrum files are not checked for sign by their parser, and a negative value anywhere
   // would make a renderer produce negative radiance. Every representation samples inside
-  // 300-830 nm, so a 1 nm grid over it is what matters.
-  for (double nm = kLambdaMinUv; nm <= kLambdaMax; nm += 1.0) {
+  // 300-830 nm: a 1 nm grid over it and every table knot there (checkWavelengths).
+  for (double nm : checkWavelengths(*curve)) {
     double x = curve->eval(nm);
     if (!(x >= 0.0) || !std::isfinite(x))
       throw value.error("spectrum is " + std::string(std::isfinite(x) ? "negative" : "not finite") +
@@ -256,6 +257,11 @@ CurvePtr parseSpectrum(const json::Value& value, SpectrumRole role) {
 }
 
 std::filesystem::path resolveScenePath(const json::Value& at, const std::string& relative) {
+  // The operating system reads a path up to its first NUL: "a.spd\u0000.txt" would open
+  // "a.spd", a file the scene does not name.
+  if (size_t nul = relative.find('\0'); nul != std::string::npos)
+    throw at.error("the file name contains a NUL character (\\u0000) after '" +
+                   relative.substr(0, nul) + "'; no file name can hold one");
   std::filesystem::path path(relative);
   if (path.is_absolute() || !at.doc()) return path;
   return std::filesystem::path(at.doc()->fileName()).parent_path() / path;

@@ -57,10 +57,10 @@ Mat4 parseStep(const json::Value& step, size_t index) {
     rot.optional("angle");
     rot.finish();
     rot.required("axis");
-    Vec3 axis = rot.vec3("axis", Vec3(0.0f));
+    Vec3 axis = rot.direction("axis", Vec3(0.0f));
     double degrees = rot.requiredNumber("angle");
-    if (!(glm::length(axis) > 0.0f)) throw v.find("axis")->error("rotation axis must not be zero");
-    return glm::rotate(Mat4(1.0f), static_cast<float>(glm::radians(degrees)), glm::normalize(axis));
+    if (!std::isfinite(degrees)) throw v.find("angle")->error("rotation angle must be finite");
+    return glm::rotate(Mat4(1.0f), static_cast<float>(glm::radians(degrees)), axis);
   }
   if (k == "scale") {
     Vec3 s = v.isNumber() ? Vec3(finiteFloat(v, "scale")) : parseVec3(v, "scale");

@@ -1,6 +1,7 @@
 #include "spectral/spectral_curve.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.h"
@@ -50,13 +51,23 @@ double BlackbodyCurve::planck(double nm, double kelvin) {
 }
 
 BlackbodyCurve::BlackbodyCurve(double kelvin) : kelvin_(kelvin) {
-  if (!(kelvin > 0.0)) throw Error("blackbody temperature must be positive");
+  if (!(kelvin > 0.0) || !std::isfinite(kelvin))
+    throw Error("blackbody temperature must be positive and finite");
   double peakNm = 2.897771955e6 / kelvin;  // Wien's displacement law, nm K
   normalisation_ = 1.0 / planck(peakNm, kelvin);
 }
 
 double BlackbodyCurve::eval(double nm) const {
-  return planck(nm, kelvin_) * normalisation_;
+  // B(λ)/B(λpeak) in a form that stays finite at any temperature: with x = hc/(λ k T), the
+  // ratio is (x / xpeak)^5 expm1(xpeak) / expm1(x), xpeak = hc/(b k) = 4.965 (Wien's
+  // constant b). planck() divided by its peak would give 0/0 or Inf*0 below ~1e-3 K or
+  // above ~1e60 K, where the two factors under- or overflow separately.
+  constexpr double h = 6.62607015e-34, c = 299792458.0, kb = 1.380649e-23;
+  constexpr double xPeak = h * c / (2.897771955e-3 * kb);
+  double x = h * c / (nm * 1e-9 * kb * kelvin_);
+  if (x > 700.0) return 0.0;  // expm1 overflows; the true ratio is below 1e-290
+  double r = x / xPeak;
+  return r * r * r * r * r * std::expm1(xPeak) / std::expm1(x);
 }
 
 std::string BlackbodyCurve::describe() const {
@@ -72,8 +83,10 @@ GaussianCurve::GaussianCurve(double peakNm, double fwhmNm)
 }
 
 double GaussianCurve::eval(double nm) const {
-  double d = nm - peak_;
-  return std::exp(-k_ * d * d);
+  // exp(-4 ln2 (d / fwhm)²) rather than exp(-k d²): a width of 1e-200 nm makes k infinite,
+  // and Inf * 0 at the peak would be NaN.
+  double t = (nm - peak_) / fwhm_;
+  return std::exp(-4.0 * std::log(2.0) * t * t);
 }
 
 std::string GaussianCurve::describe() const {

@@ -1,0 +1,21 @@
+#pragma once
+// Triangulation of one polygon face (an OBJ "f" line with more than three corners). A fan from
+// the first corner is right only for convex polygons: for an L-shape or a star it covers area
+// outside the polygon and leaves parts of it open. Ear clipping (Meisters 1975; the O(n r)
+// variant of Eberly, "Triangulation by Ear Clipping", that tests ears against the reflex
+// corners only) in the polygon's own plane is right for every simple polygon and takes linear
+// time for convex ones.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+
+namespace prisme {
+
+// Triangles as corner indices into `corners` (in order around the polygon), n - 2 of them for
+// n >= 3 corners, each wound like the polygon. A self-intersecting polygon, which has no
+// correct triangulation, still gets n - 2 triangles (the clipping never stalls).
+std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>& corners);
+
+}  // namespace prisme
