@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <thread>
 #include <vector>
 
@@ -158,6 +159,34 @@ TEST(EmbreeScene, ConcurrentQueriesAgreeWithSerialOnes) {
     });
   for (std::thread& th : threads) th.join();
   EXPECT_EQ(mismatches.load(), 0);
+}
+
+}  // namespace
+}  // namespace prisme
+
+namespace prisme {
+namespace {
+
+TEST(EmbreeScene, NonFiniteRaysAreCountedAndNeverReachEmbree) {
+  EmbreeScene scene;
+  scene.addMesh(makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));
+  scene.commit();
+  Ray nanRay;
+  nanRay.origin = Vec3(0, 0, -1);
+  nanRay.direction = Vec3(std::nanf(""), 0, 1);
+  Ray infRay;
+  infRay.origin = Vec3(INFINITY, 0, -1);
+  infRay.direction = Vec3(0, 0, 1);
+  Hit hit;
+  EXPECT_FALSE(scene.intersect(nanRay, hit));  // Embree would assert on ray.valid()
+  EXPECT_TRUE(scene.occluded(infRay));         // no light through an untraceable ray
+  EXPECT_EQ(scene.untraceableRays(), 2u);
+  Ray good;
+  good.origin = Vec3(0, 0, -1);
+  good.direction = Vec3(0, 0, 1);
+  EXPECT_TRUE(scene.intersect(good, hit));
+  EXPECT_NEAR(hit.t, 1.0f, 1e-6f);
+  EXPECT_EQ(scene.untraceableRays(), 2u);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -152,6 +153,42 @@ TEST_F(ObjLoader, MissingFileErrorNamesThePath) {
 
 TEST_F(ObjLoader, FileWithoutFacesIsAnError) {
   EXPECT_NE(loadError("empty.obj", "v 0 0 0\n").find("empty.obj"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace prisme
+
+namespace prisme {
+namespace {
+
+double meshArea(const TriangleMesh& m) {
+  double area = 0.0;
+  for (const glm::uvec3& t : m.indices)
+    area += 0.5 * glm::length(glm::cross(m.positions[t[1]] - m.positions[t[0]],
+                                         m.positions[t[2]] - m.positions[t[0]]));
+  return area;
+}
+
+TEST_F(ObjLoader, NonConvexFaceIsEarClippedToItsOwnArea) {
+  TriangleMesh m = loadObj(write("l.obj",
+                                 "v 1 1 0\nv 1 2 0\nv 0 2 0\nv 0 0 0\nv 2 0 0\nv 2 1 0\n"
+                                 "f 1 2 3 4 5 6\n"));
+  EXPECT_EQ(m.indices.size(), 4u);
+  EXPECT_NEAR(meshArea(m), 3.0, 1e-6);  // a fan from corner 1 would cover 4 minus 1 twice
+}
+
+TEST_F(ObjLoader, FaceOfMoreThan255CornersKeepsAllOfThem) {
+  // tinyobjloader counts corners in an unsigned char: 300 would read as 44.
+  std::string text, face = "f";
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    text += "v " + std::to_string(std::cos(2.0 * M_PI * i / n)) + " " +
+            std::to_string(std::sin(2.0 * M_PI * i / n)) + " 0\n";
+    face += " " + std::to_string(i + 1);
+  }
+  TriangleMesh m = loadObj(write("disc.obj", text + face + "\n"));
+  EXPECT_EQ(m.indices.size(), size_t(n - 2));
+  EXPECT_NEAR(meshArea(m), 0.5 * n * std::sin(2.0 * M_PI / n), 1e-4);
 }
 
 }  // namespace

@@ -1,0 +1,99 @@
+// Ear clipping of polygon faces: every triangle lies inside the polygon, is wound like it, and
+// together they cover exactly its area; long convex faces take linear time.
+#include "geometry/polygon_triangulation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace prisme {
+namespace {
+
+// Twice the signed area of a polygon in the xy plane (shoelace formula).
+double signedArea2(const std::vector<Vec3>& p) {
+  double a = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3 &u = p[i], &v = p[(i + 1) % p.size()];
+    a += double(u.x) * v.y - double(v.x) * u.y;
+  }
+  return a;
+}
+
+// Even-odd rule: is q inside the xy polygon p?
+bool inside(const std::vector<Vec3>& p, Vec3 q) {
+  bool in = false;
+  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+    if ((p[i].y > q.y) != (p[j].y > q.y) &&
+        q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+      in = !in;
+  return in;
+}
+
+// The properties that make a triangulation right for a simple polygon in the xy plane.
+void expectExactCover(const std::vector<Vec3>& polygon) {
+  auto tris = triangulatePolygon(polygon);
+  ASSERT_EQ(tris.size(), polygon.size() - 2);
+  double total = 0.0, sign = signedArea2(polygon) > 0.0 ? 1.0 : -1.0;
+  for (const auto& t : tris) {
+    std::vector<Vec3> tri = {polygon[t[0]], polygon[t[1]], polygon[t[2]]};
+    double a = signedArea2(tri) * sign;
+    EXPECT_GT(a, 0.0) << "a triangle wound against the polygon";
+    total += a;
+    Vec3 centroid = (tri[0] + tri[1] + tri[2]) / 3.0f;
+    EXPECT_TRUE(inside(polygon, centroid)) << "a triangle outside the polygon";
+  }
+  EXPECT_NEAR(total, std::abs(signedArea2(polygon)), 1e-9 * std::abs(signedArea2(polygon)));
+}
+
+TEST(PolygonTriangulation, LShapeIsCoveredExactlyWhereAFanWouldLeaveIt) {
+  // Reflex corner at (1, 1): a fan from corner 0 would span the missing square.
+  std::vector<Vec3> l = {{1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}, {2, 1, 0}};
+  expectExactCover(l);
+}
+
+TEST(PolygonTriangulation, StarIsCoveredExactlyInEitherWinding) {
+  std::vector<Vec3> star;
+  for (int i = 0; i < 10; ++i) {
+    double a = 2.0 * M_PI * i / 10, r = i % 2 == 0 ? 1.0 : 0.38;
+    star.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
+  }
+  expectExactCover(star);
+  std::reverse(star.begin(), star.end());
+  expectExactCover(star);
+}
+
+TEST(PolygonTriangulation, TiltedPlaneKeepsThePolygonsWinding) {
+  // The L-shape rotated out of the xy plane: each triangle's normal points like the face's.
+  std::vector<Vec3> l = {{1, 1, 0}, {1, 2, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}, {2, 1, 0}};
+  for (Vec3& p : l) p = Vec3(p.x, 0.6f * p.y, 0.8f * p.y);
+  Vec3 faceNormal = glm::normalize(Vec3(0, -0.8f, 0.6f));
+  double area = 0.0;
+  for (const auto& t : triangulatePolygon(l)) {
+    Vec3 n = glm::cross(l[t[1]] - l[t[0]], l[t[2]] - l[t[0]]);
+    EXPECT_GT(glm::dot(n, faceNormal), 0.0f);
+    area += 0.5 * glm::length(n);
+  }
+  EXPECT_NEAR(area, 3.0, 1e-5);
+}
+
+TEST(PolygonTriangulation, TwoHundredThousandCornerConvexFaceTakesLinearTime) {
+  std::vector<Vec3> circle;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i)
+    circle.emplace_back(std::cos(2.0 * M_PI * i / n), std::sin(2.0 * M_PI * i / n), 0.0);
+  auto start = std::chrono::steady_clock::now();
+  auto tris = triangulatePolygon(circle);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(tris.size(), size_t(n - 2));
+  EXPECT_LT(seconds, 2.0);
+}
+
+TEST(PolygonTriangulation, SelfIntersectingPolygonStillTerminatesWithNMinusTwoTriangles) {
+  std::vector<Vec3> bowtie = {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0.5f, 2, 0}};
+  EXPECT_EQ(triangulatePolygon(bowtie).size(), 3u);
+}
+
+}  // namespace
+}  // namespace prisme

@@ -1,0 +1,192 @@
+// Scenes whose numbers pass a check as doubles but would break the renderer as floats, tables
+// that go wrong between whole nanometres, and sizes that would take minutes or all memory:
+// each must give a located error, or be read in linear time.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "scene/scene_loader.h"
+#include "spectral/curve_checks.h"
+#include "spectral/spectral_curve.h"
+
+namespace prisme {
+namespace {
+
+const std::string kSceneFile = std::string(PRISME_SOURCE_DIR) + "/scenes/tests/inline.json";
+
+std::string error(const std::string& text) {
+  try {
+    parseScene(text, kSceneFile);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string withCamera(const std::string& camera, const std::string& rest = "") {
+  return "{\"camera\": " + camera + (rest.empty() ? "" : ", " + rest) + "}";
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+double secondsToParse(const std::string& text) {
+  auto start = std::chrono::steady_clock::now();
+  parseScene(text, kSceneFile);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+TEST(HostileFloats, CameraFarBeyondTheCoordinateBoundIsRefusedForThatReason) {
+  std::string e = error(withCamera(R"({"position": [6e30, 0, 0], "look_at": [0, 0, 0]})"));
+  EXPECT_TRUE(contains(e, "inline.json:1:26: error: coordinate 6e+30 of 'position' is beyond"))
+      << e;
+  e = error(withCamera(R"({"position": [0, 0, 0], "look_at": [3e38, 3e38, 3e38]})"));
+  EXPECT_TRUE(contains(e, "coordinate 3e+38 of 'look_at'")) << e;
+}
+
+TEST(HostileFloats, HugeDirectionComponentsAreNormalisedNotOverflowed) {
+  SceneDescription s =
+      parseScene(withCamera(R"({"direction": [3e38, 0, 3e38], "up": [0, 1e38, 0]})",
+                            R"("lights": [{"type": "directional", "direction": [0, -1e300, 1e300],
+                                "irradiance": 1}])"),
+                 kSceneFile);
+  Vec3 view = glm::normalize(s.camera.lookAt - s.camera.position);
+  EXPECT_NEAR(view.x, std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(view.z, std::sqrt(0.5f), 1e-6f);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_NEAR(s.lights[0].direction.y, -std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(glm::length(s.lights[0].direction), 1.0f, 1e-6f);
+}
+
+TEST(HostileFloats, ViewDirectionFromAPositionFarFromTheOriginIsNotLostToRounding) {
+  SceneDescription s =
+      parseScene(withCamera(R"({"position": [1e12, 0, 0], "direction": [0, 0, 1]})"), kSceneFile);
+  Vec3 view = glm::normalize(s.camera.lookAt - s.camera.position);
+  EXPECT_NEAR(view.z, 1.0f, 1e-5f);
+}
+
+TEST(HostileFloats, ZeroDirectionIsLocated) {
+  EXPECT_TRUE(contains(error(withCamera(R"({"direction": [0, 0, 0]})")),
+                       "inline.json:1:26: error: 'direction' must be a non-zero direction"));
+}
+
+TEST(HostileFloats, TransformTakingAShapeBeyondTheBoundIsLocatedAtTheTransform) {
+  std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "sphere",
+      "radius": 1, "emission": {"spectrum": 1}, "transform": [{"scale": 1e30}]}])"));
+  EXPECT_TRUE(contains(e, "error: the shape reaches coordinate 1e+30")) << e;
+}
+
+TEST(HostileFloats, IndexWhoseSquareOverflowsAFloatIsRefused) {
+  std::string e = error(
+      withCamera(R"({"fov": 40})", R"("materials": {"g": {"type": "dielectric", "eta": 1e20}})"));
+  EXPECT_TRUE(contains(e, "eta 1e+20 at 300 nm is out of range")) << e;
+  // 1e3 is extreme but fine in float arithmetic.
+  EXPECT_EQ(error(withCamera(R"({"fov": 40})",
+                             R"("materials": {"g": {"type": "dielectric", "eta": 1e3}})")),
+            "no error");
+}
+
+TEST(HostileSpectra, TableNegativeBetweenWholeNanometresIsRefused) {
+  // The conductor's k (an unbounded spectrum) is not checked entry by entry as a JSON table
+  // would be, so the knot at 500.5 nm is found only by checking at the knots.
+  PiecewiseLinearCurve dip({300, 500.5, 830}, {1, -0.5, 1}, "dip");
+  std::vector<double> at = checkWavelengths(dip);
+  bool hasKnot = false;
+  for (double nm : at) hasKnot = hasKnot || nm == 500.5;
+  EXPECT_TRUE(hasKnot);
+  double lowest = 1.0;
+  for (double nm : at) lowest = std::min(lowest, dip.eval(nm));
+  EXPECT_EQ(lowest, -0.5);  // the 1 nm grid alone sees at worst -0.49...
+}
+
+TEST(HostileSpectra, CauchyExtremumBetweenGridPointsIsChecked) {
+  // n = A + B u + C u², u = 1/λ²: vertex at u = -B/(2C).
+  double nm = cauchyExtremumNm(-2.0, 0.5);  // u = 2 µm⁻², λ = 707.1 nm
+  EXPECT_NEAR(nm, 1e3 / std::sqrt(2.0), 1e-9);
+  EXPECT_LT(cauchyExtremumNm(0.01, 0.001), 0.0);  // monotonic
+  // A = 1.9, B = -2, C = 0.5: n(707.1 nm) = 1.9 - 4 + 2 = -0.1 at the vertex.
+  std::string e = error(withCamera(
+      R"({"fov": 40})",
+      R"("materials": {"g": {"type": "dielectric", "eta": {"cauchy": [1.9, -2, 0.5]}}})"));
+  EXPECT_TRUE(contains(e, "eta must be positive")) << e;
+}
+
+TEST(HostileSpectra, BlackbodyAndGaussianStayFiniteAtExtremeParameters) {
+  for (double kelvin : {1e-300, 1e-3, 1.0, 5000.0, 1e12, 1e300}) {
+    BlackbodyCurve b(kelvin);
+    for (double nm : {300.0, 555.0, 830.0}) {
+      double x = b.eval(nm);
+      EXPECT_TRUE(std::isfinite(x) && x >= 0.0 && x <= 1.0 + 1e-12) << kelvin << " K " << nm;
+    }
+  }
+  // At 5000 K the ratio to the peak is Planck's law divided by its value at Wien's peak.
+  BlackbodyCurve sun(5000.0);
+  EXPECT_NEAR(sun.eval(500.0),
+              BlackbodyCurve::planck(500.0, 5000.0) / BlackbodyCurve::planck(579.5544, 5000.0),
+              1e-9);
+  GaussianCurve needle(500.0, 1e-200);
+  EXPECT_EQ(needle.eval(500.0), 1.0);
+  EXPECT_EQ(needle.eval(500.1), 0.0);
+}
+
+TEST(HostileSizes, ResolutionBeyondPhysicalMemoryIsRefusedBeforeAllocating) {
+  std::string e = error(withCamera(R"({"resolution": [65536, 65536]})"));
+  // 65536² pixels x 55 bytes = 236 GB: more than any machine these tests run on.
+  EXPECT_TRUE(contains(e, "error: resolution 65536x65536 needs 236 GB for the film")) << e;
+  EXPECT_TRUE(contains(e, "; this machine has ")) << e;
+}
+
+TEST(HostileSizes, LongMixChainIsRefusedWithoutOverflowingTheStack) {
+  // Outermost first, so that the search has to walk the whole chain down from m30000.
+  std::string materials;
+  for (int i = 30000; i >= 1; --i)
+    materials += "\"m" + std::to_string(i) + "\": {\"type\": \"mix\", \"materials\": [\"m" +
+                 std::to_string(i - 1) + "\", \"m0\"]}, ";
+  materials += R"("m0": {"type": "lambert", "kd": 0.5})";
+  std::string e = error(withCamera(R"({"fov": 40})", "\"materials\": {" + materials + "}"));
+  EXPECT_TRUE(contains(e, "mixes inside one another; at most 16 are supported")) << e;
+}
+
+TEST(HostileSizes, MixCycleIsStillReportedWithItsLoop) {
+  std::string e = error(withCamera(R"({"fov": 40})", R"("materials": {
+      "a": {"type": "mix", "materials": ["b", "x"]}, "b": {"type": "mix", "materials": ["a", "x"]},
+      "x": {"type": "lambert", "kd": 0.5}})"));
+  EXPECT_TRUE(contains(e, "contains itself: 'a' -> 'b' -> 'a'")) << e;
+}
+
+TEST(HostileSizes, SixtyThousandMaterialsAndShapesLoadInLinearTime) {
+  auto sceneOf = [](int n) {
+    std::string materials, shapes;
+    for (int i = 0; i < n; ++i) {
+      materials += (i ? ", " : "") + std::string("\"m") + std::to_string(i) +
+                   "\": {\"type\": \"lambert\", \"kd\": 0.5}";
+      shapes += (i ? ", " : "") + std::string(R"({"type": "sphere", "radius": 1, "material": "m)") +
+                std::to_string(i) + "\"}";
+    }
+    return withCamera(R"({"fov": 40})",
+                      "\"materials\": {" + materials + "}, \"shapes\": [" + shapes + "]");
+  };
+  double small = secondsToParse(sceneOf(6000)), large = secondsToParse(sceneOf(60000));
+  // Ten times the input: linear is ~10x, quadratic 100x. 30x leaves room for noise.
+  EXPECT_LT(large, 30.0 * small + 0.5) << small << " s for 6000, " << large << " s for 60000";
+}
+
+TEST(HostileSemantics, SecondEnvironmentLightIsRefusedAtIt) {
+  std::string e = error(withCamera(R"({"fov": 40})", R"("lights": [
+      {"type": "environment", "radiance": 1}, {"type": "environment", "radiance": 1}]})"));
+  EXPECT_TRUE(contains(e, "inline.json:2:47: error: a second environment light")) << e;
+}
+
+TEST(HostileSemantics, NulByteInASpectrumPathIsRefused) {
+  std::string e = error(withCamera(
+      R"({"fov": 40})", R"("materials": {"m": {"type": "lambert", "kd": "a.spd\u0000.txt"}})"));
+  EXPECT_TRUE(contains(e, "file name contains a NUL character")) << e;
+  EXPECT_TRUE(contains(e, "after 'a.spd'")) << e;
+}
+
+}  // namespace
+}  // namespace prisme
