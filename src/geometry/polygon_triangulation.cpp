@@ -1,5 +1,6 @@
 #include "geometry/polygon_triangulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace prisme {
@@ -30,6 +31,48 @@ std::vector<Point> project(const std::vector<Vec3>& corners) {
   return p;
 }
 
+// The reflex corners bucketed in a uniform grid over their bounding box, so that an ear test
+// looks only at the corners near the ear (earcut's z-order hash serves the same purpose):
+// a long face whose float coordinates make every other corner slightly reflex (200,000
+// corners on a circle) would otherwise cost n * r tests.
+class ReflexGrid {
+ public:
+  ReflexGrid(const std::vector<Point>& p, const std::vector<uint32_t>& reflex) {
+    if (reflex.empty()) return;
+    lo_ = hi_ = p[reflex[0]];
+    for (uint32_t r : reflex) lo_ = glm::min(lo_, p[r]), hi_ = glm::max(hi_, p[r]);
+    size_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(reflex.size()))));
+    Point extent = hi_ - lo_;
+    scale_ =
+        Point(extent.x > 0.0 ? size_ / extent.x : 0.0, extent.y > 0.0 ? size_ / extent.y : 0.0);
+    cells_.resize(static_cast<size_t>(size_) * size_);
+    for (uint32_t r : reflex) cells_[cellIndex(cell(p[r].x, 0), cell(p[r].y, 1))].push_back(r);
+  }
+
+  // Calls f(corner) for every corner bucketed in a cell that the box [a, b] touches.
+  template <class F>
+  bool anyIn(Point a, Point b, F&& f) const {
+    if (cells_.empty() || a.x > hi_.x || a.y > hi_.y || b.x < lo_.x || b.y < lo_.y) return false;
+    int x0 = cell(a.x, 0), x1 = cell(b.x, 0), y0 = cell(a.y, 1), y1 = cell(b.y, 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        for (uint32_t r : cells_[cellIndex(x, y)])
+          if (f(r)) return true;
+    return false;
+  }
+
+ private:
+  int cell(double v, int axis) const {
+    double t = (v - lo_[axis]) * scale_[axis];
+    return std::clamp(static_cast<int>(t), 0, size_ - 1);
+  }
+  size_t cellIndex(int x, int y) const { return static_cast<size_t>(y) * size_ + x; }
+
+  Point lo_{0.0}, hi_{0.0}, scale_{0.0};
+  int size_ = 1;
+  std::vector<std::vector<uint32_t>> cells_;
+};
+
 }  // namespace
 
 std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>& corners) {
@@ -43,23 +86,24 @@ std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>&
   std::vector<bool> removed(n, false), reflex(n, false);
   auto isReflex = [&](uint32_t i) { return cross(p[prev[i]], p[i], p[next[i]]) <= 0.0; };
   // Only reflex corners can lie inside an ear; a corner once convex stays convex as
-  // neighbours are clipped, so this list only shrinks (entries are dropped lazily).
+  // neighbours are clipped, so the grid only ever holds too many (checked by the flags).
   std::vector<uint32_t> reflexList;
   for (uint32_t i = 0; i < n; ++i)
     if ((reflex[i] = isReflex(i))) reflexList.push_back(i);
+  ReflexGrid grid(p, reflexList);
 
   auto isEar = [&](uint32_t i) {
     if (reflex[i]) return false;
     uint32_t a = prev[i], c = next[i];
     const Point &pa = p[a], &pb = p[i], &pc = p[c];
-    for (uint32_t r : reflexList) {
-      if (removed[r] || !reflex[r] || r == a || r == c) continue;
+    Point boxLo = glm::min(pa, glm::min(pb, pc)), boxHi = glm::max(pa, glm::max(pb, pc));
+    bool blocked = grid.anyIn(boxLo, boxHi, [&](uint32_t r) {
+      if (removed[r] || !reflex[r] || r == a || r == c) return false;
       const Point& q = p[r];
-      if (q == pa || q == pb || q == pc) continue;  // a duplicate corner touches, not inside
-      if (cross(pa, pb, q) >= 0.0 && cross(pb, pc, q) >= 0.0 && cross(pc, pa, q) >= 0.0)
-        return false;
-    }
-    return true;
+      if (q == pa || q == pb || q == pc) return false;  // a duplicate corner touches, not inside
+      return cross(pa, pb, q) >= 0.0 && cross(pb, pc, q) >= 0.0 && cross(pc, pa, q) >= 0.0;
+    });
+    return !blocked;
   };
 
   uint32_t remaining = n, cursor = 0, sinceLastEar = 0;
@@ -81,14 +125,10 @@ std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>&
     sinceLastEar = 0;
     if (reflex[a]) reflex[a] = isReflex(a);
     if (reflex[c]) reflex[c] = isReflex(c);
-    // Compact the reflex list now and then so that dead entries do not dominate the scans.
-    if (reflexList.size() > 64 && reflexList.size() > 2 * remaining) {
-      std::vector<uint32_t> live;
-      for (uint32_t r : reflexList)
-        if (!removed[r] && reflex[r]) live.push_back(r);
-      reflexList.swap(live);
-    }
-    cursor = a;  // the neighbours are the likeliest new ears
+    // Skipping a corner before the next test clips every other corner on each turn round the
+    // polygon, so triangles stay as local as the corners (ears that keep one corner fixed
+    // would fan out over the whole face, and their boxes would cover every reflex corner).
+    cursor = next[c];
   }
   uint32_t a = prev[cursor], c = next[cursor];
   triangles.push_back({a, cursor, c});
