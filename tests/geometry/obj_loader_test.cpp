@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -179,14 +180,15 @@ TEST_F(ObjLoader, NonConvexFaceIsEarClippedToItsOwnArea) {
 
 TEST_F(ObjLoader, FaceOfMoreThan255CornersKeepsAllOfThem) {
   // tinyobjloader counts corners in an unsigned char: 300 would read as 44.
-  std::string text, face = "f";
+  // Built with a stream: GCC 12 warns falsely (-Wrestrict) on chains of string additions.
+  std::ostringstream text, face;
   const int n = 300;
+  face << "f";
   for (int i = 0; i < n; ++i) {
-    text += "v " + std::to_string(std::cos(2.0 * M_PI * i / n)) + " " +
-            std::to_string(std::sin(2.0 * M_PI * i / n)) + " 0\n";
-    face += " " + std::to_string(i + 1);
+    text << "v " << std::cos(2.0 * M_PI * i / n) << " " << std::sin(2.0 * M_PI * i / n) << " 0\n";
+    face << " " << i + 1;
   }
-  TriangleMesh m = loadObj(write("disc.obj", text + face + "\n"));
+  TriangleMesh m = loadObj(write("disc.obj", text.str() + face.str() + "\n"));
   EXPECT_EQ(m.indices.size(), size_t(n - 2));
   EXPECT_NEAR(meshArea(m), 0.5 * n * std::sin(2.0 * M_PI / n), 1e-4);
 }
