@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -76,8 +77,12 @@ TEST(HostileFloats, ZeroDirectionIsLocated) {
 
 TEST(HostileFloats, TransformTakingAShapeBeyondTheBoundIsLocatedAtTheTransform) {
   std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "sphere",
-      "radius": 1, "emission": {"spectrum": 1}, "transform": [{"scale": 1e30}]}])"));
-  EXPECT_TRUE(contains(e, "error: the shape reaches coordinate 1e+30")) << e;
+      "radius": 1, "emission": {"spectrum": 1}, "transform": [{"translate": [5e12, 0, 0]}]}])"));
+  EXPECT_TRUE(contains(e, "inline.json:2:62: error: the shape reaches coordinate 5e+12")) << e;
+  // A mesh scaled past the bound (a determinant of 1e36 is still regular in float).
+  e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "quad", "emission": {"spectrum": 1},
+      "vertices": [[0, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0]], "transform": [{"scale": 1e12}]}])"));
+  EXPECT_TRUE(contains(e, "error: the shape reaches coordinate 2e+12")) << e;
 }
 
 TEST(HostileFloats, IndexWhoseSquareOverflowsAFloatIsRefused) {
@@ -142,12 +147,14 @@ TEST(HostileSizes, ResolutionBeyondPhysicalMemoryIsRefusedBeforeAllocating) {
 
 TEST(HostileSizes, LongMixChainIsRefusedWithoutOverflowingTheStack) {
   // Outermost first, so that the search has to walk the whole chain down from m30000.
-  std::string materials;
+  // Streams, not string additions: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
+  std::ostringstream materials;
+  materials << "\"materials\": {";
   for (int i = 30000; i >= 1; --i)
-    materials += "\"m" + std::to_string(i) + "\": {\"type\": \"mix\", \"materials\": [\"m" +
-                 std::to_string(i - 1) + "\", \"m0\"]}, ";
-  materials += R"("m0": {"type": "lambert", "kd": 0.5})";
-  std::string e = error(withCamera(R"({"fov": 40})", "\"materials\": {" + materials + "}"));
+    materials << "\"m" << i << R"(": {"type": "mix", "materials": ["m)" << i - 1
+              << R"(", "m0"]}, )";
+  materials << R"("m0": {"type": "lambert", "kd": 0.5}})";
+  std::string e = error(withCamera(R"({"fov": 40})", materials.str()));
   EXPECT_TRUE(contains(e, "mixes inside one another; at most 16 are supported")) << e;
 }
 
@@ -160,15 +167,15 @@ TEST(HostileSizes, MixCycleIsStillReportedWithItsLoop) {
 
 TEST(HostileSizes, SixtyThousandMaterialsAndShapesLoadInLinearTime) {
   auto sceneOf = [](int n) {
-    std::string materials, shapes;
+    std::ostringstream materials, shapes;
     for (int i = 0; i < n; ++i) {
-      materials += (i ? ", " : "") + std::string("\"m") + std::to_string(i) +
-                   "\": {\"type\": \"lambert\", \"kd\": 0.5}";
-      shapes += (i ? ", " : "") + std::string(R"({"type": "sphere", "radius": 1, "material": "m)") +
-                std::to_string(i) + "\"}";
+      materials << (i ? ", " : "") << "\"m" << i << R"(": {"type": "lambert", "kd": 0.5})";
+      shapes << (i ? ", " : "") << R"({"type": "sphere", "radius": 1, "material": "m)" << i
+             << "\"}";
     }
-    return withCamera(R"({"fov": 40})",
-                      "\"materials\": {" + materials + "}, \"shapes\": [" + shapes + "]");
+    std::ostringstream rest;
+    rest << "\"materials\": {" << materials.str() << "}, \"shapes\": [" << shapes.str() << "]";
+    return withCamera(R"({"fov": 40})", rest.str());
   };
   double small = secondsToParse(sceneOf(6000)), large = secondsToParse(sceneOf(60000));
   // Ten times the input: linear is ~10x, quadratic 100x. 30x leaves room for noise.
@@ -177,7 +184,7 @@ TEST(HostileSizes, SixtyThousandMaterialsAndShapesLoadInLinearTime) {
 
 TEST(HostileSemantics, SecondEnvironmentLightIsRefusedAtIt) {
   std::string e = error(withCamera(R"({"fov": 40})", R"("lights": [
-      {"type": "environment", "radiance": 1}, {"type": "environment", "radiance": 1}]})"));
+      {"type": "environment", "radiance": 1}, {"type": "environment", "radiance": 1}])"));
   EXPECT_TRUE(contains(e, "inline.json:2:47: error: a second environment light")) << e;
 }
 
