@@ -1,0 +1,129 @@
+// The hard-case suite, scenes/hard/: grazing view and light, total internal reflection,
+// index-matched and very high-index glass, near-mirror roughness, a Phong exponent of 1e6,
+// 1:1000 anisotropy, degenerate meshes, a closed mesh seen from inside at three scales, and
+// spectra with narrow lines, a zero part and reflectances of exactly 0 and 1. Each scene is
+// rendered at 16x16 in every representation; no sample may be NaN or Inf, and the mean
+// luminance must match the scene's analytic value (or full:5's) within five standard errors
+// plus a stated bias bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "integrators/render.h"
+#include "scene/scene_loader.h"
+
+namespace prisme {
+namespace {
+
+const std::string kDir = std::string(PRISME_SOURCE_DIR) + "/scenes/hard/";
+
+enum class Expect {
+  Exactly,    // the mean equals `value` (analytic)
+  AtMost,     // energy conservation only: the mean does not exceed `value`
+  LikeFull5,  // the mean equals full:5's (no closed form for the spectrum)
+};
+
+struct Case {
+  const char* file;
+  Expect expect;
+  double value;  // analytic mean Y, or the upper bound
+  double bias;   // allowed deviation beyond five standard errors (depth cut-off, tessellation)
+};
+
+const Case kCases[] = {
+    // L = Le / (1 - albedo) = 1 in a closed diffuse box; 0.5^64 of it is lost to max_depth.
+    {"enclosure.json", Expect::Exactly, 1.0, 1e-3},
+    {"enclosure_milli.json", Expect::Exactly, 1.0, 1e-3},
+    {"enclosure_1e5.json", Expect::Exactly, 1.0, 1e-3},
+    {"enclosure_inverted.json", Expect::Exactly, 1.0, 1e-3},
+    {"enclosure_black.json", Expect::Exactly, 1.0, 1e-4},
+    {"enclosure_f11.json", Expect::LikeFull5, 0.0, 0.01},
+    {"enclosure_partial_illuminant.json", Expect::LikeFull5, 0.0, 0.01},
+    // White furnaces: lossless materials in a uniform environment of radiance 1.
+    {"glass_index_matched.json", Expect::Exactly, 1.0, 1e-4},
+    {"glass_total_internal_reflection.json", Expect::Exactly, 1.0, 0.01},
+    {"mirror.json", Expect::Exactly, 1.0, 1e-4},
+    {"rough_1e-6.json", Expect::Exactly, 1.0, 1e-3},
+    {"rough_1e-4.json", Expect::Exactly, 1.0, 0.01},
+    {"reflectance_one.json", Expect::Exactly, 1.0, 0.01},
+    {"degenerate_mesh.json", Expect::Exactly, 1.0, 0.01},
+    {"grazing_view.json", Expect::Exactly, 1.0, 0.01},
+    {"grazing_light.json", Expect::Exactly, 1.0, 0.01},
+    // Lossy by construction or trapping light past max_depth: only bounded.
+    {"glass_eta_1000.json", Expect::AtMost, 1.0, 1e-3},
+    {"phong_1e6.json", Expect::AtMost, 1.0, 1e-3},
+    {"anisotropic_1000.json", Expect::AtMost, 1.0, 1e-3},
+};
+
+struct Measured {
+  double mean = 0.0, standardError = 0.0, largestDeviation = 0.0;
+};
+
+Measured measure(const RenderResult& r, double around) {
+  const Film& f = r.film;
+  double sum = 0.0, sum2 = 0.0, worst = 0.0;
+  int n = 0;
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x) {
+      double v = f.xyz(x, y).y;
+      EXPECT_TRUE(std::isfinite(v));
+      sum += v;
+      sum2 += v * v;
+      worst = std::max(worst, std::abs(v - around));
+      ++n;
+    }
+  double mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1)), worst};
+}
+
+TEST(HardScenes, EveryRepresentationIsFiniteAndMatchesTheAnalyticOrFull5Mean) {
+  for (const Case& c : kCases) {
+    SceneDescription scene = loadScene(kDir + c.file);
+    std::optional<Measured> full5;  // rendered first: the reference without a closed form
+    for (const char* repr : {"full:5", "rgb", "meyer", "hero:4", "full:10"}) {
+      RenderOptions o;
+      o.representation = repr;
+      RenderResult r = render(scene, o);
+      std::string what = std::string(c.file) + " in " + repr;
+      EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << what;
+      Measured m = measure(r, c.value);
+      if (!full5) full5 = m;
+      double bound = 5.0 * m.standardError + c.bias;
+      switch (c.expect) {
+        case Expect::Exactly:
+          EXPECT_NEAR(m.mean, c.value, bound) << what;
+          break;
+        case Expect::AtMost:
+          EXPECT_LE(m.mean, c.value + bound) << what;
+          break;
+        case Expect::LikeFull5:
+          // Meyer's four fixed samples miss narrow lines and sharp edges (README: 14.6 dE2000
+          // under F11); only their finiteness is asserted.
+          if (std::string(repr) != "meyer")
+            EXPECT_NEAR(
+                m.mean, full5->mean,
+                5.0 * std::hypot(m.standardError, full5->standardError) + c.bias * full5->mean)
+                << what;
+          break;
+      }
+    }
+  }
+}
+
+TEST(HardScenes, IndexMatchedGlassIsInvisible) {
+  // eta = 1: no interface, so every pixel is the bare environment, 1, in every representation.
+  SceneDescription scene = loadScene(kDir + "glass_index_matched.json");
+  for (const char* repr : {"rgb", "meyer", "hero:4", "full:10"}) {
+    RenderOptions o;
+    o.representation = repr;
+    Measured m = measure(render(scene, o), 1.0);
+    EXPECT_LT(m.largestDeviation, 1e-4) << repr;
+  }
+}
+
+}  // namespace
+}  // namespace prisme
