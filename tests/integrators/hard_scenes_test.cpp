@@ -80,6 +80,15 @@ Measured measure(const RenderResult& r, double around) {
   return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1)), worst};
 }
 
+// The bare uniform environment of radiance 1: what a representation makes of a flat spectrum
+// (Meyer's weights give 0.9991 rather than 1, since they keep D65, not E, exactly white).
+SceneDescription bareEnvironment() {
+  SceneDescription scene = loadScene(kDir + "glass_index_matched.json");
+  scene.shapes.clear();
+  scene.materials.clear();
+  return scene;
+}
+
 TEST(HardScenes, EveryRepresentationIsFiniteAndMatchesTheAnalyticOrFull5Mean) {
   for (const Case& c : kCases) {
     SceneDescription scene = loadScene(kDir + c.file);
@@ -92,22 +101,26 @@ TEST(HardScenes, EveryRepresentationIsFiniteAndMatchesTheAnalyticOrFull5Mean) {
       EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << what;
       Measured m = measure(r, c.value);
       if (!full5) full5 = m;
-      double bound = 5.0 * m.standardError + c.bias;
+      // The analytic value in this representation's units: c.value times its flat response.
+      Measured flat = measure(render(bareEnvironment(), o), 1.0);
+      double target = c.value * flat.mean;
+      double bound = 5.0 * std::hypot(m.standardError, c.value * flat.standardError) + c.bias;
       switch (c.expect) {
         case Expect::Exactly:
-          EXPECT_NEAR(m.mean, c.value, bound) << what;
+          EXPECT_NEAR(m.mean, target, bound) << what;
           break;
         case Expect::AtMost:
-          EXPECT_LE(m.mean, c.value + bound) << what;
+          EXPECT_LE(m.mean, target + bound) << what;
           break;
         case Expect::LikeFull5:
           // Meyer's four fixed samples miss narrow lines and sharp edges (README: 14.6 dE2000
           // under F11); only their finiteness is asserted.
-          if (std::string(repr) != "meyer")
+          if (std::string(repr) != "meyer") {
             EXPECT_NEAR(
                 m.mean, full5->mean,
                 5.0 * std::hypot(m.standardError, full5->standardError) + c.bias * full5->mean)
                 << what;
+          }
           break;
       }
     }
@@ -115,13 +128,18 @@ TEST(HardScenes, EveryRepresentationIsFiniteAndMatchesTheAnalyticOrFull5Mean) {
 }
 
 TEST(HardScenes, IndexMatchedGlassIsInvisible) {
-  // eta = 1: no interface, so every pixel is the bare environment, 1, in every representation.
+  // eta = 1: no interface. Every pixel equals the scene without the sphere, rendered with the
+  // same seed (the same wavelengths per sample), in every representation.
   SceneDescription scene = loadScene(kDir + "glass_index_matched.json");
   for (const char* repr : {"rgb", "meyer", "hero:4", "full:10"}) {
     RenderOptions o;
     o.representation = repr;
-    Measured m = measure(render(scene, o), 1.0);
-    EXPECT_LT(m.largestDeviation, 1e-4) << repr;
+    RenderResult with = render(scene, o), without = render(bareEnvironment(), o);
+    double worst = 0.0;
+    for (int y = 0; y < with.film.height(); ++y)
+      for (int x = 0; x < with.film.width(); ++x)
+        worst = std::max(worst, std::abs(with.film.xyz(x, y).y - without.film.xyz(x, y).y));
+    EXPECT_LT(worst, 1e-5) << repr;
   }
 }
 
