@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -106,6 +108,25 @@ TEST(HostileSpectra, TableNegativeBetweenWholeNanometresIsRefused) {
   double lowest = 1.0;
   for (double nm : at) lowest = std::min(lowest, dip.eval(nm));
   EXPECT_EQ(lowest, -0.5);  // the 1 nm grid alone sees at worst -0.49...
+}
+
+TEST(HostileSpectra, SpectrumFileNegativeOnlyBetweenWholeNanometresIsRefusedInAScene) {
+  // The file is 1 at 500 and 501 nm, where the 1 nm grid looks, and -0.5 at its knot at
+  // 500.5 nm in between.
+  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "prisme_dip";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "dip.spd") << "# columns: wavelength_nm value\n300 1\n500 1\n500.5 -0.5\n"
+                                    "501 1\n830 1\n";
+  std::string e;
+  try {
+    parseScene(withCamera(R"({"fov": 40})",
+                          R"("lights": [{"type": "environment", "radiance": "dip.spd"}])"),
+               (dir / "scene.json").string());
+  } catch (const Error& err) {
+    e = err.what();
+  }
+  EXPECT_TRUE(contains(e, "spectrum is negative at 500.5 nm (value -0.5)")) << e;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(HostileSpectra, CauchyExtremumBetweenGridPointsIsChecked) {
