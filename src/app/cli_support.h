@@ -18,6 +18,9 @@ CLI::Validator positiveNumber();
 CLI::Validator integratorName();
 // The integrators with their descriptions, for --help.
 std::string integratorHelp();
+// A finite number in [min, max]; "nan", "inf" and 1e999 are refused: "--exposure: nan is not a
+// finite number".
+CLI::Validator numberRange(double min, double max);
 
 // After a failed parse: when an argument was not recognised, a message naming it, the
 // command it was given to, the closest known option or subcommand ("did you mean

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -152,6 +154,43 @@ TEST_F(ObjLoader, MissingFileErrorNamesThePath) {
 
 TEST_F(ObjLoader, FileWithoutFacesIsAnError) {
   EXPECT_NE(loadError("empty.obj", "v 0 0 0\n").find("empty.obj"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace prisme
+
+namespace prisme {
+namespace {
+
+double meshArea(const TriangleMesh& m) {
+  double area = 0.0;
+  for (const glm::uvec3& t : m.indices)
+    area += 0.5 * glm::length(glm::cross(m.positions[t[1]] - m.positions[t[0]],
+                                         m.positions[t[2]] - m.positions[t[0]]));
+  return area;
+}
+
+TEST_F(ObjLoader, NonConvexFaceIsEarClippedToItsOwnArea) {
+  TriangleMesh m = loadObj(write("l.obj",
+                                 "v 1 1 0\nv 1 2 0\nv 0 2 0\nv 0 0 0\nv 2 0 0\nv 2 1 0\n"
+                                 "f 1 2 3 4 5 6\n"));
+  EXPECT_EQ(m.indices.size(), 4u);
+  EXPECT_NEAR(meshArea(m), 3.0, 1e-6);  // a fan from corner 1 would cover 4 minus 1 twice
+}
+
+TEST_F(ObjLoader, FaceOfMoreThan255CornersKeepsAllOfThem) {
+  // tinyobjloader counts corners in an unsigned char: 300 would read as 44.
+  // Built with a stream: GCC 12 warns falsely (-Wrestrict) on chains of string additions.
+  std::ostringstream text, face;
+  const int n = 300;
+  face << "f";
+  for (int i = 0; i < n; ++i) {
+    text << "v " << std::cos(2.0 * M_PI * i / n) << " " << std::sin(2.0 * M_PI * i / n) << " 0\n";
+    face << " " << i + 1;
+  }
+  TriangleMesh m = loadObj(write("disc.obj", text.str() + face.str() + "\n"));
+  EXPECT_EQ(m.indices.size(), size_t(n - 2));
+  EXPECT_NEAR(meshArea(m), 0.5 * n * std::sin(2.0 * M_PI / n), 1e-4);
 }
 
 }  // namespace
