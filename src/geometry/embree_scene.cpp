@@ -221,13 +221,20 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray
   si.frontFace = glm::dot(ray.direction, si.ng) < 0.0f;
 
   si.ns = si.ng;
-  if (m.shading == ShadingMode::Phong && !m.normals.empty()) {
+  si.barycentric = Vec3(b0, b1, b2);
+  si.shading = m.shading;
+  // Gouraud gets the Phong normal too: integrators that shade per hit (path tracing) have
+  // no vertex-lighting step, and the scene loader warns that they treat it as Phong.
+  if (m.shading != ShadingMode::Flat && !m.normals.empty()) {
     Vec3 n = b0 * m.normals[tri.x] + b1 * m.normals[tri.y] + b2 * m.normals[tri.z];
     float nl = glm::length(n);
     if (nl > 0.0f && std::isfinite(nl)) {
       n /= nl;
       si.ns = glm::dot(n, si.ng) < 0.0f ? -n : n;
     }
+    if (m.shading == ShadingMode::Gouraud)
+      si.vertices =
+          TriangleVertices{{p0, p1, p2}, {m.normals[tri.x], m.normals[tri.y], m.normals[tri.z]}};
   }
 
   si.t = hit.t;

@@ -1,5 +1,6 @@
 #include "geometry/shapes.h"
 
+#include <string>
 #include <utility>
 
 #include "core/error.h"
@@ -28,18 +29,23 @@ TriangleMesh makeTriangleList(std::vector<Vec3> positions, std::vector<glm::uvec
   return mesh;
 }
 
-TriangleMesh makeUvSphere(Vec3 center, float radius, int targetTriangles) {
+TriangleMesh makeUvSphere(Vec3 center, float radius, int rings, int segments) {
   if (!(radius > 0.0f)) throw Error("makeUvSphere: radius must be positive");
-  // The mesh has 2 * slices * (stacks - 1) triangles; slices ~ 2 * stacks keeps the quads
-  // near square at the equator, and slices is then tuned to hit the target closely.
-  double t = std::max(targetTriangles, 12);
-  int stacks = std::max(2, static_cast<int>(std::lround((1.0 + std::sqrt(1.0 + t)) / 2.0)));
-  int slices = std::max(3, static_cast<int>(std::lround(t / (2.0 * (stacks - 1)))));
-
+  if (rings < kMinSphereRings || segments < kMinSphereSegments || rings > kMaxSphereTessellation ||
+      segments > kMaxSphereTessellation || 2LL * segments * (rings - 1) > kMaxSphereTriangles)
+    throw Error("makeUvSphere: " + std::to_string(rings) + " rings and " +
+                std::to_string(segments) + " segments are outside the supported tessellation");
+  const int stacks = rings, slices = segments;
   TriangleMesh mesh;
   mesh.name = "uv_sphere";
   mesh.shading = ShadingMode::Phong;
+  const size_t vertexCount = size_t(2) * slices + size_t(stacks - 1) * (slices + 1);
+  mesh.positions.reserve(vertexCount);
+  mesh.normals.reserve(vertexCount);
+  mesh.uvs.reserve(vertexCount);
   auto addVertex = [&](double theta, double phi, Vec2 uv) {
+    // The normal is the exact sphere normal at the vertex (analytic), not an average of
+    // the facets: that is what makes Phong shading converge to the sphere's shading.
     Vec3 d(static_cast<float>(std::sin(theta) * std::cos(phi)), static_cast<float>(std::cos(theta)),
            static_cast<float>(std::sin(theta) * std::sin(phi)));
     mesh.positions.push_back(center + radius * d);
@@ -72,6 +78,15 @@ TriangleMesh makeUvSphere(Vec3 center, float radius, int targetTriangles) {
   for (int j = 0; j < slices; ++j)
     mesh.indices.push_back({ring(stacks - 1, j), ring(stacks - 1, j + 1), southStart + j});
   return mesh;
+}
+
+TriangleMesh makeUvSphere(Vec3 center, float radius, int targetTriangles) {
+  // The mesh has 2 * slices * (stacks - 1) triangles; slices ~ 2 * stacks keeps the quads
+  // near square at the equator, and slices is then tuned to hit the target closely.
+  double t = std::max(targetTriangles, 12);
+  int stacks = std::max(2, static_cast<int>(std::lround((1.0 + std::sqrt(1.0 + t)) / 2.0)));
+  int slices = std::max(3, static_cast<int>(std::lround(t / (2.0 * (stacks - 1)))));
+  return makeUvSphere(center, radius, stacks, slices);
 }
 
 }  // namespace prisme

@@ -43,6 +43,13 @@ void countStatus(NormalStatus s, MeshReport& r) {
 
 WeightedNormals angleWeightedNormals(const std::vector<Vec3>& positions,
                                      const std::vector<glm::uvec3>& indices) {
+  return vertexNormals(positions, indices, VertexNormalWeighting::AngleWeighted);
+}
+
+WeightedNormals vertexNormals(const std::vector<Vec3>& positions,
+                              const std::vector<glm::uvec3>& indices,
+                              VertexNormalWeighting weighting) {
+  const bool byAngle = weighting == VertexNormalWeighting::AngleWeighted;
   WeightedNormals out;
   const size_t n = positions.size();
   std::vector<Vec3d> sum(n, Vec3d(0.0));
@@ -62,10 +69,10 @@ WeightedNormals angleWeightedNormals(const std::vector<Vec3>& positions,
     Vec3d fn = cr / glm::length(cr);
     for (int k = 0; k < 3; ++k) {
       uint32_t v = t[k];
-      double angle = angleBetween(p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
-      sum[v] += fn * angle;
+      double w = byAngle ? angleBetween(p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]) : 1.0;
+      sum[v] += fn * w;
       if (weight[v] == 0.0) firstFace[v] = fn;
-      weight[v] += angle;
+      weight[v] += w;
     }
   }
   out.normals.resize(n);
@@ -145,7 +152,11 @@ void transformMesh(TriangleMesh& mesh, const Mat4& m) {
 }
 
 MeshReport computeAngleWeightedNormals(TriangleMesh& mesh) {
-  WeightedNormals w = angleWeightedNormals(mesh.positions, mesh.indices);
+  return computeVertexNormals(mesh, VertexNormalWeighting::AngleWeighted);
+}
+
+MeshReport computeVertexNormals(TriangleMesh& mesh, VertexNormalWeighting weighting) {
+  WeightedNormals w = vertexNormals(mesh.positions, mesh.indices, weighting);
   MeshReport report;
   report.degenerateTriangles = w.degenerateTriangles;
   for (NormalStatus s : w.status) countStatus(s, report);

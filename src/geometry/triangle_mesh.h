@@ -6,10 +6,9 @@
 #include <vector>
 
 #include "core/math.h"
+#include "geometry/shading_mode.h"
 
 namespace prisme {
-
-enum class ShadingMode { Flat, Phong };
 
 // Numerical trouble found while building or repairing a mesh. Kept as counters so the
 // renderer can tell the user ("12 degenerate triangles") instead of hiding it.
@@ -75,8 +74,16 @@ struct WeightedNormals {
 WeightedNormals angleWeightedNormals(const std::vector<Vec3>& positions,
                                      const std::vector<glm::uvec3>& indices);
 
+// Vertex normals by either weighting; angleWeightedNormals is the AngleWeighted case. The
+// Mean case sums the unit face normals with weight 1 each (what the lecture describes).
+WeightedNormals vertexNormals(const std::vector<Vec3>& positions,
+                              const std::vector<glm::uvec3>& indices,
+                              VertexNormalWeighting weighting);
+
 // Overwrites mesh.normals with angle-weighted normals; returns what it found.
 MeshReport computeAngleWeightedNormals(TriangleMesh& mesh);
+// Overwrites mesh.normals with normals of the given weighting; returns what it found.
+MeshReport computeVertexNormals(TriangleMesh& mesh, VertexNormalWeighting weighting);
 
 // Replaces only the NaN/inf or zero-length entries of mesh.normals by angle-weighted ones
 // (all of them when mesh.normals is empty); returns what it found and replaced.
