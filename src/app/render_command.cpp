@@ -40,6 +40,8 @@ void run(const Options& o) {
   if (o.workingSpaceGiven) request.exrOnlyOptions.push_back("--working-space");
   RenderPaths paths = planRenderPaths(request);
   SceneDescription scene = loadScene(o.scene);
+  for (const std::string& warning : scene.warnings)
+    std::cerr << "prisme: warning: " << warning << "\n";
   RepresentationSpec spec = RepresentationSpec::parse(
       o.representation.empty() ? scene.render.representation : o.representation);
   if (o.spectral && spec.kind != RepresentationSpec::Kind::Full)

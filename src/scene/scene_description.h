@@ -121,6 +121,9 @@ struct SceneDescription {
   bool hasUvResponse = false;
   // full:STEP reaches down to 300 nm only where both hold: simulate what the scene needs.
   bool needsUvRange() const { return hasUvLight && hasUvResponse; }
+  // Things the scene asks for that the chosen integrator does differently; the render
+  // command prints each as "prisme: warning: ...".
+  std::vector<std::string> warnings;
 };
 
 }  // namespace prisme

@@ -11,6 +11,7 @@
 #include "geometry/obj_loader.h"
 #include "geometry/shapes.h"
 #include "scene/json_reader.h"
+#include "scene/shading_value.h"
 #include "scene/spectrum_value.h"
 #include "scene/transform_value.h"
 
@@ -106,20 +107,6 @@ int materialIndex(const json::Value& v, const std::vector<MaterialDescription>& 
       (defined.empty() ? "the scene defines no materials" : "defined materials: " + defined));
 }
 
-void applyShading(json::ObjectReader& r, TriangleMesh& mesh) {
-  const json::Value* v = r.optional("shading");
-  if (!v) return;
-  std::string mode = r.string("shading", "");
-  if (mode == "flat") {
-    mesh.shading = ShadingMode::Flat;
-  } else if (mode == "phong") {
-    mesh.shading = ShadingMode::Phong;
-    if (mesh.normals.empty()) mesh.report = computeAngleWeightedNormals(mesh);
-  } else {
-    throw v->error("unknown shading '" + mode + "'; expected \"flat\" or \"phong\"");
-  }
-}
-
 }  // namespace
 
 EmissionDescription parseEmission(const json::Value& value) {
@@ -154,15 +141,11 @@ ShapeDescription parseShape(const json::Value& value, size_t index,
   else if (type == "obj")
     allow({"file"});
   else if (type == "sphere")
-    allow({"center", "radius"});
+    allow({"center", "radius", "tessellation"});
   else
     throw typeValue.error("unknown shape type '" + type +
                           "'; known types: quad, triangles, sphere, obj");
-  // Analytic spheres have exact normals, so "shading" is not a key they take.
-  if (type == "sphere")
-    declareKeys(r, {"material", "emission", "transform"});
-  else
-    declareKeys(r, {"material", "emission", "transform", "shading"});
+  declareKeys(r, {"material", "emission", "transform", "shading", "vertex_normals"});
 
   if (type == "quad") {
     shape.mesh = parseQuad(r);
@@ -178,9 +161,24 @@ ShapeDescription parseShape(const json::Value& value, size_t index,
       throw value.find("radius")->error("sphere radius " + formatNumber(radius) +
                                         " must be positive");
     shape.radius = static_cast<float>(radius);
+    if (const json::Value* t = r.optional("tessellation")) {
+      SphereTessellation tess = parseTessellation(*t);
+      shape.kind = ShapeDescription::Kind::Mesh;
+      shape.mesh = makeUvSphere(shape.center, shape.radius, tess.rings, tess.segments);
+    } else {
+      // Analytic spheres have exact normals at every point: nothing to interpolate.
+      for (std::string_view key : {"shading", "vertex_normals"})
+        if (const json::Value* k = r.optional(key))
+          throw k->error("'" + std::string(key) +
+                         "' needs a tessellated sphere (add \"tessellation\": N); an analytic "
+                         "sphere has its exact normal everywhere");
+    }
   }
   if (shape.kind == ShapeDescription::Kind::Mesh) {
-    applyShading(r, shape.mesh);
+    NormalSource source = type == "sphere"                               ? NormalSource::Analytic
+                          : type == "triangles" && r.optional("normals") ? NormalSource::Given
+                                                                         : NormalSource::Faces;
+    applyShading(r, shape.mesh, source);
     shape.mesh.name = what;
   }
 
