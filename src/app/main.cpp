@@ -6,6 +6,7 @@
 #include "app/compare_command.h"
 #include "app/diff_command.h"
 #include "app/montage_command.h"
+#include "app/profile_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "core/error.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   prisme::app::addCompareCommand(app);
   prisme::app::addDiffCommand(app);
   prisme::app::addMontageCommand(app);
+  prisme::app::addProfileCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,53 @@
+#include "app/profile_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "analysis/compare_outputs.h"
+#include "analysis/row_profile.h"
+#include "app/output_paths.h"
+#include "image/atomic_file.h"
+#include "image/exr_io.h"
+
+namespace prisme::app {
+namespace {
+
+struct Options {
+  std::string input, output, channel = "Y", title;
+  std::optional<int> row;
+};
+
+void run(const Options& o) {
+  imageKind(o.input, "input", {ImageKind::Exr});
+  if (std::filesystem::path(o.output).extension() != ".svg")
+    throw Error("prisme: error: -o " + o.output + ": the profile is written as SVG (.svg)");
+  checkWritable(o.output);
+  ExrImage image = readExr(o.input);
+  int row = o.row.value_or(image.height / 2);
+  std::vector<double> profile = analysis::rowProfile(image, row, o.channel);
+  std::string title =
+      o.title.empty() ? std::filesystem::path(o.input).filename().string() : o.title;
+  analysis::writeTextFile(
+      o.output, analysis::renderSvg(analysis::rowProfilePlot(profile, title, o.channel, row)));
+  std::cout << "wrote " << o.output << " (" << o.channel << " along row " << row << ", "
+            << profile.size() << " pixels)\n";
+}
+
+}  // namespace
+
+void addProfileCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("profile", "One row of an EXR image as an SVG line plot");
+  cmd->add_option("image", o->input, "EXR file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "SVG file to write")->required();
+  cmd->add_option("--row", o->row, "row to plot, 0 at the top (default: the middle row)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--channel", o->channel,
+                  "channel to plot; Y falls back to the luminance of R, G, B")
+      ->capture_default_str();
+  cmd->add_option("--title", o->title, "plot title (default: the file name)");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace prisme::app
