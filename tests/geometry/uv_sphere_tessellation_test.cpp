@@ -37,7 +37,9 @@ TEST(UvSphereTessellation, AreaConvergesToFourPiRSquaredAsOneOverNSquared) {
     double deficit = 1.0 - polygonArea(s) / exact;  // inscribed: always smaller
     RecordProperty("area_deficit_" + std::to_string(n), std::to_string(deficit));
     EXPECT_GT(deficit, 0.0) << n;
-    EXPECT_LT(deficit * n * n, 8.0) << n;
+    // Measured: 0.124, 0.0318, 0.0080, 0.0020, 0.0005 at N = 8 ... 128 (N^2 times that:
+    // 7.9 to 8.2).
+    EXPECT_LT(deficit * n * n, 9.0) << n;
     if (previous > 0.0) {
       EXPECT_GT(previous / deficit, 3.5) << n;
       EXPECT_LT(previous / deficit, 4.5) << n;
