@@ -7,6 +7,7 @@
 #include "analysis/compare_outputs.h"
 #include "analysis/row_profile.h"
 #include "app/output_paths.h"
+#include "core/error.h"
 #include "image/atomic_file.h"
 #include "image/exr_io.h"
 
@@ -25,6 +26,9 @@ void run(const Options& o) {
   checkWritable(o.output);
   ExrImage image = readExr(o.input);
   int row = o.row.value_or(image.height / 2);
+  if (row >= image.height)
+    throw Error("prisme: error: --row " + std::to_string(row) + ": " + o.input + " has rows 0 to " +
+                std::to_string(image.height - 1));
   std::vector<double> profile = analysis::rowProfile(image, row, o.channel);
   std::string title =
       o.title.empty() ? std::filesystem::path(o.input).filename().string() : o.title;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <regex>
@@ -335,6 +336,46 @@ TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("would both write to"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "study"));
+}
+
+TEST_F(Cli, ProfileWritesOneSvgPointPerPixelAndRefusesBadRowsAndExtensions) {
+  std::string scene = write("tiny.json", kTinyScene);
+  std::string exr = (dir_ / "tiny.exr").string();
+  ASSERT_EQ(runPrisme("render " + scene + " -q --no-png -o " + exr).exitCode, 0);
+  std::string svg = (dir_ / "row.svg").string();
+  CommandResult ok = runPrisme("profile " + exr + " --row 3 -o " + svg);
+  ASSERT_EQ(ok.exitCode, 0) << ok.output;
+  EXPECT_NE(ok.output.find("Y along row 3, 16 pixels"), std::string::npos) << ok.output;
+  std::ifstream in(svg);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<polyline"), std::string::npos);
+  CommandResult row = runPrisme("profile " + exr + " --row 12 -o " + (dir_ / "b.svg").string());
+  EXPECT_NE(row.exitCode, 0);
+  EXPECT_NE(row.output.find("--row 12: " + exr + " has rows 0 to 11"), std::string::npos)
+      << row.output;
+  CommandResult ext = runPrisme("profile " + exr + " -o " + (dir_ / "b.png").string());
+  EXPECT_NE(ext.exitCode, 0);
+  EXPECT_NE(ext.output.find("the profile is written as SVG"), std::string::npos) << ext.output;
+  EXPECT_FALSE(fs::exists(dir_ / "b.svg"));
+  EXPECT_FALSE(fs::exists(dir_ / "b.png"));
+}
+
+TEST_F(Cli, RenderWarnsOnceThatThePathTracerShadesGouraudLikePhong) {
+  std::string text = kTinyScene;
+  std::string sphere = R"("radius": 1, "material": "grey"})";
+  text.replace(text.find(sphere), sphere.size(),
+               R"("radius": 1, "tessellation": 8, "shading": "gouraud", "material": "grey"},
+                  {"type": "sphere", "center": [0, 0, 3], "radius": 1, "tessellation": 8,
+                   "shading": "gouraud", "material": "grey"})");
+  std::string scene = write("gouraud.json", text);
+  CommandResult r = runPrisme("render " + scene + " -q -o " + (dir_ / "g.exr").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string warning =
+      "prisme: warning: gouraud shading is a local-model technique; path shades it per hit "
+      "like phong";
+  size_t first = r.output.find(warning);
+  ASSERT_NE(first, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << r.output;
 }
 
 }  // namespace
