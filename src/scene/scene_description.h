@@ -73,7 +73,7 @@ struct EmissionDescription {
 
 struct ShapeDescription {
   enum class Kind { Mesh, Sphere } kind = Kind::Mesh;
-  TriangleMesh mesh;  // world space (Kind::Mesh)
+  TriangleMesh mesh;  // world space (Kind::Mesh; a sphere with "tessellation" is one too)
   Vec3 center{0.0f};  // Kind::Sphere, world space
   float radius = 1.0f;
   int material = -1;  // index into SceneDescription::materials; -1 = black, emitter only
