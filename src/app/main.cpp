@@ -7,6 +7,7 @@
 #include "app/diff_command.h"
 #include "app/interrupt.h"
 #include "app/montage_command.h"
+#include "app/profile_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "core/error.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   prisme::app::addCompareCommand(app);
   prisme::app::addDiffCommand(app);
   prisme::app::addMontageCommand(app);
+  prisme::app::addProfileCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -99,6 +99,8 @@ void run(const Options& o) {
     throw Error("prisme: error: --checkpoint writes a resumable EXR; -o '" + o.output +
                 "' writes only a display PNG (use -o NAME.exr)");
   SceneDescription scene = loadScene(o.scene);
+  for (const std::string& warning : scene.warnings)
+    std::cerr << "prisme: warning: " << warning << "\n";
   RepresentationSpec spec = RepresentationSpec::parse(
       o.representation.empty() ? scene.render.representation : o.representation);
   spec.uv = scene.needsUvRange();  // as render() resolves it, for the canonical name

@@ -73,7 +73,7 @@ struct EmissionDescription {
 
 struct ShapeDescription {
   enum class Kind { Mesh, Sphere } kind = Kind::Mesh;
-  TriangleMesh mesh;  // world space (Kind::Mesh)
+  TriangleMesh mesh;  // world space (Kind::Mesh; a sphere with "tessellation" is one too)
   Vec3 center{0.0f};  // Kind::Sphere, world space
   float radius = 1.0f;
   int material = -1;  // index into SceneDescription::materials; -1 = black, emitter only
@@ -129,6 +129,9 @@ struct SceneDescription {
   bool hasUvResponse = false;
   // full:STEP reaches down to 300 nm only where both hold: simulate what the scene needs.
   bool needsUvRange() const { return hasUvLight && hasUvResponse; }
+  // Things the scene asks for that the chosen integrator does differently; the render
+  // command prints each as "prisme: warning: ...".
+  std::vector<std::string> warnings;
 };
 
 }  // namespace prisme
