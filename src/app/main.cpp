@@ -7,6 +7,7 @@
 #include "app/diff_command.h"
 #include "app/interrupt.h"
 #include "app/montage_command.h"
+#include "app/plan_command.h"
 #include "app/profile_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   prisme::app::addDiffCommand(app);
   prisme::app::addMontageCommand(app);
   prisme::app::addProfileCommand(app);
+  prisme::app::addPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

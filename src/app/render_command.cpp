@@ -11,6 +11,7 @@
 #include "core/format.h"
 #include "image/render_output.h"
 #include "image/resume_data.h"
+#include "integrators/render_plan.h"
 #include "integrators/scene_geometry.h"
 #include "scene/scene_loader.h"
 #include "spectral/representation_dispatch.h"
@@ -101,8 +102,11 @@ void run(const Options& o) {
   SceneDescription scene = loadScene(o.scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "prisme: warning: " << warning << "\n";
-  RepresentationSpec spec = RepresentationSpec::parse(
-      o.representation.empty() ? scene.render.representation : o.representation);
+  // The plan decides what neither the command line nor the scene file names: the cheapest
+  // integrator, representation and depth that simulate the scene's effects.
+  const RenderPlan plan = planRender(scene, {o.integrator, o.representation});
+  if (plan.integrator != "local") scene.render.maxDepth = plan.maxDepth;
+  RepresentationSpec spec = RepresentationSpec::parse(plan.representation);
   spec.uv = scene.needsUvRange();  // as render() resolves it, for the canonical name
   if (o.spectral && spec.kind != RepresentationSpec::Kind::Full)
     throw Error("prisme: error: --spectral needs a full:STEP representation; " + spec.name() +
@@ -127,9 +131,10 @@ void run(const Options& o) {
     ocio.checkDisplayView(display, o.view.empty() ? ocio.defaultView(display) : o.view);
   }
 
+  out.plan = planSummary(plan);
   RenderOptions ro;
-  ro.representation = o.representation;
-  ro.integrator = o.integrator;
+  ro.representation = plan.representation;
+  ro.integrator = plan.integrator;
   ro.spp = o.spp;
   ro.seed = o.seed;
   ro.threads = o.threads;
@@ -165,6 +170,7 @@ void run(const Options& o) {
       }
     };
   }
+  std::cout << planSummary(plan) << "\n" << std::flush;
   installInterruptHandlers();
   ro.cancel = &interruptSignal();
   if (!o.quiet)
@@ -172,6 +178,12 @@ void run(const Options& o) {
               << " spp (Ctrl-C stops and keeps the samples done so far)\n";
   SceneGeometry geometry(scene);
   RenderResult r = render(scene, geometry, ro);
+  // Effects the plan found that this integrator and representation do not simulate, unless
+  // the renderer already named them.
+  for (Effect e : kAllEffects)
+    if (plan.dropped.has(e) && r.droppedEffects.find(effectName(e)) == std::string::npos)
+      r.droppedEffects += (r.droppedEffects.empty() ? "" : "; ") + std::string(effectName(e)) +
+                          " (the scene calls for it)";
   if (!r.complete()) {
     const int signo = interruptSignal().load();
     const std::string resumeHint =

@@ -112,6 +112,7 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
   a["prisme:workingSpace"] = workingSpaceName(o.workingSpace);
   a["prisme:nonFiniteSamples"] = std::to_string(r.stats.nonFiniteSamples);
   a["prisme:droppedEffects"] = r.droppedEffects.empty() ? "none" : r.droppedEffects;
+  if (!o.plan.empty()) a["prisme:plan"] = o.plan;
   a["prisme:units"] = "radiance; Y = integral of L ybar / integral of ybar (W m^-2 sr^-1 nm^-1)";
   return img;
 }

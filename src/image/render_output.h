@@ -19,6 +19,7 @@ struct OutputOptions {
   bool xyzChannels = false;
   bool spectralChannels = false;  // full:STEP only
   bool reradiatedLayer = false;   // reradiated.R/G/B (and .X/Y/Z with xyzChannels)
+  std::string plan;               // the render plan's summary, for the header (prisme:plan)
   float exposure = 0.0f;          // stops, applied to the display image only
   std::string display, view;      // empty: the config's defaults
 };

@@ -28,21 +28,44 @@ class WhittedIntegrator;
 struct IntegratorInfo {
   std::string_view name;         // as written in scenes and on the command line
   std::string_view description;  // one line, for --help and the docs
-  std::string_view effects;      // the light transport it simulates
+  std::string_view effects;      // the light transport it simulates, in words
+  // The same as EffectSet bits (scene/scene_effects.h) for the render plan; the spectral
+  // ones (dispersion, spectral colour, UV range) are the representation's business.
+  unsigned simulates;
+  // Time per sample relative to path on the same scene, for the plan's estimate
+  // (benchmarks/effect_savings.sh measures it).
+  double relativeCost;
 };
 
+namespace integrator_effects {
+inline constexpr unsigned kShadows = 1u << 0, kReflection = 1u << 1, kRefraction = 1u << 2,
+                          kIndirect = 1u << 3, kDispersion = 1u << 4, kFluorescence = 1u << 5,
+                          kSpectral = 1u << 6, kUv = 1u << 7;
+inline constexpr unsigned kSpectralOnes = kDispersion | kSpectral | kUv;
+}  // namespace integrator_effects
+
+// Listed from the cheapest: the render plan takes the first that simulates what a scene
+// needs.
 inline constexpr std::array<IntegratorInfo, 3> kIntegrators{{
-    {"path", "path tracing with next-event estimation and MIS",
-     "all: shadows, reflections, refraction, colour bleeding, caustics, fluorescence"},
     {"local", "the lecture's local illumination model (ambient + direct, no visibility)",
-     "ambient term and direct light only: no shadows, reflections or colour bleeding"},
+     "ambient term and direct light only: no shadows, reflections or colour bleeding",
+     integrator_effects::kSpectralOnes, 0.4},
     {"whitted", "Whitted ray tracing (shadow rays, mirror and glass branches to max_depth)",
-     "shadows, perfect reflection and refraction; direct light only on other surfaces"},
+     "shadows, perfect reflection and refraction; direct light only on other surfaces",
+     integrator_effects::kSpectralOnes | integrator_effects::kShadows |
+         integrator_effects::kReflection | integrator_effects::kRefraction,
+     0.8},
+    {"path", "path tracing with next-event estimation and MIS",
+     "all: shadows, reflections, refraction, colour bleeding, caustics, fluorescence",
+     integrator_effects::kSpectralOnes | integrator_effects::kShadows |
+         integrator_effects::kReflection | integrator_effects::kRefraction |
+         integrator_effects::kIndirect | integrator_effects::kFluorescence,
+     1.0},
 }};
 
 // Same order as kIntegrators.
 template <class R>
-using IntegratorTypes = std::tuple<PathTracer<R>, LocalIntegrator<R>, WhittedIntegrator<R>>;
+using IntegratorTypes = std::tuple<LocalIntegrator<R>, WhittedIntegrator<R>, PathTracer<R>>;
 
 // The row of `name`, or nullptr.
 const IntegratorInfo* findIntegrator(std::string_view name);

@@ -3,7 +3,7 @@
 // the local model (integrators/local_model.h) where it lands, with no shadows, reflections
 // or colour bleeding. Emitters seen directly show their emission and rays that miss show
 // the environment, as in every integrator. render.max_depth does not apply: nothing is
-// traced beyond the first hit.
+// traced beyond the first hit. Gouraud meshes are lit at their vertices and interpolated.
 #include "core/rng.h"
 #include "integrators/local_model.h"
 #include "integrators/path_stats.h"
@@ -16,9 +16,7 @@ class LocalIntegrator {
   using Spectrum = typename R::Spectrum;
   using Wl = Wavelengths<R::kCapacity>;
 
-  explicit LocalIntegrator(const PreparedScene<R>& scene) : s_(scene) {
-    rejectReradiation(scene, "local");
-  }
+  explicit LocalIntegrator(const PreparedScene<R>& scene) : s_(scene) {}
 
   Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats) const {
     const EmbreeScene& embree = s_.geometry.embree;
@@ -39,6 +37,18 @@ class LocalIntegrator {
     }
     if (materialIndex < 0) return L;
     const Material<R>& material = s_.materials[materialIndex];
+    if (si.vertices) {
+      // Gouraud: the model at the triangle's corners, each with its own normal and its own
+      // direction to the eye, interpolated per channel with the hit's barycentrics.
+      const TriangleVertices& v = *si.vertices;
+      for (int k = 0; k < 3; ++k) {
+        Vec3 toEye = ray.origin - v.p[k];
+        float d = glm::length(toEye);
+        Vec3 woVertex = d > 0.0f ? toEye / d : wo;
+        L += localRadianceAt(s_, v.p[k], v.n[k], woVertex, material, wl, rng) * si.barycentric[k];
+      }
+      return L;
+    }
     auto bsdf = material.bsdf(s_.repr, wl, wl.keptChannel);
     Vec3 ng = si.ngFacing(wo);
     Frame frame = shadingFrame(bsdf, si.ns, ng, material.anisotropic() ? &si.dpdu : nullptr);

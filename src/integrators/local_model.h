@@ -70,18 +70,4 @@ typename R::Spectrum localRadianceAt(const PreparedScene<R>& s, const Vec3& p, c
                            rng, [](const auto&) { return true; });
 }
 
-// The lecture's models stop at reflection: a fluorescent material that the representation
-// carries (its reradiation matrix or sampler) would need the path tracer's handling of the
-// whole path throughput, so these integrators refuse it rather than render it white.
-template <class R>
-void rejectReradiation(const PreparedScene<R>& s, std::string_view integrator) {
-  for (size_t i = 0; i < s.materials.size(); ++i)
-    if (s.materials[i].reradiation() || s.materials[i].heroReradiation())
-      throw Error(s.desc.materials[i].where,
-                  "fluorescent material '" + s.desc.materials[i].name + "': the " +
-                      std::string(integrator) +
-                      " integrator does not simulate reradiation; render with the path "
-                      "integrator, or set diagonal_only");
-}
-
 }  // namespace prisme

@@ -24,7 +24,10 @@ struct PreparedScene {
   int environment = -1;
   SpectrumParam<R> ambient;  // Ia of the local and Whitted models; invalid = 0
 
-  PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g)
+  // `reradiation`: whether the integrator simulates fluorescence (else fluorescent
+  // materials are their diagonal).
+  PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g,
+                bool reradiation = true)
       : repr(r), desc(d), geometry(g) {
     if (d.ambient) ambient = SpectrumParam<R>(r, d.ambient, CurveRole::Emission);
     for (const MaterialDescription& m : d.materials)
@@ -100,9 +103,11 @@ struct PreparedScene {
     }
     if (!lightCdf.empty()) lightCdf.back() = 1.0f;
     std::vector<float> excitationImportance;
-    if (fluorescent_ && !R::kFixedWavelengths) excitationImportance = emittedSpectrum(curves);
+    if (fluorescent_ && reradiation && !R::kFixedWavelengths)
+      excitationImportance = emittedSpectrum(curves);
     for (size_t i = 0; i < d.materials.size(); ++i)
-      materials.emplace_back(r, d.materials, static_cast<int>(i), excitationImportance);
+      materials.emplace_back(r, d.materials, static_cast<int>(i), excitationImportance,
+                             reradiation);
   }
 
   // Picks a light proportionally to power; returns its index (or -1) and probability.

@@ -180,7 +180,9 @@ RenderResult renderWith(const R& repr, const SceneDescription& scene, const Scen
   auto start = std::chrono::steady_clock::now();  // scene preparation counts as render time
   std::string_view integrator = integratorName(scene, options);
   if (!findIntegrator(integrator)) throw Error(unknownIntegratorMessage(integrator));
-  PreparedScene<R> prepared(repr, scene, geometry);
+  const bool reradiation =
+      (findIntegrator(integrator)->simulates & integrator_effects::kFluorescence) != 0;
+  PreparedScene<R> prepared(repr, scene, geometry, reradiation);
   RenderResult result = withIntegrator<R>(integrator, prepared, [&](const auto& tracer) {
     return renderImage(repr, scene, geometry, options, tracer, start);
   });

@@ -29,9 +29,7 @@ class WhittedIntegrator {
   using Wl = Wavelengths<R::kCapacity>;
   static constexpr int N = R::kCapacity;
 
-  explicit WhittedIntegrator(const PreparedScene<R>& scene) : s_(scene) {
-    rejectReradiation(scene, "whitted");
-  }
+  explicit WhittedIntegrator(const PreparedScene<R>& scene) : s_(scene) {}
 
   Spectrum radiance(Ray cameraRay, Wl& wl, Rng& rng, PathStats& stats) const {
     const R& repr = s_.repr;

@@ -24,11 +24,13 @@ class Material {
 
   // `excitationImportance`: the scene's emitted spectrum on the hero reradiation grid
   // (ReradiationSampler), or empty.
+  // `reradiation`: false for integrators that do not simulate it; fluorescent materials are
+  // then their diagonal (ordinary reflectance), as in representations that cannot carry it.
   Material(const R& repr, const std::vector<MaterialDescription>& all, int index,
-           const std::vector<float>& excitationImportance = {})
-      : excitationImportance_(&excitationImportance) {
+           const std::vector<float>& excitationImportance = {}, bool reradiation = true)
+      : excitationImportance_(&excitationImportance), simulateReradiation_(reradiation) {
     flatten(repr, all, index, 1.0f, 0);
-    if (all[index].type == MaterialType::Mix && containsReradiation(all, index)) {
+    if (reradiation && all[index].type == MaterialType::Mix && containsReradiation(all, index)) {
       // A fluorescent layer in a mix: reradiation acts on the whole throughput at a
       // vertex, so it cannot be one weighted lobe among others. Such a mix is resolved per
       // hit instead: one leaf, chosen with probability its weight, shades the hit alone
@@ -116,7 +118,9 @@ class Material {
     if (d.type == MaterialType::Fluorescent && depth == 0) {
       // The non-fluorescent twin (diagonal_only) renders its diagonal in every representation.
       std::string why;
-      if (!d.diagonalOnly && !R::kFixedWavelengths) {
+      if (!d.diagonalOnly && !simulateReradiation_) {
+        droppedFluorescence_ = "'" + d.name + "': this integrator does not simulate reradiation";
+      } else if (!d.diagonalOnly && !R::kFixedWavelengths) {
         heroReradiation_ =
             std::make_shared<const ReradiationSampler>(*d.reradiation, *excitationImportance_);
       } else if (!d.diagonalOnly) {
@@ -281,6 +285,7 @@ class Material {
   std::shared_ptr<const BandedReradiation<N>> reradiation_;
   std::shared_ptr<const ReradiationSampler> heroReradiation_;
   const std::vector<float>* excitationImportance_ = nullptr;  // during construction only
+  bool simulateReradiation_ = true;
   std::string droppedFluorescence_;
   SpectrumParam<R> ka_;
   bool dispersive_ = false;

@@ -6,8 +6,10 @@
 #include <string>
 
 #include "core/memory_budget.h"
+#include "core/suggest.h"
 #include "integrators/integrator_registry.h"
 #include "scene/json_reader.h"
+#include "scene/scene_effects.h"
 #include "scene/transform_value.h"
 #include "spectral/representation_dispatch.h"
 
@@ -138,6 +140,29 @@ CameraDescription parseCamera(const json::Value& value) {
   return camera;
 }
 
+// "effects": ["shadows", "reflection", ...]: what the render must simulate, in place of
+// what prisme would derive from the scene's content (scene/scene_effects.h).
+static unsigned parseEffects(const json::Value& list) {
+  if (!list.isArray())
+    throw list.error("expected a list of effects, e.g. [\"shadows\", \"reflection\"]");
+  EffectSet set;
+  const std::vector<std::string> names = effectNames();
+  for (const json::Value& item : list.items()) {
+    std::string name = item.asString();
+    std::optional<Effect> e = parseEffect(name);
+    if (!e) {
+      std::string known;
+      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+      const std::string* close = closestMatch(name, names);
+      throw item.error("unknown effect '" + name + "' (known: " + known + ")" +
+                       (close ? "; did you mean '" + *close + "'?" : ""));
+    }
+    if (set.has(*e)) throw item.error("effect '" + name + "' is listed twice");
+    set.add(*e);
+  }
+  return set.bits;
+}
+
 RenderSettings parseRender(const json::Value& value) {
   json::ObjectReader r(value, "render");
   RenderSettings s;
@@ -151,12 +176,15 @@ RenderSettings parseRender(const json::Value& value) {
       throw seed->error("seed " + formatNumber(x) + " must be a whole number in [0, 2^53]");
     s.seed = static_cast<uint64_t>(x);
   }
+  if (const json::Value* effects = r.optional("effects")) s.effects = parseEffects(*effects);
   if (const json::Value* integrator = r.optional("integrator")) {
+    s.integratorGiven = true;
     s.integrator = integrator->asString();
     if (!findIntegrator(s.integrator))
       throw integrator->error(unknownIntegratorMessage(s.integrator));
   }
   if (const json::Value* rep = r.optional("representation")) {
+    s.representationGiven = true;
     s.representation = rep->asString();
     try {
       RepresentationSpec::parse(s.representation);

@@ -1,0 +1,36 @@
+#include "app/plan_command.h"
+
+#include <iostream>
+
+#include "app/cli_support.h"
+#include "integrators/render_plan.h"
+#include "scene/scene_loader.h"
+
+namespace prisme::app {
+namespace {
+
+struct Options {
+  std::string scene, representation, integrator;
+};
+
+void run(const Options& o) {
+  SceneDescription scene = loadScene(o.scene);
+  RenderPlan plan = planRender(scene, {o.integrator, o.representation});
+  std::cout << o.scene << "\n" << planReport(plan);
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "What a render of SCENE would simulate and with what, without rendering");
+  cmd->add_option("scene", o->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--repr", o->representation, "representation the render would be given")
+      ->check(representationName());
+  cmd->add_option("--integrator", o->integrator, "integrator the render would be given")
+      ->check(integratorName());
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace prisme::app

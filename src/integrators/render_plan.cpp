@@ -1,0 +1,184 @@
+#include "integrators/render_plan.h"
+
+#include <sstream>
+
+#include "core/format.h"
+#include "integrators/integrator_registry.h"
+#include "scene/scene_description.h"
+#include "spectral/representation_dispatch.h"
+
+namespace prisme {
+
+namespace {
+
+// What a sample costs in each representation, relative to rgb: full:5 1.66x and hero:4
+// 1.22x on the Cornell box (benchmarks/render_throughput.cpp, README "Speed"), scaled by
+// the number of channels a representation carries.
+double representationCost(const RepresentationSpec& spec, bool uv) {
+  using K = RepresentationSpec::Kind;
+  switch (spec.kind) {
+    case K::Rgb:
+    case K::Meyer:
+      return 1.0;
+    case K::Hero:
+      return 1.0 + 0.055 * spec.heroCount;
+    case K::Full: {
+      double bins = ((uv ? kLambdaMax - kLambdaMinUv : kLambdaMax - kLambdaMin) / spec.step) + 1;
+      return 1.0 + 0.66 * bins / 95.0;
+    }
+  }
+  return 1.0;
+}
+
+const char* kSpectralWhy[] = {"",
+                              "",
+                              "",
+                              "",
+                              "approximated at the channels' nominal wavelengths",
+                              "rendered as the diagonal reflectance",
+                              "colour from three channels",
+                              "no range below 360 nm"};
+
+}  // namespace
+
+unsigned integratorSimulates(const std::string& integrator) {
+  const IntegratorInfo* info = findIntegrator(integrator);
+  return info ? info->simulates : 0u;
+}
+
+unsigned representationSimulates(const std::string& representation) {
+  RepresentationSpec spec = RepresentationSpec::parse(representation);
+  EffectSet all = EffectSet::all();
+  if (spec.kind == RepresentationSpec::Kind::Rgb || spec.kind == RepresentationSpec::Kind::Meyer)
+    return all
+        .minus(EffectSet::of(
+            {Effect::Spectral, Effect::Fluorescence, Effect::Dispersion, Effect::UvRange}))
+        .bits;
+  return all.bits;
+}
+
+RenderPlan planRender(const SceneDescription& scene, const PlanOverrides& overrides) {
+  RenderPlan plan;
+  plan.effects = analyseEffects(scene);
+  const EffectSet need = plan.effects.needed;
+
+  // The first integrator of the registry (cheapest first) that simulates the transport.
+  const EffectSet spectralOnes =
+      EffectSet::of({Effect::Dispersion, Effect::Spectral, Effect::UvRange});
+  const EffectSet transport = need.minus(spectralOnes);
+  plan.cheapestIntegrator = std::string(kIntegrators.back().name);
+  for (const IntegratorInfo& info : kIntegrators)
+    if (EffectSet{info.simulates}.covers(transport)) {
+      plan.cheapestIntegrator = std::string(info.name);
+      break;
+    }
+  const bool spectral = need.has(Effect::Spectral) || need.has(Effect::Fluorescence) ||
+                        need.has(Effect::Dispersion) || need.has(Effect::UvRange);
+  // full:5 rather than hero:4: at equal noise it is the faster of the two on every scene
+  // benchmarks/hero_equal_noise.sh measures.
+  plan.cheapestRepresentation = spectral ? "full:5" : "rgb";
+
+  if (!overrides.integrator.empty()) {
+    plan.integrator = overrides.integrator;
+    plan.integratorSource = "command line";
+  } else if (scene.render.integratorGiven) {
+    plan.integrator = scene.render.integrator;
+    plan.integratorSource = "scene file";
+  } else {
+    plan.integrator = plan.cheapestIntegrator;
+    plan.integratorSource = "the effects";
+  }
+  if (!overrides.representation.empty()) {
+    plan.representation = RepresentationSpec::parse(overrides.representation).name();
+    plan.representationSource = "command line";
+  } else if (scene.render.representationGiven) {
+    plan.representation = RepresentationSpec::parse(scene.render.representation).name();
+    plan.representationSource = "scene file";
+  } else {
+    plan.representation = plan.cheapestRepresentation;
+    plan.representationSource = "the effects";
+  }
+
+  // Depth: nothing beyond the first hit for the local model; for path tracing without
+  // indirect light or specular chains, the first vertex's direct light (fluorescence
+  // included) is all there is.
+  auto depthFor = [&](const std::string& integrator) {
+    if (integrator == "local") return 0;
+    if (integrator == "path" && !need.has(Effect::IndirectLight) && !need.has(Effect::Reflection) &&
+        !need.has(Effect::Refraction))
+      return std::min(1, scene.render.maxDepth);
+    return scene.render.maxDepth;
+  };
+  plan.cheapestDepth = depthFor(plan.cheapestIntegrator);
+  plan.maxDepth = plan.integratorSource == "the effects"
+                      ? depthFor(plan.integrator)
+                      : (plan.integrator == "local" ? 0 : scene.render.maxDepth);
+  plan.depthSource = plan.integrator == "local"               ? "the local model"
+                     : plan.maxDepth == scene.render.maxDepth ? "scene max_depth"
+                                                              : "the effects";
+
+  RepresentationSpec spec = RepresentationSpec::parse(plan.representation);
+  const bool full = spec.kind == RepresentationSpec::Kind::Full;
+  plan.lambdaMin = full && scene.needsUvRange() ? kLambdaMinUv : kLambdaMin;
+  plan.lambdaMax = kLambdaMax;
+
+  const EffectSet simulated{integratorSimulates(plan.integrator) &
+                            representationSimulates(plan.representation)};
+  plan.dropped = need.minus(simulated);
+  for (Effect e : kAllEffects) {
+    if (!plan.dropped.has(e)) continue;
+    const bool byRepresentation = !EffectSet{representationSimulates(plan.representation)}.has(e);
+    std::string why = byRepresentation ? plan.representation + ": " : plan.integrator + ": ";
+    int i = 0;
+    for (unsigned b = static_cast<unsigned>(e); b > 1; b >>= 1) ++i;
+    why += byRepresentation            ? kSpectralWhy[i]
+           : e == Effect::Fluorescence ? "rendered as the diagonal reflectance"
+                                       : "not simulated";
+    plan.droppedWhy +=
+        (plan.droppedWhy.empty() ? "" : "; ") + std::string(effectName(e)) + " (" + why + ")";
+  }
+
+  auto cost = [&](const std::string& integrator, const std::string& representation) {
+    const IntegratorInfo* info = findIntegrator(integrator);
+    RepresentationSpec s = RepresentationSpec::parse(representation);
+    return (info ? info->relativeCost : 1.0) *
+           representationCost(s, s.kind == RepresentationSpec::Kind::Full && scene.needsUvRange());
+  };
+  plan.relativeCost = cost(plan.integrator, plan.representation);
+  plan.cheapestCost = cost(plan.cheapestIntegrator, plan.cheapestRepresentation);
+  return plan;
+}
+
+std::string planSummary(const RenderPlan& p) {
+  std::ostringstream s;
+  s << "plan: " << p.integrator << ", " << p.representation << " ("
+    << formatSignificant(p.lambdaMin, 3) << "-" << formatSignificant(p.lambdaMax, 3)
+    << " nm), depth " << p.maxDepth << "; effects: " << describeEffects(p.effects.needed)
+    << (p.effects.listed ? " (listed)" : "") << "; est. cost "
+    << formatSignificant(p.relativeCost, 2) << "x rgb path";
+  if (!p.dropped.empty()) s << "; drops " << p.droppedWhy;
+  return s.str();
+}
+
+std::string planReport(const RenderPlan& p) {
+  std::ostringstream s;
+  s << "effects"
+    << (p.effects.listed ? " (the scene lists: " + describeEffects(p.effects.needed) + ")" : "")
+    << ":\n";
+  for (const EffectFinding& f : p.effects.findings)
+    s << "  " << (f.present ? "+ " : "- ") << effectName(f.effect) << ": " << f.why << "\n";
+  s << "integrator:     " << p.integrator << " (" << p.integratorSource
+    << "; cheapest: " << p.cheapestIntegrator << ")\n";
+  s << "representation: " << p.representation << " (" << p.representationSource
+    << "; cheapest: " << p.cheapestRepresentation << ")\n";
+  s << "wavelengths:    " << formatSignificant(p.lambdaMin, 3) << "-"
+    << formatSignificant(p.lambdaMax, 3) << " nm\n";
+  s << "depth:          " << p.maxDepth << " (" << p.depthSource << ")\n";
+  s << "estimated cost: " << formatSignificant(p.relativeCost, 2)
+    << "x an rgb path-traced sample (cheapest plan: " << formatSignificant(p.cheapestCost, 2)
+    << "x)\n";
+  s << "dropped:        " << (p.dropped.empty() ? "none" : p.droppedWhy) << "\n";
+  return s.str();
+}
+
+}  // namespace prisme
