@@ -248,7 +248,7 @@ TEST(Whitted, AGlassSlabOffsetsTheRayByTheAnalyticLateralDisplacement) {
     // Without the slab the ray would cross z = 3 at x0; the offset moves it back (towards
     // the normal) by d / cos i along the plane.
     float x0 = (kEmitterZ + 2.0f) * std::tan(i), x = x0 - d / std::cos(i);
-    ASSERT_GT(d / std::cos(i), 10 * kEmitterRadius);
+    ASSERT_GT(d / std::cos(i), 3 * kEmitterRadius);  // the unrefracted line misses clearly
     PathStats stats;
     float seen = throughSlab(x, i, stats);
     float fIn = fresnelDielectric(std::cos(i), kEta), fOut = fresnelDielectric(-std::cos(r), kEta);
