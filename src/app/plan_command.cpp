@@ -26,8 +26,7 @@ void addPlanCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "plan", "What a render of SCENE would simulate and with what, without rendering");
   cmd->add_option("scene", o->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--repr", o->representation, "representation the render would be given")
-      ->check(representationName());
+  cmd->add_option("-r,--repr", o->representation, "representation the render would be given");
   cmd->add_option("--integrator", o->integrator, "integrator the render would be given")
       ->check(integratorName());
   cmd->callback([o] { run(*o); });

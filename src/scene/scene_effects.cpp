@@ -109,6 +109,33 @@ bool isPlanar(const TriangleMesh& mesh) {
   return true;
 }
 
+// Every shape a planar mesh in one common plane: such surfaces cannot see each other, so
+// they neither shade nor light one another (a strip of flat steps, a split quad).
+bool allInOnePlane(const SceneDescription& s) {
+  if (s.shapes.empty()) return false;
+  Vec3d n(0.0), p0(0.0);
+  double extent = 0.0;
+  for (const ShapeDescription& shape : s.shapes) {
+    if (shape.kind != ShapeDescription::Kind::Mesh || !isPlanar(shape.mesh)) return false;
+    for (const Vec3& p : shape.mesh.positions) extent = std::max(extent, double(glm::length(p)));
+  }
+  for (const ShapeDescription& shape : s.shapes)
+    for (const glm::uvec3& t : shape.mesh.indices) {
+      Vec3 c = faceCross(shape.mesh.positions[t.x], shape.mesh.positions[t.y],
+                         shape.mesh.positions[t.z]);
+      if (glm::length(c) > 0.0f) {
+        n = glm::normalize(Vec3d(c));
+        p0 = Vec3d(shape.mesh.positions[t.x]);
+        break;
+      }
+    }
+  if (n == Vec3d(0.0)) return false;
+  for (const ShapeDescription& shape : s.shapes)
+    for (const Vec3& p : shape.mesh.positions)
+      if (std::abs(glm::dot(Vec3d(p) - p0, n)) > 1e-5 * std::max(extent, 1e-30)) return false;
+  return true;
+}
+
 }  // namespace
 
 std::string_view effectName(Effect e) {
@@ -154,10 +181,13 @@ SceneEffects analyseEffects(const SceneDescription& s) {
     }
   }
   const bool anyLight = !lights.empty();
+  const bool coplanar = s.shapes.size() >= 2 && allInOnePlane(s);
 
   // Shadows: a second shape to stand in the light's way, or a mesh that can shade itself.
   if (!anyLight)
     set(Effect::Shadows, false, "no light");
+  else if (coplanar)
+    set(Effect::Shadows, false, "every shape lies in one plane: none can shade another");
   else if (s.shapes.size() >= 2)
     set(Effect::Shadows, true, std::to_string(s.shapes.size()) + " shapes: one can shade another");
   else if (curved > 0)
@@ -183,7 +213,9 @@ SceneEffects analyseEffects(const SceneDescription& s) {
       glass ? "material '" + glass->name + "' is a dielectric" : "no dielectric");
 
   // Interreflection: two reflecting shapes, or one that can see itself.
-  if (receivers >= 2)
+  if (coplanar)
+    set(Effect::IndirectLight, false, "every shape lies in one plane: none sees another");
+  else if (receivers >= 2)
     set(Effect::IndirectLight, true,
         std::to_string(receivers) + " shapes with materials reflect light onto each other");
   else if (receivers == 1 && curved > 0)

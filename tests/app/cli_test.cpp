@@ -258,9 +258,12 @@ TEST_F(Cli, SummaryPrintsTimesAndRatesWithUnitsAndNoExponent) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   // At most three significant digits per number, each followed by its unit.
   const std::string n = R"(([1-9][0-9]{0,2}|[1-9]\.[0-9]{1,2}|[1-9][0-9]\.[0-9]))";
-  const std::regex summary("spp, full:5, path\\) in " + n + " (ns|µs|ms|s): " + n +
+  // A grey sphere alone under D65: the plan picks the local model in rgb.
+  const std::regex summary("spp, rgb, local\\) in " + n + " (ns|µs|ms|s): " + n +
                            "( [kMGTP])? samples/s, " + n + "( [kMGTP])? rays/s\n");
   EXPECT_TRUE(std::regex_search(r.output, summary)) << r.output;
+  EXPECT_EQ(r.output.rfind("plan: local, rgb (360-830 nm), depth 0; effects: none", 0), 0u)
+      << "the plan is the first line: " << r.output;
   EXPECT_EQ(r.output.find("e+"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("e-"), std::string::npos) << r.output;
 }

@@ -35,7 +35,7 @@ TEST(RenderIntegrator, AnUnknownNameIsALocatedErrorListingTheKnownOnesWithASugge
   std::string m =
       errorOf(std::string("{\n  \"render\": {\"integrator\": \"whited\"},\n  ") + kCamera + "\n}");
   EXPECT_NE(m.find("inline.json:2:28: error: unknown integrator 'whited'"), std::string::npos) << m;
-  EXPECT_NE(m.find("known: path, local, whitted"), std::string::npos) << m;
+  EXPECT_NE(m.find("known: local, whitted, path"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean 'whitted'?"), std::string::npos) << m;
   EXPECT_NE(m.find("^"), std::string::npos) << m;  // the caret under the value
   EXPECT_EQ(unknownIntegratorMessage("zzzzzz").find("did you mean"), std::string::npos);
