@@ -77,16 +77,24 @@ std::vector<const SpectralCurve*> lightCurves(const SceneDescription& s) {
   return out;
 }
 
-// Whether some light emits where the material absorbs to reradiate: the excitation
-// response (the off-diagonal column sums of M) against each light's spectrum, every 5 nm.
+// Whether some light emits where the material absorbs to reradiate: the reradiated power
+// (each excitation wavelength's light times its off-diagonal column sum), every 5 nm, against
+// the light's own power. An analytic tail that is 1e-188 of the peak is not light.
 bool litInExcitationBand(const BispectralFunction& m,
                          const std::vector<const SpectralCurve*>& lights) {
-  for (const SpectralCurve* e : lights)
-    for (double i = kLambdaMinUv; i < kLambdaMax; i += 5.0) {
-      if (!(e->eval(i) > 0.0)) continue;
-      for (double o = i + 5.0; o <= kLambdaMax; o += 5.0)
-        if (m.eval(o, i) > 0.0) return true;
+  constexpr double kStep = 5.0, kFraction = 1e-6;
+  for (const SpectralCurve* e : lights) {
+    double total = 0.0, reradiated = 0.0;
+    for (double i = kLambdaMinUv; i <= kLambdaMax; i += kStep) {
+      const double power = std::max(0.0, e->eval(i));
+      total += power;
+      if (!(power > 0.0)) continue;
+      double column = 0.0;
+      for (double o = i + kStep; o <= kLambdaMax; o += kStep) column += m.eval(o, i) * kStep;
+      reradiated += power * column;
     }
+    if (total > 0.0 && reradiated > kFraction * total) return true;
+  }
   return false;
 }
 

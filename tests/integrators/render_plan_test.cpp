@@ -1,0 +1,196 @@
+// The render plan, table-driven: every scene shipped in scenes/ with the effects its
+// content calls for and the cheapest integrator and representation that simulate them (a
+// scene added without a row fails), plus the rules on small scenes of their own.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "integrators/render_plan.h"
+#include "scene/scene_description.h"
+#include "scene/scene_loader.h"
+
+namespace fs = std::filesystem;
+
+namespace prisme {
+namespace {
+
+struct Row {
+  const char* scene;  // under scenes/
+  const char* effects;
+  const char* integrator;
+  const char* representation;  // nullptr: the scene is broken on purpose and must not load
+};
+
+constexpr Row kScenes[] = {
+    {"accuracy/metamer_a.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"accuracy/metamer_d65.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"accuracy/tcs_a.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"accuracy/tcs_d65.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"accuracy/tcs_f11.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"cornell_box.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"fluorescence/brightener_sheet.json", "shadows, indirect, fluorescence, spectral, uv", "path",
+     "full:5"},
+    {"fluorescence/cornell_fluorescent.json", "shadows, indirect, fluorescence, spectral", "path",
+     "full:5"},
+    {"fluorescence/under_a.json", "shadows, indirect, fluorescence, spectral, uv", "path",
+     "full:5"},
+    {"fluorescence/under_blacklight.json", "shadows, indirect, fluorescence, spectral, uv", "path",
+     "full:5"},
+    {"fluorescence/under_d65.json", "shadows, indirect, fluorescence, spectral, uv", "path",
+     "full:5"},
+    {"hard/anisotropic_1000.json", "none", "local", "rgb"},
+    {"hard/degenerate_mesh.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure_1e5.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure_black.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure_f11.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure_inverted.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure_milli.json", "shadows, indirect", "path", "rgb"},
+    {"hard/enclosure_partial_illuminant.json", "shadows, indirect", "path", "rgb"},
+    {"hard/glass_eta_1000.json", "reflection, refraction", "whitted", "rgb"},
+    {"hard/glass_index_matched.json", "reflection, refraction", "whitted", "rgb"},
+    {"hard/glass_total_internal_reflection.json", "reflection, refraction", "whitted", "rgb"},
+    {"hard/grazing_light.json", "none", "local", "rgb"},
+    {"hard/grazing_view.json", "none", "local", "rgb"},
+    {"hard/mirror.json", "reflection", "whitted", "rgb"},
+    {"hard/phong_1e6.json", "none", "local", "rgb"},
+    {"hard/reflectance_one.json", "none", "local", "rgb"},
+    {"hard/rough_1e-4.json", "none", "local", "rgb"},
+    {"hard/rough_1e-6.json", "none", "local", "rgb"},
+    {"illumination/local_vs_whitted.json", "shadows, reflection, refraction, indirect", "path",
+     "rgb"},
+    {"materials/blinn_phong.json", "shadows, indirect", "path", "rgb"},
+    {"materials/cook_torrance_roughness.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"materials/glass.json", "shadows, reflection, refraction, indirect, dispersion, spectral",
+     "path", "full:5"},
+    {"materials/lambert_kd.json", "shadows, indirect", "path", "rgb"},
+    {"materials/metals.json", "shadows, reflection, indirect, spectral", "path", "full:5"},
+    {"materials/mix.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"materials/phong_classic.json", "shadows, indirect", "path", "rgb"},
+    {"materials/phong_n_ks.json", "shadows, indirect", "path", "rgb"},
+    {"materials/ward_anisotropy.json", "shadows, indirect", "path", "rgb"},
+    {"shading/flat_gouraud_phong.json", "shadows, indirect", "local", "rgb"},
+    {"shading/mach_bands.json", "none", "local", "rgb"},
+    {"shading/quad_diagonal.json", "none", "local", "rgb"},
+    {"tests/bad_obj_index.json", nullptr, nullptr, nullptr},
+    {"tests/missing_obj.json", nullptr, nullptr, nullptr},
+    {"tests/obj_mesh.json", "shadows, indirect", "path", "rgb"},
+};
+
+TEST(RenderPlan, EveryShippedSceneHasTheExpectedEffectsIntegratorAndRepresentation) {
+  std::map<std::string, const Row*> rows;
+  for (const Row& r : kScenes) rows[r.scene] = &r;
+  const fs::path root = fs::path(PRISME_SOURCE_DIR) / "scenes";
+  int checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string rel = fs::relative(entry.path(), root).generic_string();
+    auto it = rows.find(rel);
+    ASSERT_NE(it, rows.end()) << rel << " has no row in the plan table";
+    const Row& row = *it->second;
+    if (!row.representation) {
+      EXPECT_THROW(loadScene(entry.path().string()), Error) << rel;
+      continue;
+    }
+    RenderPlan plan = planRender(loadScene(entry.path().string()));
+    EXPECT_EQ(describeEffects(plan.effects.found), row.effects) << rel;
+    EXPECT_EQ(plan.cheapestIntegrator, row.integrator) << rel;
+    EXPECT_EQ(plan.cheapestRepresentation, row.representation) << rel;
+    ++checked;
+  }
+  EXPECT_EQ(checked + 2, static_cast<int>(std::size(kScenes)));
+}
+
+SceneDescription scene(const std::string& materials, const std::string& shapes,
+                       const std::string& lights, const std::string& render = "{}") {
+  return parseScene(R"({"camera": {}, "render": )" + render + R"(, "materials": )" + materials +
+                        R"(, "shapes": )" + shapes + R"(, "lights": )" + lights + "}",
+                    "<plan>");
+}
+
+const char* kSphere = R"([{"type": "sphere", "radius": 1, "material": "m"}])";
+const char* kTwoSpheres = R"([{"type": "sphere", "radius": 1, "material": "m"},
+                              {"type": "sphere", "center": [3, 0, 0], "radius": 1, "material": "m"}])";
+const char* kPointLight = R"([{"type": "point", "position": [0, 5, 0], "intensity": 10}])";
+
+TEST(RenderPlan, ASingleConvexShapeNeedsOnlyTheLocalModelInRgb) {
+  RenderPlan p = planRender(
+      scene(R"({"m": {"type": "lambert", "kd": [0.8, 0.2, 0.1]}})", kSphere, kPointLight));
+  EXPECT_TRUE(p.effects.found.empty()) << describeEffects(p.effects.found);
+  EXPECT_EQ(p.integrator, "local");
+  EXPECT_EQ(p.representation, "rgb");
+  EXPECT_EQ(p.maxDepth, 0);
+  EXPECT_TRUE(p.dropped.empty());
+}
+
+TEST(RenderPlan, ShadowsAndSpecularChainsNeedWhittedAndInterreflectionThePathTracer) {
+  EXPECT_EQ(planRender(scene(R"({"m": {"type": "lambert", "kd": 0.5}})", kTwoSpheres, kPointLight,
+                             R"({"effects": ["shadows"]})"))
+                .integrator,
+            "whitted");
+  EXPECT_EQ(planRender(scene(R"({"m": {"type": "dielectric", "eta": 1.5}})", kSphere, kPointLight))
+                .integrator,
+            "whitted");
+  RenderPlan p =
+      planRender(scene(R"({"m": {"type": "lambert", "kd": 0.5}})", kTwoSpheres, kPointLight));
+  EXPECT_TRUE(p.effects.found.has(Effect::IndirectLight));
+  EXPECT_EQ(p.integrator, "path");
+}
+
+TEST(RenderPlan, SpectralInputDispersionAndFluorescenceNeedASpectralRepresentation) {
+  auto repr = [](const std::string& material, const std::string& lights) {
+    return planRender(scene(R"({"m": )" + material + "}", kSphere, lights)).representation;
+  };
+  EXPECT_EQ(repr(R"({"type": "lambert", "kd": "tcs01"})", kPointLight), "full:5");
+  EXPECT_EQ(repr(R"({"type": "dielectric", "eta": "bk7"})", kPointLight), "full:5");
+  // A grey surface under a coloured light: rgb carries the light's colour exactly.
+  EXPECT_EQ(repr(R"({"type": "lambert", "kd": 0.5})",
+                 R"([{"type": "point", "position": [0, 5, 0], "intensity": "a"}])"),
+            "rgb");
+  // The brightener under D65 fluoresces and needs the UV range; under a light that emits
+  // only above its excitation band it does not fluoresce.
+  RenderPlan lit =
+      planRender(scene(R"({"m": {"type": "fluorescent", "preset": "optical_brightener"}})", kSphere,
+                       R"([{"type": "point", "position": [0, 5, 0], "intensity": "d65"}])"));
+  EXPECT_TRUE(lit.effects.found.has(Effect::Fluorescence));
+  EXPECT_TRUE(lit.effects.found.has(Effect::UvRange));
+  EXPECT_EQ(lit.integrator, "path");
+  EXPECT_EQ(lit.lambdaMin, 300.0);
+  RenderPlan red = planRender(
+      scene(R"({"m": {"type": "fluorescent", "preset": "optical_brightener"}})", kSphere,
+            R"([{"type": "point", "position": [0, 5, 0], "intensity": {"gaussian": [650, 20]}}])"));
+  EXPECT_FALSE(red.effects.found.has(Effect::Fluorescence)) << planReport(red);
+}
+
+TEST(RenderPlan, NamedChoicesAreKeptAndWhatTheyCannotSimulateIsDropped) {
+  SceneDescription s =
+      scene(R"({"m": {"type": "lambert", "kd": "tcs01"}})", kTwoSpheres, kPointLight);
+  RenderPlan p = planRender(s, {"local", "rgb"});
+  EXPECT_EQ(p.integrator, "local");
+  EXPECT_EQ(p.representation, "rgb");
+  EXPECT_EQ(p.integratorSource, "command line");
+  EXPECT_TRUE(p.dropped.has(Effect::Shadows));
+  EXPECT_TRUE(p.dropped.has(Effect::IndirectLight));
+  EXPECT_TRUE(p.dropped.has(Effect::Spectral));
+  EXPECT_NE(p.droppedWhy.find("spectral (rgb: colour from three channels)"), std::string::npos)
+      << p.droppedWhy;
+  EXPECT_LT(p.relativeCost, p.cheapestCost);
+  EXPECT_NE(planSummary(p).find("drops"), std::string::npos);
+}
+
+TEST(RenderPlan, AnUnknownEffectIsALocatedErrorWithASuggestion) {
+  try {
+    (void)scene(R"({"m": {"type": "lambert", "kd": 0.5}})", kSphere, kPointLight,
+                R"({"effects": ["shadow"]})");
+    FAIL() << "accepted an unknown effect";
+  } catch (const Error& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("unknown effect 'shadow'"), std::string::npos) << m;
+    EXPECT_NE(m.find("did you mean 'shadows'?"), std::string::npos) << m;
+    EXPECT_NE(m.find("<plan>:1:"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace prisme
