@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Renders the fluorescence scenes (scenes/fluorescence/under_{d65,a,blacklight}.json) in
-# full:5 and in rgb and assembles one contact sheet, three columns (daylight, tungsten, UV
+# full:5, hero:4, rgb and meyer and assembles one contact sheet, three columns (daylight, tungsten, UV
 # black light) as in the lecture: docs/images/fluorescence_contact_sheet.png by default.
 #
 #   tools/fluorescence_sheet.sh [--build DIR] [--spp N] [-o OUT.png]
@@ -27,7 +27,7 @@ fi
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/prisme_fluorescence.XXXXXX")"
 trap 'rm -rf "$tmp"' EXIT
 images=()
-for repr in full:5 rgb; do
+for repr in full:5 hero:4 rgb meyer; do
   for light in d65 a blacklight; do
     png="$tmp/${repr/:/}_${light}.png"
     "$prisme" render "$root/scenes/fluorescence/under_$light.json" --repr "$repr" "${spp[@]}" \

@@ -4,7 +4,8 @@
 // spectra with narrow lines, a zero part and reflectances of exactly 0 and 1. Each scene is
 // rendered at 16x16 in every representation; no sample may be NaN or Inf, and the mean
 // luminance must match the scene's analytic value (or full:5's) within five standard errors
-// plus a stated bias bound.
+// plus a stated bias bound; where it is analytic, no pixel may stray from it by more than
+// eight pixel standard deviations plus that bias (fireflies).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -106,9 +107,15 @@ TEST(HardScenes, EveryRepresentationIsFiniteAndMatchesTheAnalyticOrFull5Mean) {
       double target = c.value * flat.mean;
       double bound = 5.0 * std::hypot(m.standardError, c.value * flat.standardError) + c.bias;
       switch (c.expect) {
-        case Expect::Exactly:
+        case Expect::Exactly: {
           EXPECT_NEAR(m.mean, target, bound) << what;
+          // Fireflies: every pixel estimates the same value, so none may stray further from
+          // it than eight pixel standard deviations (a Gaussian's 1e-15 tail) plus the bias.
+          double pixelSigma = m.standardError * std::sqrt(double(r.film.width() * r.film.height()));
+          EXPECT_LE(measure(r, target).largestDeviation, 8.0 * pixelSigma + c.bias + 1e-6)
+              << what << ": a pixel strays like a firefly";
           break;
+        }
         case Expect::AtMost:
           EXPECT_LE(m.mean, target + bound) << what;
           break;
