@@ -297,5 +297,23 @@ TEST(Fluorescence, AMixWithAFluorescentLayerIsTheWeightedMeanOfItsMaterials) {
   EXPECT_NE(rgb.droppedEffects.find("fluorescence"), std::string::npos);
 }
 
+// The lecture's integrators stop at reflection: they render a fluorescent material as its
+// diagonal, in every representation, and say so.
+TEST(Fluorescence, LocalAndWhittedRenderTheDiagonalAndSaySo) {
+  SceneDescription f = litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")");
+  SceneDescription twin =
+      litPlane(R"({"type": "fluorescent", "matrix": "ciba12", "diagonal_only": true})", R"("d65")");
+  for (const char* integrator : {"local", "whitted"})
+    for (const char* repr : {"full:5", "hero:4"}) {
+      RenderOptions o;
+      o.integrator = integrator;
+      o.representation = repr;
+      RenderResult a = render(f, o), b = render(twin, o);
+      EXPECT_NE(a.droppedEffects.find("fluorescence"), std::string::npos) << integrator << repr;
+      EXPECT_EQ(b.droppedEffects.find("fluorescence"), std::string::npos) << integrator << repr;
+      EXPECT_NEAR(meanY(a), meanY(b), 1e-6 * meanY(b)) << integrator << " " << repr;
+    }
+}
+
 }  // namespace
 }  // namespace prisme
