@@ -12,6 +12,13 @@ endif()
 option(PRISME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PRISME_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PRISME_WERROR "Treat warnings as errors" OFF)
+option(PRISME_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only, instruments prisme_lib)" OFF)
+# Sanitizers for prisme_lib, prisme, the tests and the benchmarks, e.g. "address,undefined"
+# (GCC or clang). The table generator stays uninstrumented: it only runs at build time.
+set(PRISME_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+# An existing Jakob-Hanika table (a generated/rgb2spec_srgb.bin of another build) to embed
+# instead of fitting one: sanitizer and fuzzer builds need not fit it again.
+set(PRISME_RGB2SPEC_TABLE "" CACHE FILEPATH "Existing rgb2spec table to embed, empty to generate")
 
 # Every dependency is a Debian 12 package found through its own CMake config.
 find_package(embree 3 REQUIRED)
@@ -33,6 +40,10 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
 set(PRISME_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # clang spells GCC's -Wshadow=local this way.
+  list(TRANSFORM PRISME_WARNINGS REPLACE "^-Wshadow=local$" "-Wshadow-uncaptured-local")
+endif()
 if(PRISME_WERROR)
   list(APPEND PRISME_WARNINGS -Werror)
 endif()
@@ -60,7 +71,10 @@ target_include_directories(prisme_data PUBLIC ${CMAKE_SOURCE_DIR}/src)
 set(PRISME_RGB2SPEC_RES 64)
 set(PRISME_RGB2SPEC_BIN ${CMAKE_BINARY_DIR}/generated/rgb2spec_srgb.bin)
 set(PRISME_RGB2SPEC_EMBED ${CMAKE_BINARY_DIR}/generated/rgb2spec_srgb_embed.cpp)
-add_executable(prisme_rgb2spec_gen
+if(PRISME_RGB2SPEC_TABLE)
+  set(_rgb2spec_exclude EXCLUDE_FROM_ALL)
+endif()
+add_executable(prisme_rgb2spec_gen ${_rgb2spec_exclude}
   src/tools/rgb2spec_gen.cpp src/core/error.cpp src/spectral/spectrum_file.cpp
   src/spectral/spectral_curve.cpp src/spectral/spectrum_library.cpp src/spectral/cie.cpp
   src/spectral/colorimetry.cpp src/spectral/rgb_upsampling_fit.cpp)
@@ -69,12 +83,26 @@ target_include_directories(prisme_rgb2spec_gen PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(prisme_rgb2spec_gen PRIVATE ${PRISME_WARNINGS} $<$<CONFIG:Debug>:-O2>)
 target_compile_definitions(prisme_rgb2spec_gen PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(prisme_rgb2spec_gen PRIVATE prisme_data glm::glm TBB::tbb)
-add_custom_command(
-  OUTPUT ${PRISME_RGB2SPEC_BIN}
-  COMMAND prisme_rgb2spec_gen ${PRISME_RGB2SPEC_RES} ${PRISME_RGB2SPEC_BIN}
-  DEPENDS prisme_rgb2spec_gen
-  COMMENT "Fitting the Jakob-Hanika sRGB table (resolution ${PRISME_RGB2SPEC_RES})"
-  VERBATIM)
+if(PRISME_RGB2SPEC_TABLE)
+  if(NOT EXISTS ${PRISME_RGB2SPEC_TABLE})
+    message(FATAL_ERROR "PRISME_RGB2SPEC_TABLE: no file ${PRISME_RGB2SPEC_TABLE}")
+  endif()
+  # Its header (magic, version, resolution, size) is checked where it is read
+  # (spectral/rgb_upsampling.cpp), so a stale table fails loudly, not silently.
+  add_custom_command(
+    OUTPUT ${PRISME_RGB2SPEC_BIN}
+    COMMAND ${CMAKE_COMMAND} -E copy ${PRISME_RGB2SPEC_TABLE} ${PRISME_RGB2SPEC_BIN}
+    DEPENDS ${PRISME_RGB2SPEC_TABLE}
+    COMMENT "Copying the Jakob-Hanika sRGB table from ${PRISME_RGB2SPEC_TABLE}"
+    VERBATIM)
+else()
+  add_custom_command(
+    OUTPUT ${PRISME_RGB2SPEC_BIN}
+    COMMAND prisme_rgb2spec_gen ${PRISME_RGB2SPEC_RES} ${PRISME_RGB2SPEC_BIN}
+    DEPENDS prisme_rgb2spec_gen
+    COMMENT "Fitting the Jakob-Hanika sRGB table (resolution ${PRISME_RGB2SPEC_RES})"
+    VERBATIM)
+endif()
 file(CONFIGURE OUTPUT ${PRISME_RGB2SPEC_EMBED} @ONLY CONTENT [=[
 // Generated from CMakeLists.txt (rgb2spec block); read by spectral/rgb_upsampling.cpp.
 __asm__(".pushsection .rodata.prisme_rgb2spec, \"a\", @progbits\n"
@@ -103,6 +131,26 @@ target_link_libraries(prisme_lib PUBLIC prisme_data embree OpenEXR::OpenEXR Open
                       glm::glm tinyobjloader::tinyobjloader TBB::tbb CLI11::CLI11 PNG::PNG
                       Threads::Threads)
 
+# Sanitizer flags go on prisme_lib and everything built on it, never on the table generator
+# (uninstrumented it fits the table in seconds). -fno-sanitize-recover makes the first
+# undefined-behaviour report fail the test instead of printing and going on.
+set(PRISME_INSTRUMENT_FLAGS "")
+if(PRISME_SANITIZE)
+  list(APPEND PRISME_INSTRUMENT_FLAGS -fsanitize=${PRISME_SANITIZE})
+endif()
+if(PRISME_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PRISME_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The library gets coverage hooks without libFuzzer's main; each target links it.
+  list(APPEND PRISME_INSTRUMENT_FLAGS -fsanitize=fuzzer-no-link,address,undefined)
+endif()
+if(PRISME_INSTRUMENT_FLAGS)
+  list(APPEND PRISME_INSTRUMENT_FLAGS -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_compile_options(prisme_lib PUBLIC ${PRISME_INSTRUMENT_FLAGS})
+  target_link_options(prisme_lib PUBLIC ${PRISME_INSTRUMENT_FLAGS})
+endif()
+
 add_executable(prisme src/app/main.cpp)
 target_compile_options(prisme PRIVATE ${PRISME_WARNINGS})
 target_link_libraries(prisme PRIVATE prisme_lib)
@@ -130,5 +178,19 @@ if(PRISME_BUILD_BENCHMARKS)
     target_compile_options(${name} PRIVATE ${PRISME_WARNINGS})
     target_compile_definitions(${name} PRIVATE PRISME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     target_link_libraries(${name} PRIVATE prisme_lib benchmark::benchmark)
+  endforeach()
+endif()
+
+if(PRISME_BUILD_FUZZERS)
+  # One libFuzzer target per input format (fuzz/README.md); fuzz/run.sh builds and runs them.
+  file(GLOB PRISME_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz/*_fuzzer.cpp)
+  foreach(src ${PRISME_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE ${PRISME_WARNINGS} -fsanitize=fuzzer)
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE PRISME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name} PRIVATE prisme_lib)
   endforeach()
 endif()
