@@ -11,9 +11,11 @@
 
 #include <cstddef>
 #include <exception>
+#include <optional>
 #include <set>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "image/atomic_file.h"
 
 namespace prisme {
@@ -130,6 +132,18 @@ ExrImage readExr(const std::string& path) {
     image.width = dataWindow.max.x - dataWindow.min.x + 1;
     image.height = dataWindow.max.y - dataWindow.min.y + 1;
     const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+    // The header alone can ask for any data window (a few bytes declaring 10^6 x 10^6
+    // pixels): refused before the planes are allocated, like an oversized PNG header.
+    std::size_t channelCount = 0;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) ++channelCount;
+    if (std::optional<std::string> why =
+            exceedsMemory(saturatingBytes(saturatingBytes(pixels, channelCount), sizeof(float)),
+                          "its data window of " + std::to_string(image.width) + "x" +
+                              std::to_string(image.height) + " pixels in " +
+                              std::to_string(channelCount) + " channels",
+                          "reading")) {
+      throw Error("cannot read EXR '" + path + "': " + *why);
+    }
 
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
       if (it.channel().type == Imf::UINT) {
@@ -160,6 +174,8 @@ ExrImage readExr(const std::string& path) {
       }
     }
     return image;
+  } catch (const Error&) {
+    throw;
   } catch (const std::exception& e) {
     throw Error("cannot read EXR '" + path + "': " + e.what());
   }

@@ -190,6 +190,30 @@ TEST(ExrIo, ReadErrorNamesThePath) {
   EXPECT_THROW(readExr(dir / "missing.exr"), Error);
 }
 
+TEST(ExrIo, DataWindowBeyondTheMachinesMemoryIsRefusedBeforeAllocating) {
+  ScratchDir dir;
+  const std::string path = dir / "huge.exr";
+  {
+    // A valid header declaring 10^6 x 10^6 pixels (4 TB as floats); no pixel is written,
+    // so the file stays a few megabytes (its line offset table).
+    const Imath::Box2i window({0, 0}, {999999, 999999});
+    Imf::Header header(window, window, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
+                       Imf::NO_COMPRESSION);
+    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile out(path.c_str(), header);
+  }
+  try {
+    readExr(path);
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("1000000x1000000 pixels in 1 channels needs 4000 GB"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("this machine has"), std::string::npos) << message;
+  }
+}
+
 TEST(SpectralChannels, EmissiveNamesUseCommaAndSixDecimals) {
   EXPECT_EQ(emissiveChannelName(550.0), "S0.550,000000nm");
   EXPECT_EQ(emissiveChannelName(432.5), "S0.432,500000nm");
