@@ -14,6 +14,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::string output;
   int columns = 1;
+  int size = 1;
 };
 
 void run(const Options& o) {
@@ -26,9 +27,9 @@ void run(const Options& o) {
     c.caption = {std::filesystem::path(path).stem().string()};
     cells.push_back(std::move(c));
   }
-  // A target of 1 pixel keeps every image at zoom 1: the renders are already the size they
-  // are meant to be seen at, and a sheet of nine is large enough.
-  analysis::drawContactSheet(cells, o.columns, 1)
+  // The default target of 1 pixel keeps every image at zoom 1: renders are usually already
+  // the size they are meant to be seen at. --size enlarges thumbnails (16x16 test scenes).
+  analysis::drawContactSheet(cells, o.columns, o.size)
       .writePng(o.output, {{"Software", "prisme " PRISME_VERSION}});
   std::cout << "wrote " << o.output << " (" << cells.size() << " images)\n";
 }
@@ -43,6 +44,11 @@ void addMontageCommand(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
   cmd->add_option("--columns", o->columns, "images per row")
       ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--size", o->size,
+                  "zoom every image by one integer factor (nearest neighbour, at most 8) so "
+                  "the largest is about this many pixels; 1 keeps them as they are")
+      ->check(CLI::Range(1, 4096))
       ->capture_default_str();
   cmd->callback([o] { run(*o); });
 }

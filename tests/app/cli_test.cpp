@@ -305,6 +305,24 @@ TEST_F(Cli, MontageRefusesAnOutputThatIsNotAPngOrIsAnInput) {
   EXPECT_FALSE(fs::exists(dir_ / "sheet.exr"));
 }
 
+TEST_F(Cli, MontageSizeZoomsEveryImageByOneIntegerFactor) {
+  std::string scene = write("tiny.json", kTinyScene);  // 16x12
+  std::string png = (dir_ / "a.png").string();
+  ASSERT_EQ(runPrisme("render " + scene + " -q -o " + png).exitCode, 0);
+  const std::string plain = (dir_ / "plain.png").string(), zoomed = (dir_ / "zoomed.png").string();
+  ASSERT_EQ(runPrisme("montage " + png + " -o " + plain).exitCode, 0);
+  // 128 / 16 = zoom 8: the cell grows by 7 image heights, the caption stays.
+  ASSERT_EQ(runPrisme("montage " + png + " --size 128 -o " + zoomed).exitCode, 0);
+  int wPlain = 0, hPlain = 0, wZoomed = 0, hZoomed = 0;
+  readPng8(plain, wPlain, hPlain);
+  readPng8(zoomed, wZoomed, hZoomed);
+  EXPECT_EQ(hZoomed - hPlain, 7 * 12);
+  EXPECT_GE(wZoomed, 8 * 16);
+  CommandResult zero = runPrisme("montage " + png + " --size 0 -o " + zoomed);
+  EXPECT_NE(zero.exitCode, 0);
+  EXPECT_NE(zero.output.find("--size"), std::string::npos) << zero.output;
+}
+
 TEST_F(Cli, DiffRefusesAnUnwritableHeatmapBeforeReadingTheImages) {
   // The input is no EXR: reading it first would report that instead.
   std::string a = write("a.exr", "not an exr");
