@@ -2,18 +2,19 @@
 // UINT slices, string attributes), read from an in-memory file.
 //
 // readExr accepts any image whose buffers fit the machine's memory (24 GB here), and
-// libFuzzer flags every allocation over -malloc_limit_mb (2 GB): OpenEXR's own header
-// limit (Imf::Header::setMaxImageSize, made for this) keeps the fuzzed images below it, so
-// the time goes to the decoder instead of to headers that are only large. The refusal of
-// data windows beyond the machine's memory is tested in tests/image/exr_io_test.cpp.
+// libFuzzer flags every allocation over -malloc_limit_mb (2 GB): OpenEXR's own header limit
+// (Imf::Header::setMaxImageSize, made for this) keeps fuzzed images at 64x64 (the seeds are
+// 16x16), so the time goes to the decoder rather than to filling large planes that are only
+// declared. The refusal of data windows beyond the machine's memory is tested in
+// tests/image/exr_io_test.cpp.
 #include <OpenEXR/ImfHeader.h>
 
 #include "fuzz/fuzz_support.h"
 #include "image/exr_io.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  Imf::Header::setMaxImageSize(2048, 2048);
-  Imf::Header::setMaxTileSize(2048, 2048);
+  Imf::Header::setMaxImageSize(64, 64);
+  Imf::Header::setMaxTileSize(64, 64);
   return 0;
 }
 

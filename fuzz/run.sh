@@ -61,7 +61,7 @@ for t in "${targets[@]}"; do
   "$build/${t}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/$t/artifacts/" \
     "$work/$t/corpus" >"$work/$t/log" 2>&1 || status=$?
-  execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log")"
+  execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log" | tail -n 1)"
   shopt -s nullglob
   found=("$work/$t/artifacts"/*)
   shopt -u nullglob

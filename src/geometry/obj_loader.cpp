@@ -113,6 +113,12 @@ class ObjValidator {
     for (size_t i = 1; i < tok.size(); ++i) {
       std::string_view ref = tok[i].text;
       int column = tok[i].column;
+      // A trailing '/' ("2/", "2//") names an empty index, which tinyobjloader reads as
+      // index 0 of a list the file may not have.
+      if (ref.back() == '/')
+        fail(column + static_cast<int>(ref.size()) - 1,
+             std::string("face vertex ") + quoted(tok[i].text) +
+                 " is not of the form v, v/vt, v//vn or v/vt/vn");
       // v, v/vt, v//vn or v/vt/vn; vt and vn are optional, v is not.
       for (int slot = 0; slot < 3 && !ref.empty(); ++slot) {
         size_t slash = ref.find('/');
@@ -188,7 +194,16 @@ TriangleMesh buildMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyob
   std::unordered_map<CornerKey, uint32_t, CornerHash> vertexOf;
   std::vector<int> objPosition, objNormal;  // per output vertex; -1 = none
   bool anyUv = false;
+  // The pre-pass checked every index against the counts in the file; this holds it to what
+  // tinyobjloader actually read, so no disagreement between the two reads out of bounds.
+  const auto within = [](int index, size_t values, size_t perItem) {
+    return index < 0 || size_t(index) < values / perItem;
+  };
   auto vertex = [&](const tinyobj::index_t& c) {
+    if (c.vertex_index < 0 || !within(c.vertex_index, attrib.vertices.size(), 3) ||
+        !within(c.normal_index, attrib.normals.size(), 3) ||
+        !within(c.texcoord_index, attrib.texcoords.size(), 2))
+      throw Error(SourceLocation{file}, "faces as read by tinyobjloader do not match the file");
     CornerKey key{c.vertex_index, c.normal_index, c.texcoord_index};
     auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
     if (inserted) {

@@ -1,7 +1,9 @@
 #include "image/png_io.h"
 
 #include <png.h>
+#include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -32,6 +34,13 @@ void onPngError(png_structp png, png_const_charp message) {
 }
 
 void onPngWarning(png_structp, png_const_charp) {}
+
+// A chunk type as text for a message: bytes outside printable ASCII become '?'.
+std::string printable(std::string s) {
+  for (char& c : s)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return s;
+}
 
 bool isAscii(const std::string& s) {
   for (unsigned char c : s) {
@@ -150,6 +159,37 @@ bool readStream(std::FILE* file, std::vector<std::uint8_t>& pixels, png_uint_32&
   return true;
 }
 
+// libpng allocates and clears an ancillary chunk's buffer (tEXt, iCCP, ...) by the length
+// the chunk declares, up to 2^31 bytes, before reading it: a 741-byte file declaring a 1.3 GB
+// tEXt chunk cost 1.3 GB and seconds (found by fuzz/png_fuzzer.cpp). The chunk headers are
+// therefore walked first: each length must fit in what is left of the file. Leaves the file
+// at its start; a file too short for a signature is left to libpng's own message.
+std::optional<std::string> chunkBeyondTheFile(std::FILE* file) {
+  struct stat info {};
+  if (fstat(fileno(file), &info) != 0 || !S_ISREG(info.st_mode)) return std::nullopt;
+  const auto size = static_cast<std::uint64_t>(info.st_size);
+  std::optional<std::string> problem;
+  std::uint64_t at = 8;  // after the signature
+  unsigned char header[8];
+  while (!problem && at + 8 <= size && std::fseek(file, static_cast<long>(at), SEEK_SET) == 0 &&
+         std::fread(header, 1, 8, file) == 8) {
+    const std::uint64_t length = (std::uint64_t{header[0]} << 24) |
+                                 (std::uint64_t{header[1]} << 16) |
+                                 (std::uint64_t{header[2]} << 8) | header[3];
+    const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+    const std::uint64_t left = size - at - 8;
+    if (length > left) {
+      problem = "chunk '" + printable(type) + "' at byte " + std::to_string(at) + " declares " +
+                std::to_string(length) + " bytes, but the file has " + std::to_string(left) +
+                " after its header";
+    }
+    if (type == "IEND") break;
+    at += 12 + length;  // header, data, CRC
+  }
+  std::rewind(file);
+  return problem;
+}
+
 std::string osError() {
   return std::strerror(errno);
 }
@@ -210,6 +250,10 @@ std::vector<std::uint8_t> readPng8(const std::string& path, int& w, int& h,
   png_uint_32 width = 0;
   png_uint_32 height = 0;
   PngErrorContext context;
+  if (std::optional<std::string> why = chunkBeyondTheFile(file)) {
+    std::fclose(file);
+    throw Error("cannot read PNG '" + path + "': " + *why);
+  }
   const bool ok = readStream(file, pixels, width, height, text, context);
   std::fclose(file);
   if (!ok) throw Error("cannot read PNG '" + path + "': " + context.message);

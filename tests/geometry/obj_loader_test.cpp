@@ -142,6 +142,16 @@ TEST_F(ObjLoader, MalformedFaceVertexIsReported) {
   EXPECT_NE(msg.find("x3"), std::string::npos) << msg;
 }
 
+TEST_F(ObjLoader, FaceVertexWithATrailingSlashIsMalformed) {
+  // tinyobjloader reads the empty index after the slash as 0, into a list the file lacks.
+  for (const char* corner : {"2/", "2//"}) {
+    std::string msg =
+        loadError("slash.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 ") + corner + " 3\n");
+    EXPECT_NE(msg.find("slash.obj:4:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("is not of the form v, v/vt, v//vn or v/vt/vn"), std::string::npos) << msg;
+  }
+}
+
 TEST_F(ObjLoader, MissingFileErrorNamesThePath) {
   std::string path = (dir_ / "does_not_exist.obj").string();
   try {

@@ -94,5 +94,33 @@ TEST_F(PngIo, ReadErrorNamesThePath) {
   }
 }
 
+TEST_F(PngIo, ChunkDeclaringMoreBytesThanTheFileHoldsIsRefusedBeforeReading) {
+  // A valid 4x4 PNG cut after IHDR (8 + 25 bytes), then a tEXt header declaring 10^9 bytes
+  // and a few bytes of it: libpng would allocate and clear the gigabyte first.
+  const std::string valid = (dir_ / "valid.png").string(), bad = (dir_ / "bad.png").string();
+  writePng8(valid, pattern(4, 4).data(), 4, 4);
+  std::ifstream in(valid, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  const std::uint32_t declared = 1000000000;
+  std::string text = bytes.substr(0, 33);
+  for (int shift = 24; shift >= 0; shift -= 8) text += static_cast<char>(declared >> shift);
+  text += "tEXtkey";
+  std::ofstream(bad, std::ios::binary) << text;
+  try {
+    int w = 0, h = 0;
+    readPng8(bad, w, h);
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(bad), std::string::npos) << message;
+    EXPECT_NE(message.find("chunk 'tEXt' at byte 33 declares 1000000000 bytes, but the file has 3"),
+              std::string::npos)
+        << message;
+  }
+  int w = 0, h = 0;
+  EXPECT_EQ(readPng8(valid, w, h), pattern(4, 4));  // a whole file passes the same check
+}
+
 }  // namespace
 }  // namespace prisme
