@@ -63,8 +63,11 @@ class ReflexGrid {
 
  private:
   int cell(double v, int axis) const {
-    double t = (v - lo_[axis]) * scale_[axis];
-    return std::clamp(static_cast<int>(t), 0, size_ - 1);
+    // Clamped before the conversion: a box far outside the grid gives a t beyond int,
+    // where the conversion is undefined (found by fuzz/obj_fuzzer.cpp).
+    const double t = (v - lo_[axis]) * scale_[axis];
+    if (!(t > 0.0)) return 0;
+    return t >= size_ - 1 ? size_ - 1 : static_cast<int>(t);
   }
   size_t cellIndex(int x, int y) const { return static_cast<size_t>(y) * size_ + x; }
 

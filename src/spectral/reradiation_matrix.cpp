@@ -15,6 +15,16 @@
 namespace prisme {
 namespace {
 
+// Rows or columns a BFC grid may declare (the BFC-450 measures 41 x 49).
+constexpr int kMaxGridSize = 10000;
+
+// A number from the file for a message, in the shortest of fixed and exponent notation.
+std::string shortNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 using Token = TextField;
 
 std::vector<Token> tokens(std::string_view line) {
@@ -70,8 +80,16 @@ class BfcReader {
     const double oStart = g[0], oEnd = g[1], oStep = g[2], iStart = g[4], iStep = g[5];
     if (!(oStep > 0) || !(iStep > 0) || !(oEnd >= oStart) || g[3] < 1 || g[3] != std::floor(g[3]))
       fail(headerLine, 1, "the grid needs positive steps, end >= start and a whole column count");
+    // Checked in double before any conversion to int (out of range it is undefined; a fuzzed
+    // column count of 6.7e103 was): a bispectral grid has tens of rows and columns.
+    const double emissionRows = std::round((oEnd - oStart) / oStep) + 1.0;
+    if (g[3] > kMaxGridSize || !(emissionRows <= kMaxGridSize))
+      fail(headerLine, 1,
+           "the grid asks for " + shortNumber(emissionRows) + " emission rows and " +
+               shortNumber(g[3]) + " excitation columns; at most " + std::to_string(kMaxGridSize) +
+               " of each are read");
     const int nExcitation = static_cast<int>(g[3]);
-    const int nEmission = static_cast<int>(std::lround((oEnd - oStart) / oStep)) + 1;
+    const int nEmission = static_cast<int>(emissionRows);
 
     std::vector<Token> exc = tokens(lines_[headerLine]);
     if (exc.empty() || exc[0].text != "r:c:")
@@ -86,8 +104,7 @@ class BfcReader {
       if (std::abs(nm - (iStart + k * iStep)) > 1e-6)
         fail(headerLine + 1, exc[k + 1].column,
              "excitation wavelength " + std::string(exc[k + 1].text) +
-                 " does not follow the grid (" +
-                 std::to_string(static_cast<int>(iStart + k * iStep)) + " expected)");
+                 " does not follow the grid (" + shortNumber(iStart + k * iStep) + " expected)");
       excitation.push_back(nm);
     }
 

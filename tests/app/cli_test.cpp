@@ -314,8 +314,8 @@ TEST_F(Cli, MontageSizeZoomsEveryImageByOneIntegerFactor) {
   // 128 / 16 = zoom 8: the cell grows by 7 image heights, the caption stays.
   ASSERT_EQ(runPrisme("montage " + png + " --size 128 -o " + zoomed).exitCode, 0);
   int wPlain = 0, hPlain = 0, wZoomed = 0, hZoomed = 0;
-  readPng8(plain, wPlain, hPlain);
-  readPng8(zoomed, wZoomed, hZoomed);
+  prisme::readPng8(plain, wPlain, hPlain);
+  prisme::readPng8(zoomed, wZoomed, hZoomed);
   EXPECT_EQ(hZoomed - hPlain, 7 * 12);
   EXPECT_GE(wZoomed, 8 * 16);
   CommandResult zero = runPrisme("montage " + png + " --size 0 -o " + zoomed);

@@ -90,6 +90,19 @@ TEST(PolygonTriangulation, TwoHundredThousandCornerFaceTakesSecondsNotMinutes) {
   EXPECT_LT(seconds, 5.0);  // the corner-by-corner search took minutes
 }
 
+TEST(PolygonTriangulation, StarWithOneTipFarAwayIsCoveredExactly) {
+  // Five reflex corners within a unit circle bucket the grid at a scale of about 2 cells per
+  // unit; an ear reaching the tip at 1e10 spans 2e10 cells, beyond int, where the cell
+  // index must clamp instead of converting out of range (found by fuzz/obj_fuzzer.cpp).
+  std::vector<Vec3> star;
+  for (int k = 0; k < 10; ++k) {
+    const double angle = 3.14159265358979 / 2.0 + k * 3.14159265358979 / 5.0;
+    const double r = k == 0 ? 1e10 : (k % 2 == 0 ? 1.0 : 0.4);
+    star.emplace_back(float(r * std::cos(angle)), float(r * std::sin(angle)), 0.0f);
+  }
+  expectExactCover(star);
+}
+
 TEST(PolygonTriangulation, SelfIntersectingPolygonStillTerminatesWithNMinusTwoTriangles) {
   std::vector<Vec3> bowtie = {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0.5f, 2, 0}};
   EXPECT_EQ(triangulatePolygon(bowtie).size(), 3u);

@@ -69,6 +69,14 @@ TEST(Bfc, RefusesTruncatedAndMalformedFilesWithFileLineAndColumn) {
   expectError(";only\r\n;a header\r\n", "bad.bfc:", "ten header lines");
 }
 
+TEST(Bfc, RefusesAGridBeyondTenThousandRowsOrColumnsBeforeConvertingIt) {
+  // Counts beyond int were converted to int unchecked (found by fuzz/bfc_fuzzer.cpp).
+  expectError(bfc(kRows, "400\t420\t10\t6.7e103\t300\t100"), "bad.bfc:11:",
+              "the grid asks for 3 emission rows and 6.7e+103 excitation columns; at most 10000");
+  expectError(bfc(kRows, "400\t1e300\t1e-300\t2\t300\t100"), "bad.bfc:11:",
+              "emission rows and 2 excitation columns; at most 10000 of each are read");
+}
+
 TEST(Bfc, ReadsTheSixShippedMatrices) {
   std::vector<std::string> names = measuredReradiationNames();
   ASSERT_EQ(names.size(), 6u);
