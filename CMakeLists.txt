@@ -137,6 +137,11 @@ target_link_libraries(prisme_lib PUBLIC prisme_data embree OpenEXR::OpenEXR Open
 set(PRISME_INSTRUMENT_FLAGS "")
 if(PRISME_SANITIZE)
   list(APPEND PRISME_INSTRUMENT_FLAGS -fsanitize=${PRISME_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's flow warnings misfire on instrumented code, inside libstdc++'s own headers
+    # (std::regex's std::function states, std::string's memcpy); the plain build keeps them.
+    list(APPEND PRISME_INSTRUMENT_FLAGS -Wno-maybe-uninitialized -Wno-restrict)
+  endif()
 endif()
 if(PRISME_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
