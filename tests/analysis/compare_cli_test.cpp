@@ -9,29 +9,16 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "../support/run_command.h"
 #include "scene/json.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int exitCode;
-  std::string output;
-};
-
-CommandResult runShell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-
-CommandResult prisme(const std::string& args) {
-  return runShell(std::string(PRISME_BINARY) + " " + args);
-}
+using prisme::testing::CommandResult;
+using prisme::testing::runPrisme;
+using prisme::testing::runShell;
 
 const std::string kScenes = std::string(PRISME_SOURCE_DIR) + "/scenes/accuracy/";
 const std::string kTiny = " --width 32 --spp 4 --reference-spp 8 -q";
@@ -80,8 +67,8 @@ double meanError(const prisme::json::Value& root, const std::string& name) {
 }
 
 TEST_F(CompareCli, WritesEveryOutputAndJsonWithTheExpectedKeys) {
-  CommandResult r = prisme("compare " + kScenes + "tcs_a.json --repr rgb,full:5" + kTiny + " -o " +
-                           path("out") + " --save-exr");
+  CommandResult r = runPrisme("compare " + kScenes + "tcs_a.json --repr rgb,full:5" + kTiny +
+                              " -o " + path("out") + " --save-exr");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* f : {"table.md", "table.csv", "sweep.csv", "compare.json", "heatmap_rgb.png",
                         "heatmap_full_5.png", "contact_sheet.png", "error_vs_time.svg",
@@ -106,8 +93,8 @@ TEST_F(CompareCli, WritesEveryOutputAndJsonWithTheExpectedKeys) {
 
 TEST_F(CompareCli, SecondRunTakesTheReferenceFromTheCacheAndAgrees) {
   std::string args = "compare " + kScenes + "metamer_a.json --repr rgb,hero:2" + kTiny + " -o ";
-  ASSERT_EQ(prisme(args + path("one")).exitCode, 0);
-  ASSERT_EQ(prisme(args + path("two") + " --cache-dir " + path("one/.cache")).exitCode, 0);
+  ASSERT_EQ(runPrisme(args + path("one")).exitCode, 0);
+  ASSERT_EQ(runPrisme(args + path("two") + " --cache-dir " + path("one/.cache")).exitCode, 0);
   auto one = prisme::json::Document::load(path("one/compare.json"));
   auto two = prisme::json::Document::load(path("two/compare.json"));
   EXPECT_FALSE(member(member(one->root(), "reference"), "cached").asBool());
@@ -115,43 +102,43 @@ TEST_F(CompareCli, SecondRunTakesTheReferenceFromTheCacheAndAgrees) {
   for (const char* name : {"rgb", "hero:2"})  // same seeds: the same images and errors
     EXPECT_DOUBLE_EQ(meanError(one->root(), name), meanError(two->root(), name)) << name;
   // Other settings, other reference.
-  ASSERT_EQ(prisme(args + path("three") + " --seed 5 --cache-dir " + path("one/.cache")).exitCode,
-            0);
+  ASSERT_EQ(
+      runPrisme(args + path("three") + " --seed 5 --cache-dir " + path("one/.cache")).exitCode, 0);
   auto three = prisme::json::Document::load(path("three/compare.json"));
   EXPECT_FALSE(member(member(three->root(), "reference"), "cached").asBool());
 }
 
 TEST_F(CompareCli, ExrReferenceAndDiff) {
-  ASSERT_EQ(prisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny + " --save-exr -o " +
-                   path("a"))
+  ASSERT_EQ(runPrisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny + " --save-exr -o " +
+                      path("a"))
                 .exitCode,
             0);
-  CommandResult r = prisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny +
-                           " --reference-exr " + path("a/reference.exr") + " -o " + path("b"));
+  CommandResult r = runPrisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny +
+                              " --reference-exr " + path("a/reference.exr") + " -o " + path("b"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   auto a = prisme::json::Document::load(path("a/compare.json"));
   auto b = prisme::json::Document::load(path("b/compare.json"));
   EXPECT_TRUE(member(member(b->root(), "reference"), "from_file").asBool());
   EXPECT_NEAR(meanError(a->root(), "rgb"), meanError(b->root(), "rgb"), 1e-4);
 
-  CommandResult same = prisme("diff " + path("a/rgb.exr") + " " + path("a/rgb.exr"));
+  CommandResult same = runPrisme("diff " + path("a/rgb.exr") + " " + path("a/rgb.exr"));
   ASSERT_EQ(same.exitCode, 0) << same.output;
   EXPECT_NE(same.output.find("mean 0.0000  p95 0.0000  max 0.0000"), std::string::npos)
       << same.output;
-  CommandResult d = prisme("diff " + path("a/reference.exr") + " " + path("a/rgb.exr") +
-                           " --heatmap " + path("diff.png"));
+  CommandResult d = runPrisme("diff " + path("a/reference.exr") + " " + path("a/rgb.exr") +
+                              " --heatmap " + path("diff.png"));
   ASSERT_EQ(d.exitCode, 0) << d.output;
   EXPECT_NE(d.output.find("p95"), std::string::npos);
   EXPECT_TRUE(fs::exists(path("diff.png")));
-  CommandResult bad = prisme("diff " + path("a/rgb.exr") + " " + path("a/heatmap_rgb.png"));
+  CommandResult bad = runPrisme("diff " + path("a/rgb.exr") + " " + path("a/heatmap_rgb.png"));
   EXPECT_NE(bad.exitCode, 0);
 }
 
 TEST_F(CompareCli, SeveralScenesGetTheirOwnDirectoriesAndASummary) {
   CommandResult r =
-      prisme("compare " + kScenes + "tcs_a.json " + kScenes +
-             "metamer_a.json --repr meyer,full:10 --width 24 --spp 2 --reference-spp 4 -q -o " +
-             path("many"));
+      runPrisme("compare " + kScenes + "tcs_a.json " + kScenes +
+                "metamer_a.json --repr meyer,full:10 --width 24 --spp 2 --reference-spp 4 -q -o " +
+                path("many"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* f : {"summary.md", "summary.json", "error_vs_samples.svg", "tcs_a/compare.json",
                         "metamer_a/table.md"})
@@ -166,9 +153,9 @@ TEST_F(CompareCli, SeveralScenesGetTheirOwnDirectoriesAndASummary) {
 // schedule itself is tested without a clock in compare_render_test.cpp.
 TEST_F(CompareCli, TimeBudgetGivesEveryRepresentationTheSameTime) {
   const double budget = 1.5;
-  CommandResult r = prisme("compare " + kScenes +
-                           "tcs_d65.json --repr rgb,hero:4,full:5 --width 48 --time-budget " +
-                           std::to_string(budget) + " --reference-spp 8 -q -o " + path("budget"));
+  CommandResult r = runPrisme(
+      "compare " + kScenes + "tcs_d65.json --repr rgb,hero:4,full:5 --width 48 --time-budget " +
+      std::to_string(budget) + " --reference-spp 8 -q -o " + path("budget"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   auto doc = prisme::json::Document::load(path("budget/compare.json"));
   const auto& root = doc->root();
@@ -192,8 +179,8 @@ TEST_F(CompareCli, TimeBudgetGivesEveryRepresentationTheSameTime) {
 
 // Colourimetry of a scene under an illuminant is relative to that illuminant's white.
 TEST_F(CompareCli, LabWhiteIsTheScenesIlluminantUnlessGiven) {
-  ASSERT_EQ(prisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny + " --save-exr -o " +
-                   path("scene"))
+  ASSERT_EQ(runPrisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny + " --save-exr -o " +
+                      path("scene"))
                 .exitCode,
             0);
   auto doc = prisme::json::Document::load(path("scene/compare.json"));
@@ -213,8 +200,8 @@ TEST_F(CompareCli, LabWhiteIsTheScenesIlluminantUnlessGiven) {
   EXPECT_NE(table.find("Lab white: A (the scene's illuminant) at Y = "), std::string::npos)
       << table;
 
-  ASSERT_EQ(prisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny +
-                   " --white-point d65 -o " + path("d65"))
+  ASSERT_EQ(runPrisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny +
+                      " --white-point d65 -o " + path("d65"))
                 .exitCode,
             0);
   auto d65 = prisme::json::Document::load(path("d65/compare.json"));
@@ -223,18 +210,19 @@ TEST_F(CompareCli, LabWhiteIsTheScenesIlluminantUnlessGiven) {
   // light's cast) reads differently: the figures depend on the white.
   EXPECT_NE(meanError(doc->root(), "rgb"), meanError(d65->root(), "rgb"));
 
-  CommandResult d = prisme("diff " + path("scene/reference.exr") + " " + path("scene/rgb.exr") +
-                           " --white-point f11");
+  CommandResult d = runPrisme("diff " + path("scene/reference.exr") + " " + path("scene/rgb.exr") +
+                              " --white-point f11");
   ASSERT_EQ(d.exitCode, 0) << d.output;
   EXPECT_NE(d.output.find("Lab white f11 (given with --white-point)"), std::string::npos)
       << d.output;
-  CommandResult bad = prisme("diff " + path("scene/reference.exr") + " " + path("scene/rgb.exr") +
-                             " --white-point nosuchlight");
+  CommandResult bad = runPrisme("diff " + path("scene/reference.exr") + " " +
+                                path("scene/rgb.exr") + " --white-point nosuchlight");
   EXPECT_NE(bad.exitCode, 0);
 }
 
 TEST_F(CompareCli, MisspeltRepresentationFailsBeforeRendering) {
-  CommandResult r = prisme("compare " + kScenes + "tcs_a.json --repr rgb,fulll:5 -o " + path("x"));
+  CommandResult r =
+      runPrisme("compare " + kScenes + "tcs_a.json --repr rgb,fulll:5 -o " + path("x"));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("fulll"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "x"));

@@ -11,6 +11,7 @@
 
 #include <regex>
 
+#include "../support/run_command.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
 #include "image/spectral_channels.h"
@@ -19,20 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int exitCode;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult runPrisme(const std::string& args) {
-  std::string cmd = std::string(PRISME_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+using prisme::testing::CommandResult;
+using prisme::testing::runPrisme;
 
 // How many Fichet spectral channels an EXR has, and the shortest wavelength among them.
 std::pair<int, double> spectralChannels(const prisme::ExrImage& img) {

@@ -9,26 +9,15 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/run_command.h"
 #include "image/exr_io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int exitCode;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult runPrisme(const std::string& args) {
-  std::string cmd = std::string(PRISME_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+using prisme::testing::CommandResult;
+using prisme::testing::runPrisme;
 
 class HostileCli : public ::testing::Test {
  protected:

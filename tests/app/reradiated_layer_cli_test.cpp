@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/run_command.h"
 #include "image/exr_io.h"
 
 namespace fs = std::filesystem;
@@ -34,23 +35,14 @@ class ReradiatedLayerCli : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
   }
-  // Exit code and the combined output of one prisme command.
-  std::pair<int, std::string> run(const std::string& args) {
-    std::string cmd = std::string(PRISME_BINARY) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-    int status = pclose(p);
-    return {WEXITSTATUS(status), out};
-  }
   fs::path dir_;
 };
 
 TEST_F(ReradiatedLayerCli, WritesTheLayerWhichUnderABlackLightIsNearlyTheWholeImage) {
   std::string scene = write("paper.json", kFluorescentScene);
   std::string exr = (dir_ / "paper.exr").string();
-  auto [code, out] = run("render " + scene + " -q --repr full:5 --reradiated --xyz -o " + exr);
+  auto [code, out] = prisme::testing::runPrisme("render " + scene +
+                                                " -q --repr full:5 --reradiated --xyz -o " + exr);
   ASSERT_EQ(code, 0) << out;
   prisme::ExrImage img = prisme::readExr(exr);
   for (const char* c : {"reradiated.R", "reradiated.G", "reradiated.B", "reradiated.Y"})
@@ -73,7 +65,8 @@ TEST_F(ReradiatedLayerCli, WritesTheLayerWhichUnderABlackLightIsNearlyTheWholeIm
 TEST_F(ReradiatedLayerCli, IsRefusedBeforeRenderingWhereItWouldBeZero) {
   std::string scene = write("paper.json", kFluorescentScene);
   std::string exr = (dir_ / "paper.exr").string();
-  auto [code, out] = run("render " + scene + " -q --repr rgb --reradiated -o " + exr);
+  auto [code, out] =
+      prisme::testing::runPrisme("render " + scene + " -q --repr rgb --reradiated -o " + exr);
   EXPECT_NE(code, 0);
   EXPECT_NE(out.find("rgb cannot carry fluorescence"), std::string::npos) << out;
   std::string plain = kFluorescentScene;
@@ -81,7 +74,8 @@ TEST_F(ReradiatedLayerCli, IsRefusedBeforeRenderingWhereItWouldBeZero) {
                 std::string(R"({"type": "fluorescent", "preset": "optical_brightener"})").size(),
                 R"({"type": "lambert", "kd": 0.5})");
   std::string lambert = write("lambert.json", plain);
-  auto [code2, out2] = run("render " + lambert + " -q --reradiated -o " + exr);
+  auto [code2, out2] =
+      prisme::testing::runPrisme("render " + lambert + " -q --reradiated -o " + exr);
   EXPECT_NE(code2, 0);
   EXPECT_NE(out2.find("no fluorescent material"), std::string::npos) << out2;
   EXPECT_FALSE(fs::exists(exr));

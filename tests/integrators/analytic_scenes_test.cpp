@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/shapes.h"
+#include "integrator_test_scenes.h"
 #include "integrators/render.h"
 #include "integrators/scene_geometry.h"
 #include "spectral/representation_dispatch.h"
@@ -81,12 +82,8 @@ TEST_P(WhiteFurnace, LambertSphereInUniformLightHasTheAnalyticRadiance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRepresentation, WhiteFurnace,
-                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"), [](const auto& p) {
-                           std::string n = p.param;
-                           for (char& c : n)
-                             if (c == ':') c = '_';
-                           return n;
-                         });
+                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"),
+                         testing::representationParamName);
 
 TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
   SceneDescription s;

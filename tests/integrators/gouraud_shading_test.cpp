@@ -155,12 +155,8 @@ TEST_P(GouraudShading, MissesTheHighlightThatPhongShadingKeeps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRepresentation, GouraudShading,
-                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"), [](const auto& p) {
-                           std::string n = p.param;
-                           for (char& c : n)
-                             if (c == ':') c = '_';
-                           return n;
-                         });
+                         ::testing::Values("rgb", "meyer", "hero:4", "full:5"),
+                         testing::representationParamName);
 
 }  // namespace
 }  // namespace prisme

@@ -2,12 +2,24 @@
 // Shared by the local and Whitted integrator tests: flat spectra (every representation
 // then agrees exactly) and the camera sample the render loop draws for a pixel, so that a
 // closed form can be evaluated at the very point the renderer shaded.
+#include <gtest/gtest.h>
+
+#include <string>
+
 #include "core/rng.h"
 #include "scene/camera.h"
 #include "scene/scene_description.h"
 #include "spectral/spectrum_param.h"
 
 namespace prisme::testing {
+
+// gtest names for tests parameterised by a representation: "hero:4" becomes "hero_4".
+inline std::string representationParamName(const ::testing::TestParamInfo<const char*>& p) {
+  std::string n = p.param;
+  for (char& c : n)
+    if (c == ':') c = '_';
+  return n;
+}
 
 inline CurvePtr flat(double v) {
   return std::make_shared<ConstantCurve>(v);
