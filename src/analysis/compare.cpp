@@ -35,7 +35,13 @@ void obtainReference(const CompareOptions& o, const RenderContext& ctx,
           : (o.timeBudget ? 256
                           : std::max(64, 4 * powerOfTwoSpp(o.spp.value_or(ctx.scene.render.spp))));
   spp = std::max(2, spp / 2 * 2);
-  ReferenceKey key{sceneText, o.reference, spp, ctx.seed, c.width, c.height};
+  ReferenceKey key{sceneText,
+                   o.reference,
+                   spp,
+                   ctx.seed,
+                   c.width,
+                   c.height,
+                   std::string(samplerName(ctx.scene.render.sampler))};
   c.reference.representation = o.reference;
   c.reference.spp = spp;
   std::string path = referenceCachePath(
@@ -102,8 +108,15 @@ SceneComparison compareScene(const CompareOptions& o, const std::string& scenePa
     target.timeBudget = o.timeBudget;
   else
     target.spp = powerOfTwoSpp(o.spp.value_or(scene.render.spp));
+  std::vector<std::string> samplers = o.samplers;
+  if (samplers.empty()) samplers.push_back(std::string(samplerName(scene.render.sampler)));
   for (const std::string& r : o.representations)
-    c.reprs.push_back(renderSweep(ctx, r, target, splitRef, log));
+    for (const std::string& s : samplers) {
+      std::optional<SamplerKind> kind = parseSamplerKind(s);
+      if (!kind) throw Error("unknown sampler '" + s + "' (known: " + kSamplerNames + ")");
+      c.reprs.push_back(renderSweep(ctx, r, *kind, target, splitRef, log));
+      if (samplers.size() > 1) c.reprs.back().name += " " + s;
+    }
   writeSceneOutputs(c, dir, o);
   return c;
 }

@@ -2,12 +2,12 @@
 // `prisme compare`: renders a scene once per representation, and a reference, and
 // measures what each representation's accuracy costs in time.
 //
-// Every representation is rendered progressively in independent chunks of 1, 1, 2, 4, ...
-// samples per pixel (chunk i with seed base + i: the same seeds for every representation;
-// the reference gets disjoint ones). After chunk k the chunks so far form an image with
-// 2^k spp whose two halves (chunks < k, chunk k) are independent renders with equal spp:
-// each level of the sweep gets its time, its error and the noise/bias split of
-// error_split.h at no extra rendering cost.
+// Every representation is rendered progressively as two independent halves (seeds base and
+// base + 1: the same seeds for every representation; the reference gets disjoint ones),
+// each continued sample range by sample range: 1 + 0, 1 + 1, 2 + 2, 4 + 4, ... samples per
+// pixel. Each level of the sweep (2^k spp in all) gets its time, its error and the
+// noise/bias split of error_split.h at no extra rendering cost, and each half is one
+// stratified sample set of the sampler, as a render of that many samples would be.
 #include <iosfwd>
 #include <map>
 #include <optional>
@@ -32,6 +32,9 @@ struct CompareOptions {
   std::optional<double> timeBudget;  // seconds per representation, instead of spp
   std::optional<int> referenceSpp;   // default: 4x spp (at least 64), 256 with a time budget
   std::optional<uint64_t> seed;      // default: the scene's
+  // Each representation is rendered with each of these samplers (core/sampler.h); with more
+  // than one, every result is named "REPR SAMPLER". Empty: the scene's sampler alone.
+  std::vector<std::string> samplers;
   std::optional<int> width;          // override the resolution, keeping the aspect ratio
   std::optional<double> whiteY;      // Lab white luminance; default: reference Y, 99th pct
   std::string whitePoint = "scene";  // Lab white chromaticity (lab_white.h)

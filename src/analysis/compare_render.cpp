@@ -123,40 +123,57 @@ void driveSweep(const SweepTarget& target, const std::function<double(int, int, 
 }
 
 ReprComparison renderSweep(const RenderContext& ctx, const std::string& representation,
-                           const SweepTarget& target, const SplitReference& reference,
-                           std::ostream& log) {
+                           SamplerKind sampler, const SweepTarget& target,
+                           const SplitReference& reference, std::ostream& log) {
   ReprComparison out;
-  XyzImage accumulated, second;
-  int sppA = 0, sppB = 0;
-  auto render = [&](int spp, int chunk, ChunkRole role) {
-    Chunk c = renderChunk(ctx, representation, spp, ctx.seed + static_cast<uint64_t>(chunk));
-    if (role == ChunkRole::First) {
-      out.name = c.meta.representation;
-      out.wavelengthSamples = static_cast<int>(c.meta.wavelengths.size());
-      accumulated = std::move(c.image);
-      sppA = spp;
-    } else if (sppB == 0) {
-      second = std::move(c.image);
-      sppB = spp;
-    } else {  // a top-up joins the level's second half, weighted by samples
-      second = blend(second, double(sppB) / (sppB + spp), c.image, double(spp) / (sppB + spp));
-      sppB += spp;
+  // The two halves are renders with their own seeds, each continued sample range by sample
+  // range (--resume's mechanism), so each half is one stratified sample set of the
+  // sampler, as a render of that many samples would be, and the halves stay independent.
+  struct Half {
+    uint64_t seed;
+    std::optional<FilmSums> sums;
+    XyzImage image;
+    int spp = 0;
+  };
+  Half a{ctx.seed, {}, {}, 0}, b{ctx.seed + 1, {}, {}, 0};
+  auto extend = [&](Half& h, int spp) {
+    if (spp <= h.spp) return 0.0;
+    RenderOptions ro;
+    ro.representation = representation;
+    ro.spp = spp;
+    ro.seed = h.seed;
+    ro.sampler = sampler;
+    ro.threads = ctx.threads;
+    if (h.sums) ro.resume = &*h.sums;
+    RenderResult r = render(ctx.scene, ctx.geometry, ro);
+    out.name = r.representation;
+    out.wavelengthSamples = static_cast<int>(r.wavelengths.size());
+    h.image = fromFilm(r.film);
+    h.sums = std::move(r.sums);
+    h.spp = spp;
+    return r.seconds;
+  };
+  auto render = [&](int spp, int, ChunkRole role) {
+    switch (role) {
+      case ChunkRole::First:
+        return extend(a, 1);
+      case ChunkRole::Doubling:  // from spp in all to 2 spp: each half to spp
+        return extend(a, spp) + extend(b, spp);
+      case ChunkRole::TopUp:
+        break;
     }
-    return c.meta.seconds;
+    return extend(b, b.spp + spp);
   };
   auto level = [&](const SweepLevel& lv) {
-    HalfPair halves{std::move(accumulated), std::move(second), double(sppA), double(sppB)};
+    HalfPair halves{a.image, b.image, double(a.spp), double(b.spp)};
     SweepPoint p;
-    p.spp = sppA + sppB;
+    p.spp = a.spp + b.spp;
     p.seconds = lv.seconds;
     p.error = splitError(halves, reference, lv.last ? &out.map : nullptr);
     out.sweep.push_back(p);
-    accumulated = halves.mean();
-    sppA += sppB;
-    sppB = 0;
+    if (lv.last) out.image = halves.mean();
   };
   driveSweep(target, render, level);
-  out.image = std::move(accumulated);
   const SweepPoint& f = out.last();
   log << "  " << out.name << ": " << f.spp << " spp in " << formatDuration(f.seconds)
       << ", dE2000 mean " << formatSignificant(f.error.total.mean) << " p95 "

@@ -58,8 +58,8 @@ struct SweepLevel {
   bool last = false;
 };
 
-// The chunk schedule of a sweep. Chunks of 1, 1, 2, 4, ... spp (chunk i with seed offset i):
-// after each doubling chunk a level with equal halves. With a spp target the sweep stops at
+// The chunk schedule of a sweep. Chunks of 1, 1, 2, 4, ... spp (renderSweep spreads each
+// doubling chunk over the two halves): after each doubling chunk a level with equal halves. With a spp target the sweep stops at
 // that spp. With a time budget it doubles while the cost model predicts that the next
 // doubling fits with kBudgetMargin to spare, then tops the last level up with chunks sized
 // by the model (half of what is left while more than kBudgetLastChunk of the budget is,
@@ -78,7 +78,7 @@ void driveSweep(const SweepTarget& target,
 
 // Renders chunks until the target is reached and scores every level against the reference.
 ReprComparison renderSweep(const RenderContext& ctx, const std::string& representation,
-                           const SweepTarget& target, const SplitReference& reference,
+                           SamplerKind sampler, const SweepTarget& target, const SplitReference& reference,
                            std::ostream& log);
 
 // The power of two >= 2 nearest to n (in the log sense, ties upwards).

@@ -44,7 +44,7 @@ std::string ReferenceKey::describe() const {
   return std::string("prisme ") + PRISME_VERSION + " (" + rendererId() +
          ") reference; scene text " + sceneHash + "; " + representation + "; " +
          std::to_string(spp) + " spp; seed " + std::to_string(seed) + "; " + std::to_string(width) +
-         "x" + std::to_string(height);
+         "x" + std::to_string(height) + "; " + sampler + " sampler";
 }
 
 uint64_t ReferenceKey::hash() const {

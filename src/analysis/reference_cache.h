@@ -19,6 +19,7 @@ struct ReferenceKey {
   int spp = 0;  // of both halves together
   uint64_t seed = 0;
   int width = 0, height = 0;
+  std::string sampler = "sobol";
 
   // Human-readable form stored in the file and compared on load, so that a hash collision
   // or a stale format can never hand back the wrong image.

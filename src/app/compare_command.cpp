@@ -83,6 +83,11 @@ void addCompareCommand(CLI::App& app) {
       ->excludes(spp);
   cmd->add_option("-o,--output", c.outputDir, "output directory")->capture_default_str();
   cmd->add_option("--seed", c.seed, "base seed (default: the scene's)");
+  cmd->add_option("--sampler", c.samplers,
+                  "samplers, comma-separated: each representation is rendered with each "
+                  "(sobol, independent; default: the scene's)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"sobol", "independent"}));
   cmd->add_option("--width", c.width, "render width in pixels, keeping the aspect ratio")
       ->check(intRange(1, 65536));
   cmd->add_option("--white", c.whiteY,

@@ -27,6 +27,7 @@ struct Options {
   std::string integrator;
   std::optional<int> spp;
   std::optional<uint64_t> seed;
+  std::string sampler;  // empty: the scene's
   int threads = 0;
   bool xyz = false, spectral = false, reradiated = false, noPng = false, quiet = false;
   std::string workingSpace = "rec709";
@@ -55,8 +56,8 @@ void checkReradiatedLayer(const SceneDescription& scene, const RepresentationSpe
 // The partial render in `resumePath`, checked against this render: everything that decides
 // the samples must be the same, or the continuation would not be the render asked for.
 FilmSums loadResume(const std::string& resumePath, const SceneDescription& scene,
-                    const std::string& representation, uint64_t seed, const std::string& digest,
-                    int& sppTarget, bool sppGiven) {
+                    const std::string& representation, uint64_t seed, SamplerKind sampler,
+                    const std::string& digest, int& sppTarget, bool sppGiven) {
   ResumeHeader h;
   ExrImage image;
   FilmSums sums;
@@ -73,6 +74,12 @@ FilmSums loadResume(const std::string& resumePath, const SceneDescription& scene
   if (h.seed != std::to_string(seed))
     throw Error(where + "it was rendered with seed " + h.seed + ", this render uses seed " +
                 std::to_string(seed) + " (continue it with --seed " + h.seed + ")");
+  if (h.sampler != samplerName(sampler))
+    throw Error(
+        where + "it was rendered with the " +
+        (h.sampler.empty() ? std::string("sampler of an earlier prisme") : h.sampler + " sampler") +
+        ", this render uses the " + std::string(samplerName(sampler)) + " sampler" +
+        (h.sampler.empty() ? "" : " (continue it with --sampler " + h.sampler + ")"));
   if (h.sceneDigest != digest)
     throw Error(where + "the scene '" + scene.file +
                 "' is not the one it was rendered from (file digest " + digest + ", stored " +
@@ -137,6 +144,7 @@ void run(const Options& o) {
   ro.integrator = plan.integrator;
   ro.spp = o.spp;
   ro.seed = o.seed;
+  if (!o.sampler.empty()) ro.sampler = parseSamplerKind(o.sampler);
   ro.threads = o.threads;
   ro.progress = !o.quiet;
   ro.spectralChannels = o.spectral;
@@ -145,8 +153,9 @@ void run(const Options& o) {
   std::optional<FilmSums> resumed;
   if (!o.resume.empty()) {
     int target = o.spp.value_or(scene.render.spp);
-    resumed = loadResume(o.resume, scene, spec.name(), o.seed.value_or(scene.render.seed), digest,
-                         target, o.spp.has_value());
+    resumed =
+        loadResume(o.resume, scene, spec.name(), o.seed.value_or(scene.render.seed),
+                   ro.sampler.value_or(scene.render.sampler), digest, target, o.spp.has_value());
     ro.spp = target;
     ro.resume = &*resumed;
   }
@@ -254,6 +263,10 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--spp", o->spp, "samples per pixel (default: the scene's)")
       ->check(intRange(1, 1 << 24));
   cmd->add_option("--seed", o->seed, "random seed (default: the scene's)");
+  cmd->add_option("--sampler", o->sampler,
+                  "where the random numbers come from: sobol (Owen-scrambled Sobol, stratified) "
+                  "or independent (default: the scene's, else sobol)")
+      ->check(CLI::IsMember({"sobol", "independent"}));
   cmd->add_option("-t,--threads", o->threads, "worker threads (default: all cores)")
       ->check(intRange(0, 1 << 16));
   cmd->add_flag("--xyz", o->xyz, "add X, Y, Z channels to the EXR");

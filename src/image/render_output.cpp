@@ -107,6 +107,7 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
       r.representation.rfind("hero", 0) == 0 ? "stochastic (per path)" : wl.str();
   a["prisme:spp"] = std::to_string(r.spp);
   a["prisme:seed"] = std::to_string(r.seed);
+  a["prisme:sampler"] = std::string(samplerName(r.sampler));
   a["prisme:renderSeconds"] = std::to_string(r.seconds);
   a["prisme:scene"] = scene.file;
   a["prisme:workingSpace"] = workingSpaceName(o.workingSpace);

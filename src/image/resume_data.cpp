@@ -97,6 +97,7 @@ FilmSums readResumeData(const ExrImage& image, const std::string& path, ResumeHe
   };
   header.representation = get("prisme:representation");
   header.seed = get("prisme:seed");
+  header.sampler = get("prisme:sampler");
   header.sceneDigest = get("prisme:sceneDigest");
   header.sppDone = intAttribute(image, "prisme:spp", path);
   header.sppTarget = intAttribute(image, "prisme:sppTarget", path);

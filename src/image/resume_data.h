@@ -14,6 +14,7 @@ namespace prisme {
 struct ResumeHeader {
   std::string representation;
   std::string seed;
+  std::string sampler;  // empty in files of earlier versions
   std::string sceneDigest;
   int sppDone = 0;
   int sppTarget = 0;

@@ -4,7 +4,7 @@
 // or colour bleeding. Emitters seen directly show their emission and rays that miss show
 // the environment, as in every integrator. render.max_depth does not apply: nothing is
 // traced beyond the first hit. Gouraud meshes are lit at their vertices and interpolated.
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "integrators/local_model.h"
 #include "integrators/path_stats.h"
 
@@ -18,7 +18,7 @@ class LocalIntegrator {
 
   explicit LocalIntegrator(const PreparedScene<R>& scene) : s_(scene) {}
 
-  Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats) const {
+  Spectrum radiance(Ray ray, Wl& wl, const Sampler& sampler, PathStats& stats) const {
     const EmbreeScene& embree = s_.geometry.embree;
     ++stats.cameraRays;
     Hit hit;
@@ -45,7 +45,8 @@ class LocalIntegrator {
         Vec3 toEye = ray.origin - v.p[k];
         float d = glm::length(toEye);
         Vec3 woVertex = d > 0.0f ? toEye / d : wo;
-        L += localRadianceAt(s_, v.p[k], v.n[k], woVertex, material, wl, rng) * si.barycentric[k];
+        L += localRadianceAt(s_, v.p[k], v.n[k], woVertex, material, wl, sampler, k + 1) *
+             si.barycentric[k];
       }
       return L;
     }
@@ -56,7 +57,7 @@ class LocalIntegrator {
     // must be on the viewer's side of the true surface, as for the path tracer.
     auto sameSide = [&](const LightSample<R::kCapacity>& ls) { return glm::dot(ls.wi, ng) > 0.0f; };
     L += localRadianceWith(s_, si.p, frame, frame.toLocal(wo), bsdf, material.ambient(s_.repr, wl),
-                           wl, rng, sameSide);
+                           wl, sampler, 0, 0, sameSide);
     return L;
   }
 

@@ -13,7 +13,7 @@
 // directional lights are exact with their one sample. Visibility is the caller's: the local
 // integrator tests none, Whitted's traces a shadow ray.
 #include "core/frame.h"
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "integrators/prepared_scene.h"
 
 namespace prisme {
@@ -30,23 +30,28 @@ Frame shadingFrame(const Bsdf<N>& bsdf, const Vec3& ns, const Vec3& ngFacing,
 }
 
 // Ia ka plus every light's direct term, with `visible(lightSample)` deciding whether a
-// light point is seen (the local model: always; Whitted: a shadow ray).
+// light point is seen (the local model: always; Whitted: a shadow ray). Area and
+// environment lights take one sample each, from the dimensions of (depth, corner): corner 0
+// is the hit itself, 1-3 a Gouraud triangle's corners.
 template <class R, class Visible>
 typename R::Spectrum localRadianceWith(const PreparedScene<R>& s, const Vec3& p, const Frame& frame,
                                        const Vec3& woLocal, const Bsdf<R::kCapacity>& bsdf,
                                        const typename R::Spectrum& ka,
-                                       const Wavelengths<R::kCapacity>& wl, Rng& rng,
-                                       Visible&& visible) {
+                                       const Wavelengths<R::kCapacity>& wl, const Sampler& sampler,
+                                       int depth, int corner, Visible&& visible) {
   using Spectrum = typename R::Spectrum;
   Spectrum L(0.0f);
   if (s.ambient.valid()) L = ka * s.ambient(s.repr, wl);
   if (!bsdf.hasNonDeltaLobes()) return L;
-  for (const Light<R>& light : s.lights) {
+  for (size_t l = 0; l < s.lights.size(); ++l) {
+    const Light<R>& light = s.lights[l];
     Vec2 u(0.5f);
     float uc = 0.5f;
     if (light.kind == LightKind::Area || light.kind == LightKind::Environment) {
-      u = Vec2(rng.nextFloat(), rng.nextFloat());
-      uc = rng.nextFloat();
+      using sample_dim::Use;
+      const int i = static_cast<int>(l) * 4 + corner;
+      u = sampler.get2D(sample_dim::bounce(depth, Use::LocalLightPosition, i));
+      uc = sampler.get1D(sample_dim::bounce(depth, Use::LocalLightComponent, i));
     }
     auto ls = light.sample(light.spectrum(s.repr, wl), p, u, uc);
     if (!ls) continue;
@@ -63,11 +68,12 @@ typename R::Spectrum localRadianceWith(const PreparedScene<R>& s, const Vec3& p,
 template <class R>
 typename R::Spectrum localRadianceAt(const PreparedScene<R>& s, const Vec3& p, const Vec3& ns,
                                      const Vec3& wo, const Material<R>& material,
-                                     const Wavelengths<R::kCapacity>& wl, Rng& rng) {
+                                     const Wavelengths<R::kCapacity>& wl, const Sampler& sampler,
+                                     int corner) {
   auto bsdf = material.bsdf(s.repr, wl, wl.keptChannel);
   Frame frame = shadingFrame(bsdf, ns, glm::dot(ns, wo) < 0.0f ? -ns : ns);
   return localRadianceWith(s, p, frame, frame.toLocal(wo), bsdf, material.ambient(s.repr, wl), wl,
-                           rng, [](const auto&) { return true; });
+                           sampler, 0, corner, [](const auto&) { return true; });
 }
 
 }  // namespace prisme

@@ -9,7 +9,7 @@
 
 #include <vector>
 #include "core/frame.h"
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "geometry/ray_offset.h"
 
 #include "integrators/path_stats.h"
@@ -36,7 +36,7 @@ class PathTracer {
   // and the caller converts the result to XYZ with the updated wavelengths.
   // `reradiated`, when given, receives the part of the result that went through a change
   // of wavelength at a fluorescent vertex (the EXR's reradiated layer).
-  Spectrum radiance(Ray ray, Wl& wl, Rng& rng, PathStats& stats,
+  Spectrum radiance(Ray ray, Wl& wl, const Sampler& sampler, PathStats& stats,
                     Spectrum* reradiated = nullptr) const {
     const R& repr = s_.repr;
     const EmbreeScene& embree = s_.geometry.embree;
@@ -98,10 +98,13 @@ class PathTracer {
       int materialIndex = s_.shapeMaterial[si.shapeId];
       if (materialIndex < 0 || depth >= s_.desc.render.maxDepth) break;
 
-      const Material<R>& material = s_.materials[materialIndex].pick(rng);
+      using sample_dim::Use;
+      const auto dim = [depth](Use use, int i = 0) { return sample_dim::bounce(depth, use, i); };
+      const Material<R>& material =
+          s_.materials[materialIndex].pick([&] { return sampler.get1D(dim(Use::MixLeaf)); });
       if (material.dispersive() && wl.keptChannel < 0) {
         // Each wavelength refracts its own way: continue with one of them (unbiased).
-        float scale = repr.terminateSecondary(wl, rng.nextFloat());
+        float scale = repr.terminateSecondary(wl, sampler.get1D(dim(Use::Dispersion)));
         for (int c = 0; c < R::kCapacity; ++c)
           beta[c] = c == wl.keptChannel ? beta[c] * scale : 0.0f;
       }
@@ -110,9 +113,9 @@ class PathTracer {
           // Each channel continues at the excitation wavelength it draws; what the lights
           // emit is looked up there from now on.
           for (int c = 0; c < wl.count; ++c) {
-            float uChoice = rng.nextFloat(), uNm = rng.nextFloat();
             if (beta[c] == 0.0f) continue;
-            ReradiationSample rs = rerad->sample(wl.nm[c], uChoice, uNm);
+            Vec2 u = sampler.get2D(dim(Use::Excitation, c));
+            ReradiationSample rs = rerad->sample(wl.nm[c], u.x, u.y);
             beta[c] *= rs.weight;
             if (rs.nm != wl.nm[c] && !shifted[c]) {
               shifted[c] = true;
@@ -141,11 +144,10 @@ class PathTracer {
 
       if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {
         float pmf = 0.0f;
-        int picked = s_.pickLight(rng.nextFloat(), pmf);
+        int picked = s_.pickLight(sampler.get1D(dim(Use::LightChoice)), pmf);
         const Light<R>& light = s_.lights[picked];
-        Vec2 u(rng.nextFloat(), rng.nextFloat());
-        float uc = rng.nextFloat();
-        auto ls = light.sample(emission(picked), si.p, u, uc);
+        auto ls = light.sample(emission(picked), si.p, sampler.get2D(dim(Use::LightPosition)),
+                               sampler.get1D(dim(Use::LightComponent)));
         // Reflection needs wi on the viewer's geometric side, else it is a leak.
         if (ls && glm::dot(ls->wi, ng) > 0.0f) {
           Vec3 wiLocal = frame.toLocal(ls->wi);
@@ -157,8 +159,8 @@ class PathTracer {
         }
       }
 
-      Vec2 u(rng.nextFloat(), rng.nextFloat());
-      auto bs = bsdf.sample(woLocal, rng.nextFloat(), u);
+      auto bs =
+          bsdf.sample(woLocal, sampler.get1D(dim(Use::Lobe)), sampler.get2D(dim(Use::Direction)));
       if (!bs) break;
       Vec3 wi = frame.toWorld(bs->wi);
       // The sampled side must agree with the geometry: reflection stays on the viewer's
@@ -173,7 +175,7 @@ class PathTracer {
       etaScale *= sqr(bs->eta);
       if (depth + 1 >= s_.desc.render.rouletteDepth) {
         float q = std::max(0.05f, 1.0f - beta.maxValue() * prefix * etaScale);
-        if (rng.nextFloat() < q) break;
+        if (sampler.get1D(dim(Use::Roulette)) < q) break;
         beta /= (1.0f - q);
       }
       ray = Ray{offsetRayOrigin(si.p, ng, wi), wi};

@@ -17,14 +17,15 @@ namespace prisme {
 struct RenderResult;
 
 struct RenderOptions {
-  std::string representation;     // empty: the scene's own
-  std::string integrator;         // empty: the scene's own (integrator_registry.h)
-  std::optional<int> spp;         // overrides the scene
-  std::optional<uint64_t> seed;   // overrides the scene
-  int threads = 0;                // 0: all cores
-  bool progress = false;          // progress bar with ETA on stderr
-  bool spectralChannels = false;  // full:STEP: keep per-bin radiance for the EXR
-  bool reradiatedLayer = false;   // keep the part of each pixel that fluorescence added
+  std::string representation;          // empty: the scene's own
+  std::string integrator;              // empty: the scene's own (integrator_registry.h)
+  std::optional<int> spp;              // overrides the scene
+  std::optional<uint64_t> seed;        // overrides the scene
+  std::optional<SamplerKind> sampler;  // overrides the scene (core/sampler.h)
+  int threads = 0;                     // 0: all cores
+  bool progress = false;               // progress bar with ETA on stderr
+  bool spectralChannels = false;       // full:STEP: keep per-bin radiance for the EXR
+  bool reradiatedLayer = false;        // keep the part of each pixel that fluorescence added
   // Non-zero: stop at the next tile; the unfinished pass is dropped, so the result holds
   // the same number of samples in every pixel (RenderResult::spp < sppTarget).
   const std::atomic<int>* cancel = nullptr;
@@ -46,6 +47,7 @@ struct RenderResult {
   int sppTarget = 0;  // samples per pixel asked for
   FilmSums sums;      // what film was computed from, for resumable files
   uint64_t seed = 0;
+  SamplerKind sampler = SamplerKind::Sobol;
   double seconds = 0.0;  // wall time of the render loop (not of scene loading)
   // Effects the scene has that this representation or integrator cannot simulate, and why
   // ("" if none; several are separated by "; ").

@@ -1,6 +1,6 @@
 #pragma once
-// The image loop: tiles in parallel (oneTBB), every pixel's samples drawn from its own
-// PCG32 stream keyed by (seed, pixel, sample), so an image is bit-identical whatever the
+// The image loop: tiles in parallel (oneTBB), every sample's numbers drawn from a Sampler
+// keyed by (seed, pixel, sample) (core/sampler.h), so an image is bit-identical whatever the
 // thread count or scheduling.
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
@@ -25,19 +25,16 @@ namespace prisme {
 // One camera path through `tracer`; with `reradiated`, also the part of it that changed
 // wavelength at a fluorescent vertex (zero for tracers that do not simulate fluorescence).
 template <class Tracer, class Spectrum, class Wl>
-Spectrum traceCameraPath(const Tracer& tracer, const Ray& ray, Wl& wl, Rng& rng, PathStats& stats,
-                         Spectrum* reradiated) {
-  if constexpr (requires { tracer.radiance(ray, wl, rng, stats, reradiated); }) {
-    return tracer.radiance(ray, wl, rng, stats, reradiated);
+Spectrum traceCameraPath(const Tracer& tracer, const Ray& ray, Wl& wl, const Sampler& sampler,
+                         PathStats& stats, Spectrum* reradiated) {
+  if constexpr (requires { tracer.radiance(ray, wl, sampler, stats, reradiated); }) {
+    return tracer.radiance(ray, wl, sampler, stats, reradiated);
   } else {
     if (reradiated) *reradiated = Spectrum(0.0f);
-    return tracer.radiance(ray, wl, rng, stats);
+    return tracer.radiance(ray, wl, sampler, stats);
   }
 }
 
-// A tracer (any integrator of integrators/integrator_registry.h: the same radiance() call)
-// follows one camera ray and what it spawns, for one set of wavelengths; this loop owns the
-// image.
 // A tracer (any integrator of integrators/integrator_registry.h: the same radiance() call)
 // follows one camera ray and what it spawns, for one set of wavelengths; this loop owns the
 // image.
@@ -46,7 +43,7 @@ Spectrum traceCameraPath(const Tracer& tracer, const Ray& ray, Wl& wl, Rng& rng,
 // pixel), so a render stopped between passes has the same number of samples in every
 // pixel; one stopped inside a pass drops that pass. Each pixel adds its samples onto its
 // double sums in sample order whatever the pass boundaries are, and sample s always uses
-// the Rng keyed by (seed, pixel, s), so a render continued from stored sums is
+// the Sampler keyed by (seed, pixel, s), so a render continued from stored sums is
 // bit-identical to one that was never interrupted. Passes grow until one takes about a
 // second, which bounds the work an interruption throws away.
 template <class R, class Tracer>
@@ -58,6 +55,7 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
   const int width = camera.width(), height = camera.height();
   const int spp = options.spp.value_or(scene.render.spp);
   const uint64_t seed = options.seed.value_or(scene.render.seed);
+  const SamplerKind samplerKind = options.sampler.value_or(scene.render.sampler);
   const bool keepSpectral =
       options.spectralChannels && R::kFixedWavelengths && repr.channelCount() > 4;
   const int channels = keepSpectral ? repr.channelCount() : 0;
@@ -66,6 +64,7 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
   result.representation = repr.name();
   result.sppTarget = spp;
   result.seed = seed;
+  result.sampler = samplerKind;
   result.meshReport = geometry.meshReport;
   const Wavelengths<R::kCapacity> fixedWl = repr.sampleWavelengths(0.5f);
   for (int i = 0; i < repr.channelCount(); ++i) result.wavelengths.push_back(fixedWl.nm[i]);
@@ -104,46 +103,42 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
     PathStats pass;
     std::atomic<bool> dropped{false};
     const Clock::time_point passStart = Clock::now();
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
-                      [&](const tbb::blocked_range2d<int>& tiles) {
-                        PathStats local;
-                        for (int ty = tiles.rows().begin(); ty < tiles.rows().end(); ++ty)
-                          for (int tx = tiles.cols().begin(); tx < tiles.cols().end(); ++tx) {
-                            if (cancelled()) {
-                              dropped = true;
-                              continue;
-                            }
-                            for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-                              for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
-                                uint64_t pixel = static_cast<uint64_t>(y) * width + x;
-                                for (int s = begin; s < end; ++s) {
-                                  Rng rng(hashMix(seed, pixel, static_cast<uint64_t>(s)), pixel);
-                                  auto wl = repr.sampleWavelengths(rng.nextFloat());
-                                  // Drawn in sequence (as function arguments their order
-                                  // would be unspecified): y first, the order of every
-                                  // image rendered before it was made explicit.
-                                  float jitterY = rng.nextFloat(), jitterX = rng.nextFloat();
-                                  Ray ray = camera.generateRay(x + jitterX, y + jitterY);
-                                  typename R::Spectrum reradiated(0.0f);
-                                  auto L = traceCameraPath(tracer, ray, wl, rng, local,
-                                                           keepReradiated ? &reradiated : nullptr);
-                                  if (!L.allFinite()) {
-                                    ++local.nonFiniteSamples;
-                                    continue;
-                                  }
-                                  ++acc.kept[pixel];
-                                  acc.xyz[pixel] += repr.toXyz(L, wl);
-                                  if (keepReradiated)
-                                    acc.reradiated[pixel] += repr.toXyz(reradiated, wl);
-                                  for (int c = 0; c < channels; ++c)
-                                    acc.spectral[pixel * channels + c] += L[c];
-                                }
-                              }
-                            progress.tick(static_cast<size_t>(end - begin));
-                          }
-                        std::lock_guard<std::mutex> lock(statsMutex);
-                        pass.add(local);
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+        [&](const tbb::blocked_range2d<int>& tiles) {
+          PathStats local;
+          for (int ty = tiles.rows().begin(); ty < tiles.rows().end(); ++ty)
+            for (int tx = tiles.cols().begin(); tx < tiles.cols().end(); ++tx) {
+              if (cancelled()) {
+                dropped = true;
+                continue;
+              }
+              for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
+                for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
+                  uint64_t pixel = static_cast<uint64_t>(y) * width + x;
+                  for (int s = begin; s < end; ++s) {
+                    Sampler sampler(samplerKind, seed, pixel, static_cast<uint32_t>(s));
+                    auto wl = repr.sampleWavelengths(sampler.get1D(sample_dim::kWavelength));
+                    Vec2 film = sampler.get2D(sample_dim::kFilm);
+                    Ray ray = camera.generateRay(x + film.x, y + film.y);
+                    typename R::Spectrum reradiated(0.0f);
+                    auto L = traceCameraPath(tracer, ray, wl, sampler, local,
+                                             keepReradiated ? &reradiated : nullptr);
+                    if (!L.allFinite()) {
+                      ++local.nonFiniteSamples;
+                      continue;
+                    }
+                    ++acc.kept[pixel];
+                    acc.xyz[pixel] += repr.toXyz(L, wl);
+                    if (keepReradiated) acc.reradiated[pixel] += repr.toXyz(reradiated, wl);
+                    for (int c = 0; c < channels; ++c) acc.spectral[pixel * channels + c] += L[c];
+                  }
+                }
+              progress.tick(static_cast<size_t>(end - begin));
+            }
+          std::lock_guard<std::mutex> lock(statsMutex);
+          pass.add(local);
+        });
     if (dropped) {
       acc = std::move(before);
       break;

@@ -15,7 +15,7 @@
 // unbiased.
 #include <vector>
 
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "integrators/local_model.h"
 #include "integrators/path_stats.h"
 #include "integrators/shadow_ray.h"
@@ -31,7 +31,9 @@ class WhittedIntegrator {
 
   explicit WhittedIntegrator(const PreparedScene<R>& scene) : s_(scene) {}
 
-  Spectrum radiance(Ray cameraRay, Wl& wl, Rng& rng, PathStats& stats) const {
+  // Branches at the same depth share their sample dimensions: each branch's estimate is
+  // unbiased, and the sum of correlated unbiased estimates is too.
+  Spectrum radiance(Ray cameraRay, Wl& wl, const Sampler& sampler, PathStats& stats) const {
     const R& repr = s_.repr;
     const EmbreeScene& embree = s_.geometry.embree;
     struct Branch {
@@ -62,7 +64,9 @@ class WhittedIntegrator {
       if (materialIndex < 0 || b.depth >= s_.desc.render.maxDepth) continue;
       const Material<R>& material = s_.materials[materialIndex];
       if (material.dispersive() && wl.keptChannel < 0)
-        keepOneWavelength(wl, rng.nextFloat(), b.beta, L, pending);
+        keepOneWavelength(wl,
+                          sampler.get1D(sample_dim::bounce(b.depth, sample_dim::Use::Dispersion)),
+                          b.beta, L, pending);
 
       auto bsdf = material.bsdf(repr, wl, wl.keptChannel);
       Vec3 ng = si.ngFacing(wo);
@@ -74,7 +78,7 @@ class WhittedIntegrator {
         return glm::dot(ls.wi, ng) > 0.0f && unoccluded(embree, si.p, ng, ls, stats);
       };
       Spectrum local = localRadianceWith(s_, si.p, frame, woLocal, bsdf, material.ambient(repr, wl),
-                                         wl, rng, visible);
+                                         wl, sampler, b.depth, 0, visible);
       L += b.beta * local;
 
       DeltaLobe<N> lobes[Bsdf<N>::kMaxDeltaLobes];

@@ -56,10 +56,11 @@ class Material {
   }
 
   // The material that shades one hit: itself, or for a mix with a fluorescent layer one of
-  // its leaves, drawn by weight (a random number is used only then).
-  const Material& pick(Rng& rng) const {
+  // its leaves, drawn by weight (`draw` gives a uniform number, asked for only then).
+  template <class Draw>
+  const Material& pick(Draw&& draw) const {
     if (leaves_.empty()) return *this;
-    float u = rng.nextFloat();
+    float u = draw();
     size_t i = static_cast<size_t>(std::upper_bound(leafCdf_.begin(), leafCdf_.end(), u) -
                                    leafCdf_.begin());
     return leaves_[std::min(i, leaves_.size() - 1)];

@@ -176,6 +176,13 @@ RenderSettings parseRender(const json::Value& value) {
       throw seed->error("seed " + formatNumber(x) + " must be a whole number in [0, 2^53]");
     s.seed = static_cast<uint64_t>(x);
   }
+  if (const json::Value* sampler = r.optional("sampler")) {
+    std::string name = sampler->asString();
+    std::optional<SamplerKind> kind = parseSamplerKind(name);
+    if (!kind)
+      throw sampler->error("unknown sampler '" + name + "' (known: " + kSamplerNames + ")");
+    s.sampler = *kind;
+  }
   if (const json::Value* effects = r.optional("effects")) s.effects = parseEffects(*effects);
   if (const json::Value* integrator = r.optional("integrator")) {
     s.integratorGiven = true;

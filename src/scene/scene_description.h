@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/math.h"
+#include "core/sampler.h"
 #include "geometry/triangle_mesh.h"
 #include "spectral/reradiation_matrix.h"
 #include "spectral/spectral_curve.h"
@@ -98,6 +99,8 @@ struct RenderSettings {
   int maxDepth = 8;       // path vertices after the camera
   int rouletteDepth = 3;  // Russian roulette starts after this many bounces
   uint64_t seed = 0;
+  // Where each sample's random numbers come from (core/sampler.h).
+  SamplerKind sampler = SamplerKind::Sobol;
   std::string representation = "full:5";
   // The light transport algorithm, one of integrators/integrator_registry.h: "path",
   // "local" (the lecture's local model) or "whitted".

@@ -25,9 +25,9 @@ inline CurvePtr flat(double v) {
   return std::make_shared<ConstantCurve>(v);
 }
 
-// The render loop's first sample of a pixel (render_loop.h): the stream keyed by (seed,
-// pixel, 0), whose first number picks the wavelengths and the next two the film position
-// (y, then x). With spp = 1 this is the only camera ray of the pixel.
+// The render loop's first sample of a pixel (render_loop.h): the sampler keyed by (seed,
+// pixel, 0), its wavelength and film dimensions. With spp = 1 this is the only camera ray
+// of the pixel.
 template <class R>
 struct PixelSample {
   Wavelengths<R::kCapacity> wl;
@@ -37,11 +37,11 @@ struct PixelSample {
 template <class R>
 PixelSample<R> firstSample(const R& repr, const SceneDescription& s, int x, int y) {
   uint64_t pixel = static_cast<uint64_t>(y) * s.camera.width + x;
-  Rng rng(hashMix(s.render.seed, pixel, 0), pixel);
+  Sampler sampler(s.render.sampler, s.render.seed, pixel, 0);
   PixelSample<R> p;
-  p.wl = repr.sampleWavelengths(rng.nextFloat());
-  float jitterY = rng.nextFloat(), jitterX = rng.nextFloat();
-  p.ray = Camera(s.camera).generateRay(x + jitterX, y + jitterY);
+  p.wl = repr.sampleWavelengths(sampler.get1D(sample_dim::kWavelength));
+  Vec2 film = sampler.get2D(sample_dim::kFilm);
+  p.ray = Camera(s.camera).generateRay(x + film.x, y + film.y);
   return p;
 }
 

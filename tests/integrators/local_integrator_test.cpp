@@ -118,11 +118,12 @@ TEST_P(LocalLectureFormula, SpherePixelsMatchTheClosedFormForEachTermAndTheirSum
     });
     ASSERT_GT(pairs.size(), 300u);
     ASSERT_GT(peak, 0.0) << t.name;
-    // 1e-4 relative on every pixel; where cos^n α underflows float (values below 1e-3 of
-    // the image's peak) the bound is 1e-7 of the peak instead.
+    // 1e-4 relative on every pixel above 1e-2 of the image's peak, 1e-6 of the peak below:
+    // there cos^n α underflows float, and near the light's terminator (cos θ -> 0) the
+    // float hit point's rounding (~1e-7) is a large share of a small cos θ.
     double worst = 0.0;
     for (auto [got, want] : pairs) {
-      double scale = std::max(want, 1e-3 * peak);
+      double scale = std::max(want, 1e-2 * peak);
       worst = std::max(worst, std::abs(got - want) / scale);
     }
     EXPECT_LT(worst, 1e-4) << GetParam() << " " << t.name;

@@ -13,11 +13,11 @@ namespace {
 // Every other sample of a pixel is NaN, the others radiance 1 in every channel.
 struct HalfNanTracer {
   using Spectrum = RgbRepresentation::Spectrum;
-  Spectrum radiance(Ray, Wavelengths<3>&, Rng& rng, PathStats&) const {
-    // The stream's first draws were used for the wavelengths and the film position; the
-    // next decides, so which samples fail differs from pixel to pixel.
-    return rng.nextFloat() < 0.5f ? Spectrum(std::numeric_limits<float>::quiet_NaN())
-                                  : Spectrum(1.0f);
+  Spectrum radiance(Ray, Wavelengths<3>&, const Sampler& sampler, PathStats&) const {
+    // A dimension of its own decides, so which samples fail differs from pixel to pixel.
+    return sampler.get1D(sample_dim::bounce(0, sample_dim::Use::Roulette)) < 0.5f
+               ? Spectrum(std::numeric_limits<float>::quiet_NaN())
+               : Spectrum(1.0f);
   }
 };
 

@@ -93,7 +93,7 @@ struct CancellingTracer {
   std::atomic<int>* flag;
   std::atomic<int>* calls;
   int cancelAfter;
-  Spectrum radiance(Ray, Wavelengths<3>&, Rng&, PathStats&) const {
+  Spectrum radiance(Ray, Wavelengths<3>&, const Sampler&, PathStats&) const {
     if (++*calls == cancelAfter) flag->store(2);
     return Spectrum(1.0f);
   }

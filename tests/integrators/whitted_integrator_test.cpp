@@ -237,8 +237,8 @@ float throughSlab(float emitterX, float incidence, PathStats& stats) {
   WhittedIntegrator<RgbRepresentation> whitted(prepared);
   Ray ray{Vec3(0, 0, -2), Vec3(std::sin(incidence), 0, std::cos(incidence))};
   auto wl = repr.sampleWavelengths(0.5f);
-  Rng rng(1, 2);
-  return whitted.radiance(ray, wl, rng, stats)[0];
+  Sampler sampler(SamplerKind::Sobol, 1, 2, 0);
+  return whitted.radiance(ray, wl, sampler, stats)[0];
 }
 
 TEST(Whitted, AGlassSlabOffsetsTheRayByTheAnalyticLateralDisplacement) {

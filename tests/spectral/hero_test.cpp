@@ -1,7 +1,11 @@
 // hero:N is an unbiased estimator of XYZ, for smooth and for spiky spectra.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <memory>
+
 #include "core/rng.h"
+#include "core/sampler.h"
 #include "spectral/hero_representation.h"
 #include "spectral/spectrum_library.h"
 
@@ -23,15 +27,25 @@ TEST(VisibleWavelengthWarp, PdfIntegratesToOneOverTheVisibleRange) {
 // interpolation term |continuous - reference|, which is itself bounded (0.4% of the
 // channel for the spiky F11, the largest among the CIE illuminants) and printed: hero is
 // unbiased for the continuous integral, and that integral is the reference up to that term.
+//
+// The wavelength numbers come from `u(i)`: by default an independent stream; the render
+// loop's sampler dimension is checked too (EstimatorIsUnbiasedThroughTheRenderSampler). For
+// stratified numbers the sample standard error overstates the true one, so the bound is
+// conservative there.
+using UniformDraw = std::function<float(int)>;
+UniformDraw independentStream() {
+  auto rng = std::make_shared<Rng>(7, 11);
+  return [rng](int) { return rng->nextFloat(); };
+}
+
 template <int N>
 void expectUnbiased(const HeroRepresentation<N>& hero, const SpectralCurve& s, int n,
-                    double tableStep) {
+                    double tableStep, const UniformDraw& u = independentStream()) {
   Vec3d reference = spectrumToXyz(s, cie1931(), tableStep);
   Vec3d continuous = spectrumToXyz(s, cie1931(), 0.1);
-  Rng rng(7, 11);
   Vec3d sum(0.0), sum2(0.0);
   for (int i = 0; i < n; ++i) {
-    auto wl = hero.sampleWavelengths(rng.nextFloat());
+    auto wl = hero.sampleWavelengths(u(i));
     Vec3d v = hero.toXyz(hero.project(s, CurveRole::Emission, wl), wl);
     sum += v;
     sum2 += v * v;
@@ -63,6 +77,24 @@ TEST(Hero, EstimatorIsUnbiasedForSpikyF11) {
 TEST(Hero, EstimatorIsUnbiasedForANarrowMercuryLine) {
   // Tabulated every 0.5 nm: its CIE summation is at that interval (full:5 would miss lines).
   expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("blacklight_365"), 400000, 0.5);
+}
+
+// The render loop's wavelength dimension (core/sampler.h), as a render uses it: many
+// pixels with a few samples each (16 per pixel), and one pixel with many samples.
+TEST(Hero, EstimatorIsUnbiasedThroughTheRenderSampler) {
+  for (SamplerKind kind : {SamplerKind::Sobol, SamplerKind::Independent}) {
+    UniformDraw manyPixels = [kind](int i) {
+      return Sampler(kind, 5, static_cast<uint64_t>(i / 16), static_cast<uint32_t>(i % 16))
+          .get1D(sample_dim::kWavelength);
+    };
+    UniformDraw onePixel = [kind](int i) {
+      return Sampler(kind, 5, 12345, static_cast<uint32_t>(i)).get1D(sample_dim::kWavelength);
+    };
+    expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("f11"), 200000, 5.0, manyPixels);
+    expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("f11"), 200000, 5.0, onePixel);
+    expectUnbiased(HeroRepresentation<4>(4), *namedSpectrum("blacklight_365"), 200000, 0.5,
+                   manyPixels);
+  }
 }
 
 TEST(Hero, TerminatedSecondaryWavelengthsLeaveAnUnbiasedSingleWavelengthEstimator) {

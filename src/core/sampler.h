@@ -1,0 +1,116 @@
+#pragma once
+// The random numbers of one camera sample: sample `index` of pixel `pixel` under `seed`.
+//
+// Every number is addressed by a dimension (below), never drawn in sequence, so a value
+// depends only on (seed, pixel, index, dimension): images are bit-identical whatever the
+// thread count, the pass boundaries or a resumed render, and a use that is skipped (no
+// mix at this vertex, a delta lobe) does not shift the numbers of the uses after it.
+//
+// Two kinds:
+// - sobol (the default): Owen-scrambled Sobol points, padded. Each dimension (1D or 2D)
+//   takes the first one or two Sobol dimensions at the sample index shuffled by a nested
+//   uniform scramble (Burley 2020), with shuffle and scramble seeds hashed from
+//   (seed, pixel, dimension). The samples of one pixel are stratified in every dimension
+//   (the first 2^k form a (0,k,2)-net in each 2D one); the shuffles decorrelate
+//   dimensions and pixels. pbrt-v4 calls this layout PaddedSobolSampler.
+// - independent: a hash of (seed, pixel, index, dimension), uniform and independent.
+//
+// Dimensions, one per use (sample_dim below):
+//   0              wavelength (1D): the hero wavelength, the representation's jitter
+//   1              film position in the pixel (2D)
+//   2              lens position (2D, reserved for a thin-lens camera)
+//   per bounce d, key sample_dim::bounce(d, use, i):
+//     MixLeaf         (1D) which leaf of a mix with a fluorescent layer shades the hit
+//     Dispersion      (1D) which wavelength continues through a dispersive refraction
+//     LightChoice     (1D) which light next-event estimation samples
+//     LightPosition   (2D) the point on that light
+//     LightComponent  (1D) the triangle of a mesh light / the light's discrete choice
+//     Lobe            (1D) which BSDF lobe is sampled
+//     Direction       (2D) the sampled direction within the lobe
+//     Roulette        (1D) Russian roulette
+//     Excitation      (2D, i = hero channel) the excitation wavelength of a fluorescent hit
+//     LocalLight      (2D and 1D, i = light * 4 + corner) the local model's sample of each
+//                     light, at the hit (corner 0) or at a Gouraud triangle's corners
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/math.h"
+#include "core/rng.h"
+#include "core/sobol.h"
+
+namespace prisme {
+
+enum class SamplerKind { Sobol, Independent };
+
+inline std::string_view samplerName(SamplerKind k) {
+  return k == SamplerKind::Sobol ? "sobol" : "independent";
+}
+inline std::optional<SamplerKind> parseSamplerKind(std::string_view name) {
+  if (name == "sobol") return SamplerKind::Sobol;
+  if (name == "independent") return SamplerKind::Independent;
+  return std::nullopt;
+}
+inline constexpr const char* kSamplerNames = "sobol, independent";
+
+namespace sample_dim {
+inline constexpr uint32_t kWavelength = 0, kFilm = 1, kLens = 2;
+enum class Use : uint32_t {
+  MixLeaf,
+  Dispersion,
+  LightChoice,
+  LightPosition,
+  LightComponent,
+  Lobe,
+  Direction,
+  Roulette,
+  Excitation,
+  LocalLightPosition,
+  LocalLightComponent,
+};
+// Distinct for every (depth, use, index) with index < 4096: the key only seeds hashes.
+constexpr uint32_t bounce(int depth, Use use, int index = 0) {
+  return 16u + ((static_cast<uint32_t>(depth) * 16u + static_cast<uint32_t>(use)) << 12) +
+         static_cast<uint32_t>(index);
+}
+}  // namespace sample_dim
+
+class Sampler {
+ public:
+  Sampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t index)
+      : kind_(kind), pixelKey_(hashMix(hashMix(seed), pixel)), index_(index) {}
+
+  float get1D(uint32_t dim) const {
+    uint64_t k = hashMix(pixelKey_, dim);
+    if (kind_ == SamplerKind::Independent)
+      return sobol::toUnitFloat(static_cast<uint32_t>(hashMix(k, index_)));
+    uint32_t i = sobol::owenScramble(index_, static_cast<uint32_t>(k));
+    return sobol::toUnitFloat(
+        sobol::owenScramble(sobol::dimension0(i), static_cast<uint32_t>(k >> 32)));
+  }
+
+  Vec2 get2D(uint32_t dim) const {
+    uint64_t k = hashMix(pixelKey_, dim);
+    if (kind_ == SamplerKind::Independent) {
+      uint64_t h = hashMix(k, index_);
+      return Vec2(sobol::toUnitFloat(static_cast<uint32_t>(h)),
+                  sobol::toUnitFloat(static_cast<uint32_t>(h >> 32)));
+    }
+    // Chained hashes, never one hash of several fields: (dim, index) pairs must not collide.
+    uint32_t i = sobol::owenScramble(index_, static_cast<uint32_t>(k));
+    uint32_t seedY = static_cast<uint32_t>(hashMix(k));
+    return Vec2(sobol::toUnitFloat(
+                    sobol::owenScramble(sobol::dimension0(i), static_cast<uint32_t>(k >> 32))),
+                sobol::toUnitFloat(sobol::owenScramble(sobol::dimension1(i), seedY)));
+  }
+
+  SamplerKind kind() const { return kind_; }
+
+ private:
+  SamplerKind kind_;
+  uint64_t pixelKey_;
+  uint32_t index_;
+};
+
+}  // namespace prisme
