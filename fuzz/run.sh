@@ -38,12 +38,16 @@ if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
   exit 2
 fi
 
-table="${PRISME_RGB2SPEC_TABLE:-$root/build/generated/rgb2spec_srgb.bin}"
-table_arg=()
-[[ -f "$table" ]] && table_arg=(-DPRISME_RGB2SPEC_TABLE="$table")
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS=-gline-tables-only -DPRISME_BUILD_FUZZERS=ON -DPRISME_BUILD_TESTS=OFF \
-  -DPRISME_BUILD_BENCHMARKS=OFF "${table_arg[@]}" >/dev/null
+# A directory already configured for fuzzers (scripts/test-sanitized.sh builds the tests and
+# the fuzzers in one) is reused as it is; anything else is configured for the fuzzers alone.
+if ! grep -qs '^PRISME_BUILD_FUZZERS:BOOL=ON$' "$build/CMakeCache.txt"; then
+  table="${PRISME_RGB2SPEC_TABLE:-$root/build/generated/rgb2spec_srgb.bin}"
+  table_arg=()
+  [[ -f "$table" ]] && table_arg=(-DPRISME_RGB2SPEC_TABLE="$table")
+  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_FLAGS=-gline-tables-only -DPRISME_BUILD_FUZZERS=ON -DPRISME_BUILD_TESTS=OFF \
+    -DPRISME_BUILD_BENCHMARKS=OFF "${table_arg[@]}" >/dev/null
+fi
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]/%/_fuzzer}"
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/prisme_fuzz.XXXXXX")"

@@ -79,15 +79,19 @@ constexpr uint32_t bounce(int depth, Use use, int index = 0) {
 class Sampler {
  public:
   Sampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t index)
-      : kind_(kind), pixelKey_(hashMix(hashMix(seed), pixel)), index_(index) {}
+      : kind_(kind),
+        pixelKey_(hashMix(hashMix(seed), pixel)),
+        index_(index),
+        reversedIndex_(sobol::reverseBits(index)) {}
 
   float get1D(uint32_t dim) const {
     uint64_t k = hashMix(pixelKey_, dim);
     if (kind_ == SamplerKind::Independent)
       return sobol::toUnitFloat(static_cast<uint32_t>(hashMix(k, index_)));
-    uint32_t i = sobol::owenScramble(index_, static_cast<uint32_t>(k));
+    // owenScramble(dimension0(i)) = reverseBits(laineKarras(i)), i the shuffled index.
+    uint32_t i = shuffledIndex(static_cast<uint32_t>(k));
     return sobol::toUnitFloat(
-        sobol::owenScramble(sobol::dimension0(i), static_cast<uint32_t>(k >> 32)));
+        sobol::reverseBits(sobol::laineKarrasPermutation(i, static_cast<uint32_t>(k >> 32))));
   }
 
   Vec2 get2D(uint32_t dim) const {
@@ -97,20 +101,26 @@ class Sampler {
       return Vec2(sobol::toUnitFloat(static_cast<uint32_t>(h)),
                   sobol::toUnitFloat(static_cast<uint32_t>(h >> 32)));
     }
-    // Chained hashes, never one hash of several fields: (dim, index) pairs must not collide.
-    uint32_t i = sobol::owenScramble(index_, static_cast<uint32_t>(k));
+    uint32_t i = shuffledIndex(static_cast<uint32_t>(k));
     uint32_t seedY = static_cast<uint32_t>(hashMix(k));
-    return Vec2(sobol::toUnitFloat(
-                    sobol::owenScramble(sobol::dimension0(i), static_cast<uint32_t>(k >> 32))),
+    return Vec2(sobol::toUnitFloat(sobol::reverseBits(
+                    sobol::laineKarrasPermutation(i, static_cast<uint32_t>(k >> 32)))),
                 sobol::toUnitFloat(sobol::owenScramble(sobol::dimension1(i), seedY)));
   }
 
   SamplerKind kind() const { return kind_; }
 
  private:
+  // The nested uniform scramble of the sample index (Burley 2020, section 4): a permutation
+  // that maps every aligned block of 2^k indices onto an aligned block, so the pixel's
+  // first 2^k samples stay a net.
+  uint32_t shuffledIndex(uint32_t seed) const {
+    return sobol::reverseBits(sobol::laineKarrasPermutation(reversedIndex_, seed));
+  }
+
   SamplerKind kind_;
-  uint64_t pixelKey_;
-  uint32_t index_;
+  uint64_t pixelKey_;  // chained hashes (never one hash of several fields): keys never collide
+  uint32_t index_, reversedIndex_;
 };
 
 }  // namespace prisme

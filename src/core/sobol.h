@@ -19,12 +19,12 @@
 
 namespace prisme::sobol {
 
+// The bytes swapped by one instruction, then the bits within each byte.
 inline uint32_t reverseBits(uint32_t v) {
+  v = __builtin_bswap32(v);
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-  v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-  v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-  return (v >> 16) | (v << 16);
+  return ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
 }
 
 // Output bit j depends on input bits 0..j only (multiplication and addition carry upwards).
@@ -48,8 +48,34 @@ inline uint32_t dimension0(uint32_t index) {
   return reverseBits(index);
 }
 
-// Dimension 1: the index's set bits select columns of the Pascal matrix.
+// Dimension 1: the index's set bits select columns of the Pascal matrix, XORed together.
+// Shuffled indices (core/sampler.h) have random high bits, so instead of a loop over 32
+// bits the product is four lookups, one per byte, in tables of the columns' XOR sums.
+struct Dimension1Tables {
+  uint32_t byte[4][256];
+  constexpr Dimension1Tables() : byte{} {
+    uint32_t column[32] = {};
+    uint32_t v = 0x80000000u;
+    for (int b = 0; b < 32; ++b, v ^= v >> 1) column[b] = v;
+    for (int t = 0; t < 4; ++t)
+      for (int i = 0; i < 256; ++i) {
+        uint32_t sum = 0;
+        for (int b = 0; b < 8; ++b)
+          if (i & (1 << b)) sum ^= column[8 * t + b];
+        byte[t][i] = sum;
+      }
+  }
+};
+inline constexpr Dimension1Tables kDimension1Tables{};
+
 inline uint32_t dimension1(uint32_t index) {
+  const auto& t = kDimension1Tables.byte;
+  return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
+         t[3][index >> 24];
+}
+
+// The same product bit by bit, as the definition reads (for the tests of the tables).
+inline uint32_t dimension1Reference(uint32_t index) {
   uint32_t result = 0, v = 0x80000000u;
   for (; index != 0; index >>= 1, v ^= v >> 1)
     if (index & 1u) result ^= v;

@@ -78,7 +78,9 @@ class ReflexGrid {
 
 }  // namespace
 
-std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>& corners) {
+std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>& corners,
+                                                        TriangulationWork* work) {
+  TriangulationWork counted;
   const uint32_t n = static_cast<uint32_t>(corners.size());
   std::vector<std::array<uint32_t, 3>> triangles;
   if (n < 3) return triangles;
@@ -96,11 +98,13 @@ std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>&
   ReflexGrid grid(p, reflexList);
 
   auto isEar = [&](uint32_t i) {
+    ++counted.earTests;
     if (reflex[i]) return false;
     uint32_t a = prev[i], c = next[i];
     const Point &pa = p[a], &pb = p[i], &pc = p[c];
     Point boxLo = glm::min(pa, glm::min(pb, pc)), boxHi = glm::max(pa, glm::max(pb, pc));
     bool blocked = grid.anyIn(boxLo, boxHi, [&](uint32_t r) {
+      ++counted.cornerTests;
       if (removed[r] || !reflex[r] || r == a || r == c) return false;
       const Point& q = p[r];
       if (q == pa || q == pb || q == pc) return false;  // a duplicate corner touches, not inside
@@ -135,6 +139,7 @@ std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>&
   }
   uint32_t a = prev[cursor], c = next[cursor];
   triangles.push_back({a, cursor, c});
+  if (work) *work = counted;
   return triangles;
 }
 

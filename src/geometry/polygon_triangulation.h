@@ -16,6 +16,14 @@ namespace prisme {
 // Triangles as corner indices into `corners` (in order around the polygon), n - 2 of them for
 // n >= 3 corners, each wound like the polygon. A self-intersecting polygon, which has no
 // correct triangulation, still gets n - 2 triangles (the clipping never stalls).
-std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>& corners);
+//
+// `work`, when given, receives how much the clipping did, the measure of its cost that does
+// not depend on the machine (tests bound it to stay linear in the corner count).
+struct TriangulationWork {
+  uint64_t earTests = 0;     // corners tested for being an ear
+  uint64_t cornerTests = 0;  // reflex corners tested against an ear's triangle
+};
+std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>& corners,
+                                                        TriangulationWork* work = nullptr);
 
 }  // namespace prisme

@@ -179,8 +179,12 @@ RenderSettings parseRender(const json::Value& value) {
   if (const json::Value* sampler = r.optional("sampler")) {
     std::string name = sampler->asString();
     std::optional<SamplerKind> kind = parseSamplerKind(name);
-    if (!kind)
-      throw sampler->error("unknown sampler '" + name + "' (known: " + kSamplerNames + ")");
+    if (!kind) {
+      const std::vector<std::string> known{"sobol", "independent"};
+      const std::string* close = closestMatch(name, known);
+      throw sampler->error("unknown sampler '" + name + "' (known: " + kSamplerNames + ")" +
+                           (close ? "; did you mean '" + *close + "'?" : ""));
+    }
     s.sampler = *kind;
   }
   if (const json::Value* effects = r.optional("effects")) s.effects = parseEffects(*effects);

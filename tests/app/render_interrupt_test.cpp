@@ -163,7 +163,7 @@ TEST_F(RenderInterrupt, ResumeFinishesBitIdenticalToAnUninterruptedRender) {
   EXPECT_TRUE(a.uintChannels.empty()) << "a finished render carries no resume data";
 }
 
-TEST_F(RenderInterrupt, ResumeWithAnotherSeedOrRepresentationIsRefused) {
+TEST_F(RenderInterrupt, ResumeWithAnotherSeedRepresentationOrSamplerIsRefused) {
   ASSERT_EQ(interrupted(SIGINT), 130);
   Child seed = start({"render", path("slow.json"), "--resume", path("out.exr"), "--seed", "4", "-o",
                       path("x.exr"), "-q"});
@@ -173,6 +173,12 @@ TEST_F(RenderInterrupt, ResumeWithAnotherSeedOrRepresentationIsRefused) {
                       "-o", path("x.exr"), "-q"});
   EXPECT_TRUE(waitForLine(repr, "it was rendered in rgb, this render is in meyer"));
   EXPECT_EQ(finish(repr), 1);
+  Child sampler = start({"render", path("slow.json"), "--resume", path("out.exr"), "--sampler",
+                         "independent", "-o", path("x.exr"), "-q"});
+  EXPECT_TRUE(waitForLine(sampler,
+                          "rendered with the sobol sampler, this render uses the independent "
+                          "sampler (continue it with --sampler sobol)"));
+  EXPECT_EQ(finish(sampler), 1);
   EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
 }
 

@@ -159,6 +159,27 @@ TEST(Sampler, NumbersDependOnlyOnSeedPixelSampleAndDimension) {
   }
 }
 
+TEST(Sobol, ReverseBitsMirrorsEveryBit) {
+  for (int b = 0; b < 32; ++b) EXPECT_EQ(sobol::reverseBits(1u << b), 1u << (31 - b)) << b;
+  EXPECT_EQ(sobol::reverseBits(0x12345678u), 0x1e6a2c48u);
+}
+
+TEST(Sobol, Dimension1TablesEqualTheBitByBitProduct) {
+  for (uint32_t i : {0u, 1u, 2u, 3u, 255u, 256u, 0x12345678u, 0x80000000u, 0xffffffffu})
+    EXPECT_EQ(sobol::dimension1(i), sobol::dimension1Reference(i)) << i;
+  uint64_t x = 1;
+  for (int n = 0; n < 10000; ++n) {
+    x = hashMix(x);
+    uint32_t i = static_cast<uint32_t>(x);
+    ASSERT_EQ(sobol::dimension1(i), sobol::dimension1Reference(i)) << i;
+  }
+  // The first points of the definition: 0, 1/2, 3/4, 1/4, 5/8 (as 32-bit fixed point).
+  EXPECT_EQ(sobol::dimension1(1), 0x80000000u);
+  EXPECT_EQ(sobol::dimension1(2), 0xc0000000u);
+  EXPECT_EQ(sobol::dimension1(3), 0x40000000u);
+  EXPECT_EQ(sobol::dimension1(4), 0xa0000000u);
+}
+
 TEST(Sampler, NamesRoundTrip) {
   for (SamplerKind kind : {SamplerKind::Sobol, SamplerKind::Independent})
     EXPECT_EQ(parseSamplerKind(samplerName(kind)), kind);

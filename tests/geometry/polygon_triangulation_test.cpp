@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace prisme {
@@ -78,16 +77,48 @@ TEST(PolygonTriangulation, TiltedPlaneKeepsThePolygonsWinding) {
   EXPECT_NEAR(area, 3.0, 1e-5);
 }
 
-TEST(PolygonTriangulation, TwoHundredThousandCornerFaceTakesSecondsNotMinutes) {
+// The work, counted rather than timed (the machine is shared): ten times the corners must
+// cost about ten times the tests, not a hundred (the corner-by-corner search took minutes
+// for 200,000). Two faces: a circle, whose float corners are alternately slightly reflex,
+// and a zigzag comb with half its corners truly reflex.
+std::vector<Vec3> circleFace(int n) {
   std::vector<Vec3> circle;
-  const int n = 200000;
   for (int i = 0; i < n; ++i)
     circle.emplace_back(std::cos(2.0 * M_PI * i / n), std::sin(2.0 * M_PI * i / n), 0.0);
-  auto start = std::chrono::steady_clock::now();
-  auto tris = triangulatePolygon(circle);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(tris.size(), size_t(n - 2));
-  EXPECT_LT(seconds, 5.0);  // the corner-by-corner search took minutes
+  return circle;
+}
+std::vector<Vec3> combFace(int teeth) {
+  std::vector<Vec3> comb;
+  for (int i = 0; i < teeth; ++i) {
+    comb.emplace_back(float(i), 0.0f, 0.0f);
+    comb.emplace_back(i + 0.5f, 1.0f, 0.0f);
+  }
+  comb.emplace_back(float(teeth), 0.0f, 0.0f);
+  comb.emplace_back(float(teeth), -1.0f, 0.0f);
+  comb.emplace_back(0.0f, -1.0f, 0.0f);
+  return comb;
+}
+
+TEST(PolygonTriangulation, WorkGrowsLinearlyWithTheCornerCount) {
+  for (bool circle : {true, false}) {
+    uint64_t total[2] = {};
+    size_t corners[2] = {};
+    for (int k = 0; k < 2; ++k) {
+      const int n = k == 0 ? 20000 : 200000;
+      std::vector<Vec3> face = circle ? circleFace(n) : combFace(n / 2);
+      TriangulationWork work;
+      auto tris = triangulatePolygon(face, &work);
+      EXPECT_EQ(tris.size(), face.size() - 2);
+      total[k] = work.earTests + work.cornerTests;
+      corners[k] = face.size();
+      // A few tests per corner, whatever the size.
+      EXPECT_LT(total[k], 40u * face.size()) << (circle ? "circle " : "comb ") << face.size();
+    }
+    const double ratio = double(total[1]) / double(total[0]);
+    EXPECT_LT(ratio, 2.0 * double(corners[1]) / double(corners[0]))
+        << (circle ? "circle" : "comb") << ": " << total[0] << " tests for " << corners[0]
+        << " corners, " << total[1] << " for " << corners[1];
+  }
 }
 
 TEST(PolygonTriangulation, StarWithOneTipFarAwayIsCoveredExactly) {

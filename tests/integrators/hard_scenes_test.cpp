@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -132,6 +134,65 @@ TEST(HardScenes, EveryRepresentationIsFiniteAndMatchesTheAnalyticOrFull5Mean) {
       }
     }
   }
+}
+
+// The grazing scenes with the plane's material replaced by `material` (JSON text).
+SceneDescription grazingWith(const std::string& file, const std::string& material) {
+  std::ifstream in(kDir + file);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  size_t key = text.find("\"materials\"");
+  size_t open = text.find('{', key), close = open;
+  for (int depth = 0; close < text.size(); ++close) {
+    depth += text[close] == '{' ? 1 : text[close] == '}' ? -1 : 0;
+    if (depth == 0) break;
+  }
+  text.replace(open, close - open + 1, "{\"m\": " + material + "}");
+  return parseScene(text, kDir + file);
+}
+
+// Grazing view (cos ~ 1e-6 at the far pixels, under a uniform environment of radiance 1)
+// and grazing light (a directional light at cos 1e-6, E cos = pi) on every reflection model:
+// no sample may be NaN or Inf, and a model that conserves energy reflects no more than it
+// receives (at most 1 in both scenes). Phong classic and Ward 1992 do not conserve energy
+// by construction (README), so only their finiteness is asserted.
+TEST(HardScenes, GrazingViewAndLightStayFiniteAndBoundedOnEveryModel) {
+  struct Model {
+    const char* json;
+    bool conserves;
+  };
+  const Model models[] = {
+      {R"({"type": "lambert", "kd": 1})", true},
+      {R"({"type": "phong", "kd": 0.5, "ks": 0.5, "n": 50})", true},
+      {R"({"type": "phong_classic", "kd": 0.5, "ks": 0.5, "n": 50})", false},
+      {R"({"type": "blinn_phong", "kd": 0.5, "ks": 0.5, "n": 50})", true},
+      {R"({"type": "mirror"})", true},
+      {R"({"type": "dielectric", "eta": 1.5})", true},
+      {R"({"type": "conductor", "metal": "gold"})", true},
+      {R"({"type": "cook_torrance", "kd": 0.2, "ks": 0.8, "roughness": 0.3})", true},
+      {R"({"type": "cook_torrance", "roughness": 1e-4, "fresnel": "conductor", "metal": "au"})",
+       true},
+      {R"({"type": "cook_torrance", "roughness": 1, "shadowing": "torrance_sparrow"})", true},
+      {R"({"type": "ward", "kd": 0.2, "ks": 0.8, "roughness": [0.05, 0.5]})", true},
+      {R"({"type": "ward", "ks": 1, "roughness": 0.2, "form": "ward1992"})", false},
+  };
+  for (const char* file : {"grazing_view.json", "grazing_light.json"})
+    for (const Model& model : models) {
+      SceneDescription scene = grazingWith(file, model.json);
+      for (const char* repr : {"rgb", "meyer", "hero:4", "full:5"}) {
+        RenderOptions o;
+        o.representation = repr;
+        RenderResult r = render(scene, o);
+        std::string what = std::string(file) + " " + model.json + " in " + repr;
+        EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << what;
+        Measured m = measure(r, 0.0);
+        EXPECT_TRUE(std::isfinite(m.mean)) << what;
+        if (model.conserves) {
+          EXPECT_LE(m.mean, 1.0 + 5.0 * m.standardError + 0.01) << what;
+        }
+      }
+    }
 }
 
 TEST(HardScenes, IndexMatchedGlassIsInvisible) {

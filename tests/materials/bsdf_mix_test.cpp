@@ -62,7 +62,10 @@ TEST(BsdfMixCases, ChiSquareFamilyCountsTheMixTests) {
 }
 
 TEST_P(BsdfMixSampling, NonDeltaSamplesFollowPdfByChiSquare) {
-  const auto& [mix, cosTheta] = GetParam();
+  // Named copies, not structured bindings: lambdas cannot capture those before C++20 (and
+  // clang 14, which builds the sanitizer suite, not even in C++20).
+  const auto& mix = GetParam().mix;
+  const float cosTheta = GetParam().cosTheta;
   Vec3 wo = testcases::incident(cosTheta);
   stats::ChiSquareOptions o;
   o.testCount = testcases::chiSquareFamilySize();

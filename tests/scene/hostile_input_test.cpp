@@ -1,9 +1,8 @@
 // Scenes whose numbers pass a check as doubles but would break the renderer as floats, tables
 // that go wrong between whole nanometres, and sizes that would take minutes or all memory:
-// each must give a located error, or be read in linear time.
+// each must give a located error. (Loading time against size: benchmarks/input_scaling.cpp.)
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -35,12 +34,6 @@ std::string withCamera(const std::string& camera, const std::string& rest = "") 
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
-}
-
-double secondsToParse(const std::string& text) {
-  auto start = std::chrono::steady_clock::now();
-  parseScene(text, kSceneFile);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 TEST(HostileFloats, CameraFarBeyondTheCoordinateBoundIsRefusedForThatReason) {
@@ -184,23 +177,6 @@ TEST(HostileSizes, MixCycleIsStillReportedWithItsLoop) {
       "a": {"type": "mix", "materials": ["b", "x"]}, "b": {"type": "mix", "materials": ["a", "x"]},
       "x": {"type": "lambert", "kd": 0.5}})"));
   EXPECT_TRUE(contains(e, "contains itself: 'a' -> 'b' -> 'a'")) << e;
-}
-
-TEST(HostileSizes, SixtyThousandMaterialsAndShapesLoadInLinearTime) {
-  auto sceneOf = [](int n) {
-    std::ostringstream materials, shapes;
-    for (int i = 0; i < n; ++i) {
-      materials << (i ? ", " : "") << "\"m" << i << R"(": {"type": "lambert", "kd": 0.5})";
-      shapes << (i ? ", " : "") << R"({"type": "sphere", "radius": 1, "material": "m)" << i
-             << "\"}";
-    }
-    std::ostringstream rest;
-    rest << "\"materials\": {" << materials.str() << "}, \"shapes\": [" << shapes.str() << "]";
-    return withCamera(R"({"fov": 40})", rest.str());
-  };
-  double small = secondsToParse(sceneOf(6000)), large = secondsToParse(sceneOf(60000));
-  // Ten times the input: linear is ~10x, quadratic 100x. 30x leaves room for noise.
-  EXPECT_LT(large, 30.0 * small + 0.5) << small << " s for 6000, " << large << " s for 60000";
 }
 
 TEST(HostileSemantics, SecondEnvironmentLightIsRefusedAtIt) {
