@@ -123,6 +123,12 @@ list(APPEND PRISME_SOURCES ${PRISME_RGB2SPEC_EMBED} ${PRISME_RGB2SPEC_BIN})
 # --- rgb2spec table (end)
 
 add_library(prisme_lib STATIC ${PRISME_SOURCES})
+# The per-channel spectral kernels: without errno from std::sqrt and with floating-point
+# operations allowed to run speculatively, their branch-free loops vectorise. Neither flag
+# changes a computed value (unlike -ffast-math: no reassociation, no finite-math
+# assumption); prisme reads neither errno nor the floating-point exception flags.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/materials/fresnel.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_include_directories(prisme_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(prisme_lib PRIVATE ${PRISME_WARNINGS})
 target_compile_definitions(prisme_lib PUBLIC PRISME_VERSION="${PROJECT_VERSION}"

@@ -17,14 +17,20 @@ namespace prisme {
 float fresnelDielectric(float cosThetaI, float eta);
 
 // Unpolarised reflectance of an absorbing medium with complex relative index n + ik seen
-// from a dielectric (cosThetaI in [0, 1], clamped). k = 0 falls back to the dielectric form.
+// from a dielectric (cosThetaI in [0, 1], clamped). k = 0 falls back to the dielectric form
+// (bit for bit fresnelDielectric(cosThetaI, n)).
 float fresnelConductor(float cosThetaI, float n, float k);
+
+// The same for `count` channels at one angle: out[i] = fresnelConductor(cosThetaI, n[i],
+// k[i]), exactly (the scalar form is this with count 1). One branch-free loop over the
+// arrays that the compiler vectorises (fresnel.cpp says how).
+void fresnelConductor(float cosThetaI, const float* n, const float* k, float* out, int count);
 
 template <int N>
 SampledSpectrum<N> fresnelConductor(float cosThetaI, const SampledSpectrum<N>& n,
                                     const SampledSpectrum<N>& k) {
   SampledSpectrum<N> r;
-  for (int i = 0; i < N; ++i) r[i] = fresnelConductor(cosThetaI, n[i], k[i]);
+  fresnelConductor(cosThetaI, n.c.data(), k.c.data(), r.c.data(), N);
   return r;
 }
 

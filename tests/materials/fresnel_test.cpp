@@ -1,6 +1,9 @@
 // Fresnel and Snell: the closed forms and limits of brdf.md, and the critical angle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <complex>
+
 #include "materials/fresnel.h"
 
 namespace prisme {
@@ -109,6 +112,66 @@ TEST(Fresnel, ConductorLimitsAndRange) {
     EXPECT_EQ(fresnelConductor(c, 1.5f, 0.0f), fresnelDielectric(c, 1.5f));
     EXPECT_NEAR(fresnelConductor(c, 1.5f, 1e-5f), fresnelDielectric(c, 1.5f), 1e-5f) << c;
   }
+}
+
+// The complex form of Born & Wolf §14.2 in long double, the reference for the real-arithmetic
+// evaluation that fresnelConductor uses.
+double conductorReference(float cosThetaI, float n, float k) {
+  using L = long double;
+  using C = std::complex<L>;
+  L cosI = std::clamp<L>(cosThetaI, 0, 1);
+  C eta(n, k);
+  C cosT = std::sqrt(L(1) - (1 - cosI) * (1 + cosI) / (eta * eta));
+  C rParallel = (eta * cosI - cosT) / (eta * cosI + cosT);
+  C rPerpendicular = (cosI - eta * cosT) / (cosI + eta * cosT);
+  return double(0.5L * (std::norm(rParallel) + std::norm(rPerpendicular)));
+}
+
+TEST(Fresnel, ConductorMatchesTheComplexFormToAFewUlps) {
+  // Metals (k > n), low-loss media (k << n), small and large n, every angle including
+  // grazing; the pairs the measured tables span and beyond.
+  const float ns[] = {0.03f, 0.2f, 0.5f, 0.95f, 1.0f, 1.05f, 1.5f, 3.0f, 25.0f};
+  const float ks[] = {1e-5f, 1e-2f, 0.5f, 2.0f, 3.5f, 7.5f, 10.0f, 30.0f};
+  const float cs[] = {1.0f, 0.99f, 0.8f, 0.5f, 0.2f, 0.05f, 1e-3f, 1e-6f, 0.0f};
+  for (float n : ns)
+    for (float k : ks)
+      for (float c : cs) {
+        if (c == 0.0f) continue;  // exactly 1, checked above
+        // 3e-7: a few float ulps of 1 (R <= 1); the float rounding of R alone is 6e-8.
+        EXPECT_NEAR(fresnelConductor(c, n, k), conductorReference(c, n, k), 3e-7)
+            << n << " " << k << " " << c;
+      }
+}
+
+TEST(Fresnel, ConductorSpectrumIsTheScalarFormPerChannel) {
+  // 96 channels (full:5's capacity) mixing metals, k = 0 channels (the dielectric form) and
+  // the index-matched n = 1, k = 0 (exactly 0); each channel equals the scalar call exactly.
+  constexpr int kN = 96;
+  SampledSpectrum<kN> n, k;
+  for (int i = 0; i < kN; ++i) {
+    n[i] = 0.05f + 0.04f * float(i);
+    k[i] = i % 5 == 0 ? 0.0f : 0.1f * float(i % 37);
+  }
+  n[7] = 1.0f;
+  k[7] = 0.0f;
+  for (float c : {1.0f, 0.7f, 0.3f, 1e-3f, 0.0f, -0.2f, 1.5f}) {
+    SampledSpectrum<kN> f = fresnelConductor(c, n, k);
+    for (int i = 0; i < kN; ++i) {
+      EXPECT_EQ(f[i], fresnelConductor(c, n[i], k[i])) << i << " " << c;
+      if (k[i] == 0.0f) {
+        EXPECT_EQ(f[i], fresnelDielectric(std::clamp(c, 0.0f, 1.0f), n[i]));
+      }
+    }
+    EXPECT_EQ(f[7], 0.0f);
+  }
+  // 3 and 4 channels (rgb, meyer, hero:4) go through the same loop.
+  SampledSpectrum<3> n3, k3;
+  for (int i = 0; i < 3; ++i) {
+    n3[i] = n[i + 1];
+    k3[i] = k[i + 1];
+  }
+  SampledSpectrum<3> f3 = fresnelConductor(0.4f, n3, k3);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(f3[i], fresnelConductor(0.4f, n3[i], k3[i]));
 }
 
 TEST(Fresnel, RefractionObeysSnellsLaw) {
