@@ -3,6 +3,7 @@
 // (rgb, meyer, full) project the curve once, at scene preparation; hero projects it at
 // each path's wavelengths, which is the cost hero pays for its flexibility.
 #include "spectral/representation.h"
+#include "spectral/rgb_upsampling.h"
 
 namespace prisme {
 
@@ -19,6 +20,14 @@ class SpectrumParam {
     } else {
       if (curve_) curve_ = makeFastCurve(curve_);
       grid_ = dynamic_cast<const GridCurve*>(curve_.get());
+      albedo_ = dynamic_cast<const RgbAlbedoCurve*>(curve_.get());
+      // A constant is the same at every wavelength: projected once, as for the fixed
+      // representations (hero's project fills the first channelCount() channels, so any
+      // path's wavelengths give these values).
+      if (dynamic_cast<const ConstantCurve*>(curve_.get())) {
+        constant_ = true;
+        cached_ = repr.project(*curve_, role_, repr.sampleWavelengths(0.5f));
+      }
     }
   }
 
@@ -32,10 +41,18 @@ class SpectrumParam {
       (void)wl;
       return static_cast<const Spectrum&>(cached_);
     } else {
+      if (constant_) return Spectrum(cached_);
+      // Hero point-samples every role; the two common kinds of curve are evaluated here
+      // without a virtual call per channel (the same arithmetic as their eval()).
       if (grid_) {
-        // Hero point-samples every role: the exact grid lookup, without virtual calls.
         Spectrum out;
         for (int j = 0; j < wl.count; ++j) out[j] = grid_->lookup(wl.nm[j]);
+        return out;
+      }
+      if (albedo_) {
+        const SigmoidPolynomial& poly = albedo_->polynomial();
+        Spectrum out;
+        for (int j = 0; j < wl.count; ++j) out[j] = static_cast<float>(poly.eval(wl.nm[j]));
         return out;
       }
       return curve_ ? repr.project(*curve_, role_, wl) : Spectrum(0.0f);
@@ -44,7 +61,9 @@ class SpectrumParam {
 
  private:
   CurvePtr curve_;
-  const GridCurve* grid_ = nullptr;  // curve_ itself when it is a grid (hero only)
+  const GridCurve* grid_ = nullptr;         // curve_ itself when it is a grid (hero only)
+  const RgbAlbedoCurve* albedo_ = nullptr;  // ... when it is an upsampled rgb (hero only)
+  bool constant_ = false;                   // hero: a ConstantCurve, cached_ holds it
   CurveRole role_ = CurveRole::Reflectance;
   Spectrum cached_{};
 };
