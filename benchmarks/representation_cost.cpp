@@ -247,7 +247,9 @@ int run(const Config& c) {
 
   std::vector<ScalingRow> scaling;
   int scalingSpp = 0, scalingW = 0, scalingH = 0;
+  std::string scalingLoadBefore, scalingLoadAfter;
   if (c.scaling) {
+    scalingLoadBefore = loadAverage();
     std::fprintf(stderr, "  thread scaling (Cornell box)...\n");
     SceneDescription box = loadScene(std::string(PRISME_SOURCE_DIR) + "/scenes/cornell_box.json");
     box.camera.width = box.camera.height = c.quick ? 64 : 192;
@@ -261,6 +263,7 @@ int run(const Config& c) {
     }
     for (const char* repr : {"rgb", "full:5"})
       scaling.push_back(measureScaling(box, geometry, repr, scalingSpp, c.rounds));
+    scalingLoadAfter = loadAverage();
   }
 
   std::printf("## representation_cost (%s run, %s)\n\n", c.quick ? "quick" : "full",
@@ -318,6 +321,8 @@ int run(const Config& c) {
   if (c.scaling) {
     std::printf("\n### Thread scaling (scenes/cornell_box.json, %dx%d, %d spp)\n\n", scalingW,
                 scalingH, scalingSpp);
+    std::printf("1-minute load average %s before this part, %s after.\n\n",
+                scalingLoadBefore.c_str(), scalingLoadAfter.c_str());
     std::printf(
         "| representation | 1 thread | 2 threads | speed-up | parallel efficiency | "
         "speed-up by CPU time |\n|---|---|---|---|---|---|\n");
