@@ -31,49 +31,59 @@ std::vector<Point> project(const std::vector<Vec3>& corners) {
   return p;
 }
 
-// The reflex corners bucketed in a uniform grid over their bounding box, so that an ear test
-// looks only at the corners near the ear (earcut's z-order hash serves the same purpose):
-// a long face whose float coordinates make every other corner slightly reflex (200,000
-// corners on a circle) would otherwise cost n * r tests.
-class ReflexGrid {
+// The reflex corners in a static 2D tree (median splits, alternating axes, stored in place),
+// so that an ear test looks only at the corners in the ear's bounding box: in O(log r) for
+// the small boxes of local ears, whatever the distribution. (A uniform grid of sqrt(r) x
+// sqrt(r) cells is not enough: on a circle of 200,000 corners whose float coordinates make
+// every other corner slightly reflex, the occupied cells hold ~sqrt(r) corners each.)
+// Corners clipped or turned convex stay in the tree; the caller's test skips them.
+class ReflexTree {
  public:
-  ReflexGrid(const std::vector<Point>& p, const std::vector<uint32_t>& reflex) {
-    if (reflex.empty()) return;
-    lo_ = hi_ = p[reflex[0]];
-    for (uint32_t r : reflex) lo_ = glm::min(lo_, p[r]), hi_ = glm::max(hi_, p[r]);
-    size_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(reflex.size()))));
-    Point extent = hi_ - lo_;
-    scale_ =
-        Point(extent.x > 0.0 ? size_ / extent.x : 0.0, extent.y > 0.0 ? size_ / extent.y : 0.0);
-    cells_.resize(static_cast<size_t>(size_) * size_);
-    for (uint32_t r : reflex) cells_[cellIndex(cell(p[r].x, 0), cell(p[r].y, 1))].push_back(r);
+  ReflexTree(const std::vector<Point>& p, const std::vector<uint32_t>& reflex) : p_(p) {
+    for (uint32_t r : reflex)
+      if (std::isfinite(p[r].x) && std::isfinite(p[r].y)) order_.push_back(r);
+    build(0, order_.size(), 0);
   }
 
-  // Calls f(corner) for every corner bucketed in a cell that the box [a, b] touches.
+  // Calls f(corner) for the corners inside the box [a, b] until one returns true.
   template <class F>
   bool anyIn(Point a, Point b, F&& f) const {
-    if (cells_.empty() || a.x > hi_.x || a.y > hi_.y || b.x < lo_.x || b.y < lo_.y) return false;
-    int x0 = cell(a.x, 0), x1 = cell(b.x, 0), y0 = cell(a.y, 1), y1 = cell(b.y, 1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        for (uint32_t r : cells_[cellIndex(x, y)])
-          if (f(r)) return true;
-    return false;
+    return query(0, order_.size(), 0, a, b, f);
   }
 
  private:
-  int cell(double v, int axis) const {
-    // Clamped before the conversion: a box far outside the grid gives a t beyond int,
-    // where the conversion is undefined (found by fuzz/obj_fuzzer.cpp).
-    const double t = (v - lo_[axis]) * scale_[axis];
-    if (!(t > 0.0)) return 0;
-    return t >= size_ - 1 ? size_ - 1 : static_cast<int>(t);
-  }
-  size_t cellIndex(int x, int y) const { return static_cast<size_t>(y) * size_ + x; }
+  static constexpr size_t kLeaf = 8;
 
-  Point lo_{0.0}, hi_{0.0}, scale_{0.0};
-  int size_ = 1;
-  std::vector<std::vector<uint32_t>> cells_;
+  void build(size_t lo, size_t hi, int axis) {
+    if (hi - lo <= kLeaf) return;
+    size_t mid = lo + (hi - lo) / 2;
+    std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi,
+                     [&](uint32_t x, uint32_t y) { return p_[x][axis] < p_[y][axis]; });
+    build(lo, mid, 1 - axis);
+    build(mid + 1, hi, 1 - axis);
+  }
+
+  bool inBox(const Point& q, const Point& a, const Point& b) const {
+    return q.x >= a.x && q.x <= b.x && q.y >= a.y && q.y <= b.y;
+  }
+
+  template <class F>
+  bool query(size_t lo, size_t hi, int axis, const Point& a, const Point& b, F& f) const {
+    if (hi - lo <= kLeaf) {
+      for (size_t i = lo; i < hi; ++i)
+        if (inBox(p_[order_[i]], a, b) && f(order_[i])) return true;
+      return false;
+    }
+    // Left of mid: coordinates <= the split; right: >= it.
+    size_t mid = lo + (hi - lo) / 2;
+    const Point& q = p_[order_[mid]];
+    if (inBox(q, a, b) && f(order_[mid])) return true;
+    if (a[axis] <= q[axis] && query(lo, mid, 1 - axis, a, b, f)) return true;
+    return b[axis] >= q[axis] && query(mid + 1, hi, 1 - axis, a, b, f);
+  }
+
+  const std::vector<Point>& p_;
+  std::vector<uint32_t> order_;
 };
 
 }  // namespace
@@ -91,19 +101,24 @@ std::vector<std::array<uint32_t, 3>> triangulatePolygon(const std::vector<Vec3>&
   std::vector<bool> removed(n, false), reflex(n, false);
   auto isReflex = [&](uint32_t i) { return cross(p[prev[i]], p[i], p[next[i]]) <= 0.0; };
   // Only reflex corners can lie inside an ear; a corner once convex stays convex as
-  // neighbours are clipped, so the grid only ever holds too many (checked by the flags).
+  // neighbours are clipped, so the tree only ever holds too many (checked by the flags).
   std::vector<uint32_t> reflexList;
   for (uint32_t i = 0; i < n; ++i)
     if ((reflex[i] = isReflex(i))) reflexList.push_back(i);
-  ReflexGrid grid(p, reflexList);
+  ReflexTree tree(p, reflexList);
 
   auto isEar = [&](uint32_t i) {
     ++counted.earTests;
-    if (reflex[i]) return false;
     uint32_t a = prev[i], c = next[i];
     const Point &pa = p[a], &pb = p[i], &pc = p[c];
+    // A corner exactly in line with its neighbours (a straight 180 degrees, or a spike back
+    // along its edge) is clipped as a zero-area triangle: nothing can lie inside it. Kept, such
+    // corners would never be ears, and a polygon whose clipped remainder is a straight run of
+    // them (a comb's valleys) would stall every turn, at n ear tests per triangle.
+    if (cross(pa, pb, pc) == 0.0) return true;
+    if (reflex[i]) return false;
     Point boxLo = glm::min(pa, glm::min(pb, pc)), boxHi = glm::max(pa, glm::max(pb, pc));
-    bool blocked = grid.anyIn(boxLo, boxHi, [&](uint32_t r) {
+    bool blocked = tree.anyIn(boxLo, boxHi, [&](uint32_t r) {
       ++counted.cornerTests;
       if (removed[r] || !reflex[r] || r == a || r == c) return false;
       const Point& q = p[r];

@@ -3,8 +3,8 @@
 // the first corner is right only for convex polygons: for an L-shape or a star it covers area
 // outside the polygon and leaves parts of it open. Ear clipping (Meisters 1975; as in Eberly,
 // "Triangulation by Ear Clipping", ears are tested against the reflex corners only, here
-// looked up in a grid) in the polygon's own plane is right for every simple polygon; a face of
-// 200,000 corners takes about a second.
+// looked up in a 2D tree) in the polygon's own plane is right for every simple polygon; a face
+// of 200,000 corners takes a fraction of a second.
 #include <array>
 #include <cstdint>
 #include <vector>
