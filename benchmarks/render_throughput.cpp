@@ -319,9 +319,13 @@ struct Render {
   Span time;  // wall = RenderResult::seconds (the render loop only)
 };
 
+// The sampler of every render (--sampler; the default is the renderer's, sobol).
+SamplerKind gSampler = SamplerKind::Sobol;
+
 Render renderOnce(const SceneDescription& scene, const SceneGeometry& geometry,
                   const std::string& repr, int spp) {
   RenderOptions o;
+  o.sampler = gSampler;
   o.representation = repr;
   o.spp = spp;
   o.seed = 1;
@@ -482,9 +486,11 @@ int run(const Config& c) {
   std::printf("## render_throughput (%s run, %s)\n\n", c.quick ? "quick" : "full", today().c_str());
   std::printf(
       "Machine: nproc %u, CPU \"%s\"; oneTBB threads: %d (renderer and raw Embree "
-      "alike); Embree %d.%d.%d; 1-minute load average %s before the run, %s after.\n",
+      "alike); Embree %d.%d.%d; sampler %s; 1-minute load average %s before the run, %s "
+      "after.\n",
       std::thread::hardware_concurrency(), cpuModel().c_str(), threads, RTC_VERSION_MAJOR,
-      RTC_VERSION_MINOR, RTC_VERSION_PATCH, loadBefore.c_str(), loadAverage().c_str());
+      RTC_VERSION_MINOR, RTC_VERSION_PATCH, std::string(samplerName(gSampler)).c_str(),
+      loadBefore.c_str(), loadAverage().c_str());
   std::printf(
       "Medians over %d interleaved rounds, [min, max] of the rounds in brackets. "
       "Ratios are medians of the per-round ratios.\n\n",
@@ -603,9 +609,12 @@ int main(int argc, char** argv) {
       quick = true;
     } else if (std::strcmp(argv[i], "--rounds") == 0 && i + 1 < argc) {
       rounds = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--sampler") == 0 && i + 1 < argc &&
+               prisme::parseSamplerKind(argv[i + 1])) {
+      prisme::gSampler = *prisme::parseSamplerKind(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--quick] [--rounds N]\n"
+                   "usage: %s [--quick] [--rounds N] [--sampler sobol|independent]\n"
                    "  Renderer rays/s against raw Embree, and each representation's time per\n"
                    "  sample relative to rgb. Prints a Markdown table; always exits 0.\n",
                    argv[0]);

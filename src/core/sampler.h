@@ -105,7 +105,9 @@ class Sampler {
     uint32_t seedY = static_cast<uint32_t>(hashMix(k));
     return Vec2(sobol::toUnitFloat(sobol::reverseBits(
                     sobol::laineKarrasPermutation(i, static_cast<uint32_t>(k >> 32)))),
-                sobol::toUnitFloat(sobol::owenScramble(sobol::dimension1(i), seedY)));
+                // owenScramble(dimension1(i)) without its first bit reversal.
+                sobol::toUnitFloat(sobol::reverseBits(
+                    sobol::laineKarrasPermutation(sobol::reversedDimension1(i), seedY))));
   }
 
   SamplerKind kind() const { return kind_; }

@@ -51,12 +51,20 @@ inline uint32_t dimension0(uint32_t index) {
 // Dimension 1: the index's set bits select columns of the Pascal matrix, XORed together.
 // Shuffled indices (core/sampler.h) have random high bits, so instead of a loop over 32
 // bits the product is four lookups, one per byte, in tables of the columns' XOR sums.
+// `reversed`: the same for the columns' bit reversal (the product is linear, so
+// reverseBits(dimension1(i)) is the XOR of reversed columns), which the Owen scramble of
+// dimension 1 starts with.
 struct Dimension1Tables {
   uint32_t byte[4][256];
-  constexpr Dimension1Tables() : byte{} {
+  constexpr explicit Dimension1Tables(bool reversed) : byte{} {
     uint32_t column[32] = {};
     uint32_t v = 0x80000000u;
-    for (int b = 0; b < 32; ++b, v ^= v >> 1) column[b] = v;
+    for (int b = 0; b < 32; ++b, v ^= v >> 1) {
+      uint32_t r = 0;
+      for (int k = 0; k < 32; ++k)
+        if (v & (1u << k)) r |= 1u << (31 - k);
+      column[b] = reversed ? r : v;
+    }
     for (int t = 0; t < 4; ++t)
       for (int i = 0; i < 256; ++i) {
         uint32_t sum = 0;
@@ -66,12 +74,18 @@ struct Dimension1Tables {
       }
   }
 };
-inline constexpr Dimension1Tables kDimension1Tables{};
+inline constexpr Dimension1Tables kDimension1Tables{false}, kDimension1ReversedTables{true};
 
-inline uint32_t dimension1(uint32_t index) {
-  const auto& t = kDimension1Tables.byte;
+inline uint32_t tableProduct(const Dimension1Tables& tables, uint32_t index) {
+  const auto& t = tables.byte;
   return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
          t[3][index >> 24];
+}
+inline uint32_t dimension1(uint32_t index) {
+  return tableProduct(kDimension1Tables, index);
+}
+inline uint32_t reversedDimension1(uint32_t index) {
+  return tableProduct(kDimension1ReversedTables, index);
 }
 
 // The same product bit by bit, as the definition reads (for the tests of the tables).

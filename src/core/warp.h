@@ -5,19 +5,31 @@
 
 namespace prisme::warp {
 
+// sin and cos of |x| <= pi/4 by the minimax polynomials of Cephes' sinf and cosf (Moshier,
+// "Methods and Programs for Mathematical Functions", 1989), within 2 float ulps there.
+// Inline and branch-free: the library's sincosf was most of the cosine warp's cost, which
+// every diffuse bounce pays.
+inline Vec2 cosSinQuarterTurn(float x) {
+  float z = x * x;
+  float s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * x + x;
+  float c =
+      ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
+      0.5f * z + 1.0f;
+  return {c, s};
+}
+
 inline Vec2 squareToUniformDisk(Vec2 u) {
-  // Shirley-Chiu concentric map: area preserving, low distortion.
+  // Shirley-Chiu concentric map: area preserving, low distortion. The angle is pi/4 times
+  // the smaller coordinate's ratio to the larger, plus pi/2 in the upper and lower wedges,
+  // where cos(pi/2 - x) = sin x and sin(pi/2 - x) = cos x.
   float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
   if (a == 0.0f && b == 0.0f) return Vec2(0.0f);
-  float r, phi;
   if (a * a > b * b) {
-    r = a;
-    phi = (kPi / 4.0f) * (b / a);
-  } else {
-    r = b;
-    phi = (kPi / 2.0f) - (kPi / 4.0f) * (a / b);
+    Vec2 cs = cosSinQuarterTurn((kPi / 4.0f) * (b / a));
+    return {a * cs.x, a * cs.y};
   }
-  return {r * std::cos(phi), r * std::sin(phi)};
+  Vec2 cs = cosSinQuarterTurn((kPi / 4.0f) * (a / b));
+  return {b * cs.y, b * cs.x};
 }
 
 inline Vec3 squareToCosineHemisphere(Vec2 u) {

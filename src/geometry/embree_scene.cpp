@@ -49,6 +49,9 @@ struct EmbreeScene::State {
     ShapeKind kind;
     std::unique_ptr<TriangleMesh> mesh;
     Sphere sphere;
+    // Unit geometric normal per triangle (zero for a degenerate one), computed once: every
+    // hit needs it, and the cross product and square root were a visible share of a hit.
+    std::vector<Vec3> faceNormals;
   };
 
   RTCDevice device = nullptr;
@@ -124,7 +127,14 @@ uint32_t EmbreeScene::attachMesh(std::unique_ptr<TriangleMesh> mesh) {
   }
   rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
   uint32_t id = attachGeometry(geom, "addMesh");
-  s_->shapes.push_back({ShapeKind::Mesh, std::move(mesh), {}});
+  std::vector<Vec3> normals(mesh->indices.size());
+  for (size_t f = 0; f < normals.size(); ++f) {
+    const glm::uvec3 t = mesh->indices[f];
+    Vec3 cr = faceCross(mesh->positions[t.x], mesh->positions[t.y], mesh->positions[t.z]);
+    float len = glm::length(cr);
+    normals[f] = (len > 0.0f && std::isfinite(len)) ? cr / len : Vec3(0.0f);
+  }
+  s_->shapes.push_back({ShapeKind::Mesh, std::move(mesh), {}, std::move(normals)});
   return id;
 }
 
@@ -204,7 +214,8 @@ bool EmbreeScene::occluded(const Ray& ray) const {
 SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
                                             bool withTangents) const {
   const State::Shape& shape = s_->shapes[hit.shapeId];
-  if (shape.kind == ShapeKind::Mesh) return meshInteraction(*shape.mesh, ray, hit, withTangents);
+  if (shape.kind == ShapeKind::Mesh)
+    return meshInteraction(*shape.mesh, shape.faceNormals[hit.primId], ray, hit, withTangents);
 
   SurfaceInteraction si;
   const Sphere& s = shape.sphere;
@@ -225,8 +236,9 @@ SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
   return si;
 }
 
-SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray& ray,
-                                                const Hit& hit, bool withTangents) const {
+SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Vec3& faceNormal,
+                                                const Ray& ray, const Hit& hit,
+                                                bool withTangents) const {
   SurfaceInteraction si;
   const glm::uvec3 tri = m.indices[hit.primId];
   const float b1 = hit.u, b2 = hit.v, b0 = 1.0f - b1 - b2;
@@ -234,11 +246,10 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray
   // Interpolating the vertices keeps the point on the triangle's plane to within a few
   // ULPs of the vertex coordinates, however far the ray travelled.
   si.p = b0 * p0 + b1 * p1 + b2 * p2;
-  Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
-  Vec3 cr = glm::cross(dp1, dp2);
-  float len = glm::length(cr);
-  // A degenerate triangle has no plane; facing the ray is the least surprising answer.
-  si.ng = (len > 0.0f && std::isfinite(len)) ? cr / len : -ray.direction;
+  // A degenerate triangle has no plane (a zero normal); facing the ray is the least
+  // surprising answer.
+  si.ng = faceNormal.x != 0.0f || faceNormal.y != 0.0f || faceNormal.z != 0.0f ? faceNormal
+                                                                               : -ray.direction;
   si.frontFace = glm::dot(ray.direction, si.ng) < 0.0f;
 
   si.ns = si.ng;
@@ -266,6 +277,7 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Ray
     si.dpdu = fallbackTangent(si.ng);
     return si;
   }
+  Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
   Vec2 duv1(1.0f, 0.0f), duv2(0.0f, 1.0f);  // without uvs, uv = barycentrics
   if (!m.uvs.empty()) {
     const Vec2 &t0 = m.uvs[tri.x], &t1 = m.uvs[tri.y], &t2 = m.uvs[tri.z];

@@ -78,8 +78,8 @@ class EmbreeScene {
   struct State;
   uint32_t attachMesh(std::unique_ptr<TriangleMesh> mesh);
   uint32_t attachGeometry(RTCGeometry geom, const char* during);
-  SurfaceInteraction meshInteraction(const TriangleMesh& m, const Ray& ray, const Hit& hit,
-                                     bool withTangents) const;
+  SurfaceInteraction meshInteraction(const TriangleMesh& m, const Vec3& faceNormal, const Ray& ray,
+                                     const Hit& hit, bool withTangents) const;
   std::unique_ptr<State> s_;
 };
 

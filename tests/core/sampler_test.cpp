@@ -165,13 +165,16 @@ TEST(Sobol, ReverseBitsMirrorsEveryBit) {
 }
 
 TEST(Sobol, Dimension1TablesEqualTheBitByBitProduct) {
-  for (uint32_t i : {0u, 1u, 2u, 3u, 255u, 256u, 0x12345678u, 0x80000000u, 0xffffffffu})
+  for (uint32_t i : {0u, 1u, 2u, 3u, 255u, 256u, 0x12345678u, 0x80000000u, 0xffffffffu}) {
     EXPECT_EQ(sobol::dimension1(i), sobol::dimension1Reference(i)) << i;
+    EXPECT_EQ(sobol::reversedDimension1(i), sobol::reverseBits(sobol::dimension1Reference(i))) << i;
+  }
   uint64_t x = 1;
   for (int n = 0; n < 10000; ++n) {
     x = hashMix(x);
     uint32_t i = static_cast<uint32_t>(x);
     ASSERT_EQ(sobol::dimension1(i), sobol::dimension1Reference(i)) << i;
+    ASSERT_EQ(sobol::reversedDimension1(i), sobol::reverseBits(sobol::dimension1(i))) << i;
   }
   // The first points of the definition: 0, 1/2, 3/4, 1/4, 5/8 (as 32-bit fixed point).
   EXPECT_EQ(sobol::dimension1(1), 0x80000000u);
