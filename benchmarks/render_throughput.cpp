@@ -323,9 +323,9 @@ struct Render {
 SamplerKind gSampler = SamplerKind::Sobol;
 
 Render renderOnce(const SceneDescription& scene, const SceneGeometry& geometry,
-                  const std::string& repr, int spp) {
+                  const std::string& repr, int spp, SamplerKind sampler = gSampler) {
   RenderOptions o;
-  o.sampler = gSampler;
+  o.sampler = sampler;
   o.representation = repr;
   o.spp = spp;
   o.seed = 1;
@@ -452,6 +452,36 @@ std::vector<ReprResult> measureRepresentations(const SceneDescription& scene, in
   return out;
 }
 
+// What the Sobol sampler's numbers cost against independent ones: the same renders with
+// each, interleaved (order alternated by round); per-round ratios of time per sample.
+struct SamplerCost {
+  std::string repr;
+  std::vector<double> ratio;  // sobol time / independent time
+};
+
+std::vector<SamplerCost> measureSamplerCost(const SceneDescription& scene, int spp,
+                                            const Config& c) {
+  SceneGeometry geometry(scene);
+  std::vector<SamplerCost> out;
+  for (const char* repr : {"rgb", "hero:4", "full:5"}) {
+    SamplerCost cost{repr, {}};
+    renderOnce(scene, geometry, repr, 1, SamplerKind::Sobol);
+    renderOnce(scene, geometry, repr, 1, SamplerKind::Independent);
+    for (int round = 0; round < c.rounds; ++round) {
+      double t[2];
+      for (int k = 0; k < 2; ++k) {
+        int i = (k + round) % 2;
+        t[i] = renderOnce(scene, geometry, repr, spp,
+                          i == 0 ? SamplerKind::Sobol : SamplerKind::Independent)
+                   .time.wall;
+      }
+      cost.ratio.push_back(t[0] / t[1]);
+    }
+    out.push_back(cost);
+  }
+  return out;
+}
+
 // --- report ---------------------------------------------------------------------------------
 
 std::string verdict(bool pass) {
@@ -482,6 +512,8 @@ int run(const Config& c) {
   // rgb a little shorter than in the throughput run, since full:5 takes ~2.5x as long.
   const int reprSpp = std::max(1, static_cast<int>(tc.spp * 0.7 + 0.5));
   std::vector<ReprResult> reprs = measureRepresentations(cornell, reprSpp, c);
+  std::fprintf(stderr, "  samplers...\n");
+  std::vector<SamplerCost> samplerCost = measureSamplerCost(cornell, reprSpp, c);
 
   std::printf("## render_throughput (%s run, %s)\n\n", c.quick ? "quick" : "full", today().c_str());
   std::printf(
@@ -587,6 +619,16 @@ int run(const Config& c) {
       "\nThe verdicts use the medians. \"Best rounds\" divides the fastest round of each "
       "side: other jobs only slow rounds down, so it estimates the idle-machine figure; a "
       "large gap to the median means the run was disturbed.\n");
+  std::printf(
+      "\n### What the Sobol sampler costs in time (Cornell box, %d spp)\n\n"
+      "| representation | sobol / independent time per sample |\n|---|---|\n",
+      reprSpp);
+  for (const SamplerCost& s : samplerCost)
+    std::printf("| %s | **%.2f** %s |\n", s.repr.c_str(), median(s.ratio),
+                spread(s.ratio, "%.2f").c_str());
+  std::printf(
+      "\nThe same renders with each sampler, interleaved; its error per sample: "
+      "benchmarks/sampler_convergence.sh.\n");
   std::printf("\n**Overall: %s.** Total run time %.0f s.\n",
               allPass ? "every target PASS" : "MISS on at least one target", secondsSince(start));
   // A black image would mean a broken scene, and figures that measure nothing useful.

@@ -38,6 +38,8 @@ class ShapeSampler {
   float area() const { return area_; }
   float pdfArea() const { return 1.0f / area_; }
   bool isSphere() const { return mesh_ == nullptr; }
+  // Whether sample() reads its uComponent (a mesh of more than one sampled triangle).
+  bool usesComponent() const { return !isSphere() && cdf_.size() > 1; }
 
   // Uniform direction inside the cone of the sphere as seen from ref, and the point it
   // hits. Returns false for meshes and when ref is inside, on or very near the sphere

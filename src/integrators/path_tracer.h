@@ -144,10 +144,14 @@ class PathTracer {
 
       if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {
         float pmf = 0.0f;
-        int picked = s_.pickLight(sampler.get1D(dim(Use::LightChoice)), pmf);
+        // Numbers only for choices there are (each dimension is addressed on its own, so
+        // skipping one changes no other).
+        int picked =
+            s_.pickLight(s_.lights.size() > 1 ? sampler.get1D(dim(Use::LightChoice)) : 0.5f, pmf);
         const Light<R>& light = s_.lights[picked];
-        auto ls = light.sample(emission(picked), si.p, sampler.get2D(dim(Use::LightPosition)),
-                               sampler.get1D(dim(Use::LightComponent)));
+        auto ls =
+            light.sample(emission(picked), si.p, sampler.get2D(dim(Use::LightPosition)),
+                         light.usesComponent() ? sampler.get1D(dim(Use::LightComponent)) : 0.5f);
         // Reflection needs wi on the viewer's geometric side, else it is a leak.
         if (ls && glm::dot(ls->wi, ng) > 0.0f) {
           Vec3 wiLocal = frame.toLocal(ls->wi);

@@ -119,6 +119,9 @@ struct Light {
     return std::nullopt;
   }
 
+  // Whether sample() reads its uComponent: the sampler then spends no dimension on it.
+  bool usesComponent() const { return kind == LightKind::Area && shape->usesComponent(); }
+
   // Solid-angle pdf that sample() would have produced the point p (normal n) from ref.
   float pdfArea(const Vec3& ref, const Vec3& p, const Vec3& n) const {
     if (shape->isSphere()) {

@@ -28,7 +28,10 @@ std::string testName(const ::testing::TestParamInfo<SamplingParam>& info) {
 class BsdfSampling : public ::testing::TestWithParam<SamplingParam> {};
 
 TEST_P(BsdfSampling, ChiSquareAgainstPdf) {
-  const auto& [m, cosTheta] = GetParam();
+  // Named members, not structured bindings: clang 14 (the sanitizer build) cannot capture
+  // those in the lambdas below.
+  const auto& m = GetParam().model;
+  const float cosTheta = GetParam().cosTheta;
   Vec3 wo = testcases::incident(cosTheta);
   stats::ChiSquareOptions o;
   o.testCount = testcases::chiSquareFamilySize();

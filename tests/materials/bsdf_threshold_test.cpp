@@ -49,10 +49,13 @@ void expectContinuous(const std::string& name, auto make, auto limit) {
 TEST(BsdfThreshold, CookTorranceAlbedoIsContinuousAcrossTheSpecularSwitch) {
   using FT = FresnelTerm<kN>;
   for (MicrofacetG g : {MicrofacetG::Smith, MicrofacetG::TorranceSparrow})
-    for (auto [fname, f] :
+    for (const auto& named :
          std::vector<std::pair<std::string, FT>>{{"F1", FT::one()},
                                                  {"glass", FT::dielectric(1.5f)},
                                                  {"gold", FT::conductor(Spec(0.2f), Spec(3.5f))}}) {
+      // Not a structured binding: clang 14 (the sanitizer build) cannot capture one.
+      const std::string& fname = named.first;
+      const FT& f = named.second;
       auto make = [&](float a) {
         return testcases::cookTorrance(a, a, g, f, Spec(0.0f), Spec(0.9f));
       };
