@@ -59,11 +59,11 @@ struct SweepLevel {
 };
 
 // The chunk schedule of a sweep. Chunks of 1, 1, 2, 4, ... spp (renderSweep spreads each
-// doubling chunk over the two halves): after each doubling chunk a level with equal halves. With a spp target the sweep stops at
-// that spp. With a time budget it doubles while the cost model predicts that the next
-// doubling fits with kBudgetMargin to spare, then tops the last level up with chunks sized
-// by the model (half of what is left while more than kBudgetLastChunk of the budget is,
-// then all of it) until the budget is used (within kBudgetSlack) or no further sample
+// doubling chunk over the two halves): after each doubling chunk a level with equal halves. With a
+// spp target the sweep stops at that spp. With a time budget it doubles while the cost model
+// predicts that the next doubling fits with kBudgetMargin to spare, then tops the last level up
+// with chunks sized by the model (half of what is left while more than kBudgetLastChunk of the
+// budget is, then all of it) until the budget is used (within kBudgetSlack) or no further sample
 // fits; that last level's second half is the doubling chunk and the top-ups together, so
 // its halves differ in size (error_split.h weights them). Every representation so ends
 // within a few percent of the budget rather than anywhere between half of it and all of
@@ -78,8 +78,8 @@ void driveSweep(const SweepTarget& target,
 
 // Renders chunks until the target is reached and scores every level against the reference.
 ReprComparison renderSweep(const RenderContext& ctx, const std::string& representation,
-                           SamplerKind sampler, const SweepTarget& target, const SplitReference& reference,
-                           std::ostream& log);
+                           SamplerKind sampler, const SweepTarget& target,
+                           const SplitReference& reference, std::ostream& log);
 
 // The power of two >= 2 nearest to n (in the log sense, ties upwards).
 int powerOfTwoSpp(int n);
