@@ -6,8 +6,10 @@ packages=(
   build-essential cmake
   libembree-dev libopenexr-dev libopencolorio-dev libglm-dev libtinyobjloader-dev
   libtbb-dev libcli11-dev libpng-dev libgtest-dev libbenchmark-dev
-  # PLY and glTF meshes (assimp); image textures (OpenImageIO).
-  libassimp-dev libopenimageio-dev
+  # PLY and glTF meshes (assimp); image textures (OpenImageIO). Debian 12's OpenImageIO
+  # CMake package names its command-line tools as imported targets and fails to configure
+  # when they are absent, so openimageio-tools is needed although prisme runs none of them.
+  libassimp-dev libopenimageio-dev openimageio-tools
   # fuzz/run.sh: clang 14, its runtimes (libclang_rt.fuzzer and the sanitizers), and
   # llvm-symbolizer for readable stack traces in findings.
   clang libclang-rt-14-dev llvm-14
