@@ -200,8 +200,25 @@ if(PRISME_BUILD_TESTS)
                              PRISME_BINARY="$<TARGET_FILE:prisme>")
   target_link_libraries(prisme_tests PRIVATE prisme_lib GTest::gtest GTest::gtest_main)
   add_dependencies(prisme_tests prisme)
-  include(GoogleTest)
-  gtest_discover_tests(prisme_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # CTest runs the cases in groups of a suite's cases, one process each (cmake/gtest_groups.cmake
+  # says why), listed again after every build of the test binary.
+  set(PRISME_TEST_GROUP_SIZE 24 CACHE STRING "Most test cases CTest runs in one process")
+  set(PRISME_TEST_EXCLUDE "" CACHE STRING "Test cases CTest leaves out (Suite.Case,...)")
+  set(PRISME_TEST_GROUPS ${CMAKE_BINARY_DIR}/prisme_tests_groups.cmake)
+  add_custom_command(
+    TARGET prisme_tests POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:prisme_tests>
+            -DTEST_WORKING_DIR=${CMAKE_BINARY_DIR} -DCTEST_FILE=${PRISME_TEST_GROUPS}
+            -DGROUP_SIZE=${PRISME_TEST_GROUP_SIZE} -DEXCLUDE=${PRISME_TEST_EXCLUDE}
+            -P ${CMAKE_SOURCE_DIR}/cmake/gtest_groups.cmake
+    VERBATIM)
+  file(WRITE ${CMAKE_BINARY_DIR}/prisme_tests_include.cmake
+       "if(EXISTS [==[${PRISME_TEST_GROUPS}]==])\n"
+       "  include([==[${PRISME_TEST_GROUPS}]==])\n"
+       "else()\n"
+       "  add_test(prisme_tests_NOT_BUILT prisme_tests_NOT_BUILT)\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_BINARY_DIR}/prisme_tests_include.cmake)
 endif()
 
 if(PRISME_BUILD_BENCHMARKS)

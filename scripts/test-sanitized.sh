@@ -25,12 +25,7 @@ bash "$root/scripts/install-deps.sh"  # clang and its sanitizer and fuzzer runti
 table="$root/build/generated/rgb2spec_srgb.bin"
 table_arg=()
 [[ -f "$table" ]] && table_arg=(-DPRISME_RGB2SPEC_TABLE="$table")
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS=-gline-tables-only -DPRISME_BUILD_FUZZERS=ON -DPRISME_BUILD_TESTS=ON \
-  -DPRISME_BUILD_BENCHMARKS=OFF "${table_arg[@]}" >/dev/null
-cmake --build "$build" -j"$(nproc)"
-
-# Skipped under the sanitizers, being the slowest there by far (each still runs in the
+# Left out under the sanitizers, being the slowest there by far (each still runs in the
 # plain suite): measured under ASan and UBSan on 2 shared cores.
 #   CompareCli.AccuracyStudySmokeRunProducesASaneReport  52 s
 #   FluorescenceFurnace.NoWallIsBrighterThanItsEnergyBound  25 s
@@ -38,10 +33,15 @@ skip=(
   CompareCli.AccuracyStudySmokeRunProducesASaneReport
   FluorescenceFurnace.NoWallIsBrighterThanItsEnergyBound
 )
-skip_regex="$(IFS='|'; echo "${skip[*]}")"
+cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS=-gline-tables-only -DPRISME_BUILD_FUZZERS=ON -DPRISME_BUILD_TESTS=ON \
+  -DPRISME_BUILD_BENCHMARKS=OFF "-DPRISME_TEST_EXCLUDE=$(IFS=','; echo "${skip[*]}")" \
+  "${table_arg[@]}" >/dev/null
+cmake --build "$build" -j"$(nproc)"
+
 symbolizer=/usr/lib/llvm-14/bin/llvm-symbolizer
 [[ -x "$symbolizer" ]] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 600 -E "$skip_regex"
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 1500
 
 bash "$root/fuzz/run.sh" --build "$build" --seconds "$fuzz_seconds"
