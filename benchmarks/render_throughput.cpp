@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.h"
 #include "core/frame.h"
 #include "core/rng.h"
 #include "core/warp.h"
@@ -39,25 +40,7 @@
 namespace prisme {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double minOf(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
-double maxOf(const std::vector<double>& v) {
-  return *std::max_element(v.begin(), v.end());
-}
+using namespace bench;
 
 struct Config {
   bool quick = false;
@@ -68,37 +51,6 @@ struct Config {
   int meshTriangles = 1'000'000;
   size_t rawRays = 1u << 20;  // precomputed rays per kind
 };
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  return "unknown";
-}
-
-// The 1-minute load average: on a shared machine, what the figures were measured under.
-std::string loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  std::string first;
-  return in >> first ? first : "unknown";
-}
-
-std::string today() {
-  std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", std::localtime(&t));
-  return buf;
-}
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 std::string mrays(double raysPerSecond) {
   return fmt("%.1f", raysPerSecond * 1e-6) + " M rays/s";
@@ -226,27 +178,6 @@ RawRays makeRawRays(const SceneDescription& scene, const SceneGeometry& geometry
       out.shadow.push_back(toRaw(shadow));
     }
   return out;
-}
-
-// Wall-clock time, which is what rays/s means, and this process's CPU time: on a shared
-// machine other jobs time-slice the two sides of a ratio unevenly; that does not enter the
-// CPU-time ratio, so a gap between the two flags a disturbed run.
-struct Span {
-  double wall = 0.0, cpu = 0.0;
-};
-
-double processCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-template <class F>
-Span timed(F&& f) {
-  double cpu0 = processCpuSeconds();
-  auto start = Clock::now();
-  f();
-  return {secondsSince(start), processCpuSeconds() - cpu0};
 }
 
 // One parallel pass of rtcIntersect1 (or rtcOccluded1) over `rays`, `repeat` times, on

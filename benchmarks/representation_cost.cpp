@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.h"
 #include "integrators/render.h"
 #include "integrators/scene_geometry.h"
 #include "scene/scene_loader.h"
@@ -32,55 +33,11 @@
 namespace prisme {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using namespace bench;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-double minOf(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
-}
-double maxOf(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-}
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 std::string spread(const std::vector<double>& v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "[%.2f, %.2f]", minOf(v), maxOf(v));
-  return buf;
-}
-
-std::string firstLineOf(const char* path, const char* prefix) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(prefix, 0) == 0) {
-      size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  return "unknown";
-}
-std::string loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  std::string first;
-  return in >> first ? first : "unknown";
-}
-std::string today() {
-  std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", std::localtime(&t));
   return buf;
 }
 
@@ -93,18 +50,8 @@ struct Config {
   std::string only;            // substring filter on scene file names
 };
 
-// Wall-clock time of the render loop (RenderResult::seconds) and this process's CPU time
-// over the same call: other jobs time-slicing the machine do not enter the CPU time, so a
-// gap between the two ratios flags a disturbed run.
-struct Span {
-  double wall = 0.0, cpu = 0.0;
-};
-double processCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
+// Render::time: wall-clock time of the render loop (RenderResult::seconds) and this
+// process's CPU time over the same call.
 struct Render {
   Span time;
   double rays = 0.0;
@@ -274,7 +221,7 @@ int run(const Config& c) {
       "of the per-round ratios in brackets; each ratio is the median of the per-round ratios "
       "of that representation's render time to the rgb render of the same round (same "
       "scene, resolution, spp and seed).\n\n",
-      std::thread::hardware_concurrency(), firstLineOf("/proc/cpuinfo", "model name").c_str(),
+      std::thread::hardware_concurrency(), cpuModel().c_str(),
       loadBefore.c_str(), loadAverage().c_str(), c.rounds);
 
   std::printf("### Time per sample relative to rgb\n\n");

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "../support/run_command.h"
+#include "../support/temp_dir_test.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
 #include "image/spectral_channels.h"
@@ -35,19 +36,9 @@ std::pair<int, double> spectralChannels(const prisme::ExrImage& img) {
   return {count, lowest};
 }
 
-class Cli : public ::testing::Test {
+class Cli : public prisme::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("prisme_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
+  Cli() : TempDirTest("prisme_cli") {}
   // Renders `scene` and expects failure with `message`, and no file at all in the
   // output directory afterwards (no EXR, no PNG, no temporary).
   void expectRefused(const std::string& scene, const std::string& message) {
@@ -58,7 +49,6 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_TRUE(fs::is_empty(out)) << "output left behind for " << scene;
   }
-  fs::path dir_;
 };
 
 const char* kTinyScene = R"({

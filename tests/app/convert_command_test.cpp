@@ -1,5 +1,6 @@
 // prisme convert: the JSON appears whole or not at all, and never over its input.
 #include "app/convert_command.h"
+#include "../support/temp_dir_test.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -17,25 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ConvertCommand : public ::testing::Test {
+class ConvertCommand : public prisme::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("prisme_convert_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  std::string read(const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  ConvertCommand() : TempDirTest("prisme_convert") {}
   std::string errorOf(const ConvertRequest& r) {
     try {
       runConvert(r);
@@ -44,7 +29,6 @@ class ConvertCommand : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 const char* const kScene =

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "../support/run_command.h"
+#include "../support/temp_dir_test.h"
 #include "image/exr_io.h"
 
 namespace fs = std::filesystem;
@@ -22,20 +23,9 @@ const char* kFluorescentScene = R"({
   "lights": [{"type": "directional", "direction": [0, -1, 0], "irradiance": "blacklight_365"}]
 })";
 
-class ReradiatedLayerCli : public ::testing::Test {
+class ReradiatedLayerCli : public prisme::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("prisme_rerad_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
+  ReradiatedLayerCli() : TempDirTest("prisme_rerad") {}
 };
 
 TEST_F(ReradiatedLayerCli, WritesTheLayerWhichUnderABlackLightIsNearlyTheWholeImage) {
