@@ -221,8 +221,8 @@ int run(const Config& c) {
       "of the per-round ratios in brackets; each ratio is the median of the per-round ratios "
       "of that representation's render time to the rgb render of the same round (same "
       "scene, resolution, spp and seed).\n\n",
-      std::thread::hardware_concurrency(), cpuModel().c_str(),
-      loadBefore.c_str(), loadAverage().c_str(), c.rounds);
+      std::thread::hardware_concurrency(), cpuModel().c_str(), loadBefore.c_str(),
+      loadAverage().c_str(), c.rounds);
 
   std::printf("### Time per sample relative to rgb\n\n");
   std::printf(
