@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "core/suggest.h"
+#include "scene/float_texture_value.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
 #include "scene/texture_value.h"
@@ -73,8 +74,9 @@ void rejectMultiColumnName(const json::Value& v, const char* key) {
 
 // The parameters a texture may stand for, quoted when one is given elsewhere.
 const char* const kTexturable =
-    "kd, ks (lambert, phong, phong_classic, blinn_phong, cook_torrance, ward) and reflectance "
-    "(mirror, conductor)";
+    "kd, ks (lambert, phong, phong_classic, blinn_phong, cook_torrance, ward), reflectance "
+    "(mirror, conductor), and as scalar textures n (phong, phong_classic, blinn_phong) and "
+    "roughness (cook_torrance, ward, a rough dielectric)";
 
 Error noTexture(const json::Value& v, const std::string& key) {
   return v.error(key + " does not take a texture; textures apply to " + kTexturable);
@@ -157,14 +159,34 @@ const json::Value& energyLocation(const json::Value& material) {
   return material;
 }
 
-float exponent(json::ObjectReader& r, const std::string& type) {
+void checkExponent(double n, const std::string& type, const json::Value& at,
+                   const std::string& note) {
+  if (!(n >= 0.0 && n <= FLT_MAX))
+    throw at.error(type + " exponent n " + formatNumber(n) + " must be >= 0" +
+                   (n >= 0.0 ? " and fit a float" : "") + note);
+}
+
+// A scalar texture checked over its whole range: a lookup returns values between its
+// smallest and largest (textures/float_texture.h), so the two extremes stand for all.
+template <class Check>
+FloatTexturePtr checkedFloatTexture(const json::Value& v, const char* key, Check&& check) {
+  FloatTexturePtr t = parseFloatTexture(v, key);
+  for (const FloatTextureExtreme& e : floatTextureExtremes(v, *t)) check(e.value, *e.at, e.note);
+  return t;
+}
+
+float exponent(json::ObjectReader& r, const std::string& type, FloatTexturePtr& texture) {
   const json::Value* v = r.optional("n");
   if (!v) return 1.0f;
-  if (isTextureValue(*v)) throw noTexture(*v, "n");
+  if (isTextureValue(*v)) {
+    texture =
+        checkedFloatTexture(*v, "n", [&](double n, const json::Value& at, const std::string& note) {
+          checkExponent(n, type, at, note);
+        });
+    return texture->maxValue();
+  }
   double n = r.number("n", 1.0);
-  if (!(n >= 0.0 && n <= FLT_MAX))
-    throw v->error(type + " exponent n " + formatNumber(n) + " must be >= 0" +
-                   (n >= 0.0 ? " and fit a float" : ""));
+  checkExponent(n, type, *v, "");
   return static_cast<float>(n);
 }
 
@@ -350,18 +372,26 @@ void conductorIndex(json::ObjectReader& r, MaterialDescription& m) {
 
 // ---- roughness ----
 
-float roughnessValue(const json::Value& v) {
-  if (isTextureValue(v)) throw noTexture(v, "roughness");
+void checkRoughness(double a, const json::Value& at, const std::string& note) {
+  if (!(a >= 0.0)) throw at.error("roughness must be >= 0; found " + formatNumber(a) + note);
+  if (!(a <= kMaxRoughness))
+    throw at.error("roughness must be <= " + formatNumber(kMaxRoughness) + "; found " +
+                   formatNumber(a) + note +
+                   " (an RMS facet slope that large describes no real surface; 0.02 is polished, "
+                   "0.8 very rough)");
+}
+
+// A number, or a scalar texture (then `texture` is set and its largest value returned).
+float roughnessValue(const json::Value& v, FloatTexturePtr& texture) {
+  if (isTextureValue(v)) {
+    texture = checkedFloatTexture(v, "roughness", checkRoughness);
+    return texture->maxValue();
+  }
   if (!v.isNumber())
-    throw v.error("expected a number for roughness, found " +
+    throw v.error("expected a number or a scalar texture for roughness, found " +
                   std::string(json::describe(v.type())));
   double a = v.asNumber();
-  if (!(a >= 0.0)) throw v.error("roughness must be >= 0; found " + formatNumber(a));
-  if (!(a <= kMaxRoughness))
-    throw v.error("roughness must be <= " + formatNumber(kMaxRoughness) + "; found " +
-                  formatNumber(a) +
-                  " (an RMS facet slope that large describes no real surface; 0.02 is polished, "
-                  "0.8 very rough)");
+  checkRoughness(a, v, "");
   return static_cast<float>(a);
 }
 
@@ -374,10 +404,11 @@ void roughness(json::ObjectReader& r, MaterialDescription& m) {
       throw v->error(
           "expected a roughness or [along dpdu, along the bitangent], found an array of " +
           std::to_string(v->size()) + " elements");
-    m.alphaX = roughnessValue((*v)[0]);
-    m.alphaY = roughnessValue((*v)[1]);
+    m.alphaX = roughnessValue((*v)[0], m.alphaXTexture);
+    m.alphaY = roughnessValue((*v)[1], m.alphaYTexture);
   } else {
-    m.alphaX = m.alphaY = roughnessValue(*v);
+    m.alphaX = m.alphaY = roughnessValue(*v, m.alphaXTexture);
+    m.alphaYTexture = m.alphaXTexture;
   }
 }
 
@@ -423,7 +454,7 @@ void diffuseSpecular(json::ObjectReader& r, MaterialDescription& m, const std::s
   declareKeys(r, {"kd", "ks", "n", "ka"});
   m.kd = reflectance(r, "kd", true, -1.0, &m.kdTexture);
   m.ks = reflectance(r, "ks", true, -1.0, &m.ksTexture);
-  m.exponent = exponent(r, type);
+  m.exponent = exponent(r, type, m.exponentTexture);
   if (const json::Value* ka = r.optional("ka"))
     m.ka = spectrum(*ka, SpectrumRole::Reflectance, "ka");
   if (energyCheck) checkEnergy(type, m, energyLocation(r.object()));
@@ -484,6 +515,8 @@ void mix(json::ObjectReader& r, MaterialDescription& m) {
   for (const json::Value& n : names.items())
     if (!n.isString())
       throw n.error("expected a material name, found " + std::string(json::describe(n.type())));
+  if (const json::Value* wv = r.optional("weight"); wv && isTextureValue(*wv))
+    throw noTexture(*wv, "weight");
   double w = r.number("weight", 0.5);
   if (const json::Value* wv = r.optional("weight"); wv && !(w >= 0.0 && w <= 1.0))
     throw wv->error("weight must be in [0, 1] (the share of the first material); found " +

@@ -14,6 +14,7 @@
 #include "image/pixel_filter.h"
 #include "spectral/reradiation_matrix.h"
 #include "spectral/spectral_curve.h"
+#include "textures/float_texture.h"
 #include "textures/texture.h"
 
 namespace prisme {
@@ -65,6 +66,10 @@ struct MaterialDescription {
   // Microfacet roughness: Beckmann m or GGX α (cook_torrance, a rough dielectric) or Ward α,
   // along the surface tangent (dpdu) and the bitangent. Isotropic when equal.
   float alphaX = 0.1f, alphaY = 0.1f;
+  // Scalar textures given instead of a roughness (each of the pair) or the exponent n: the
+  // float above is then the texture's largest value and the renderer evaluates the texture
+  // at each hit. Null for constants, which keeps their hits free of any lookup.
+  FloatTexturePtr alphaXTexture, alphaYTexture, exponentTexture;
   bool rough = false;  // dielectric: a rough interface with alphaX, alphaY; else smooth
   enum class Distribution { Beckmann, Ggx } distribution = Distribution::Beckmann;  // microfacet
   enum class Fresnel { One, Dielectric, Conductor } fresnel = Fresnel::Dielectric;  // cook_torrance

@@ -6,52 +6,13 @@
 #include <mutex>
 #include <sstream>
 
-#include "core/suggest.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
+#include "scene/texture_options.h"
 #include "textures/image_file.h"
 
 namespace prisme {
 namespace {
-
-template <class E, size_t K>
-E choice(json::ObjectReader& r, const char* key,
-         const std::array<std::pair<const char*, E>, K>& options, E fallback) {
-  const json::Value* v = r.optional(key);
-  if (!v) return fallback;
-  std::string s = r.string(key, "");
-  std::string known;
-  std::vector<std::string> names;
-  for (const auto& [name, value] : options) {
-    if (s == name) return value;
-    known += (known.empty() ? "" : ", ") + std::string(name);
-    names.emplace_back(name);
-  }
-  const std::string* close = closestMatch(s, names);
-  throw v->error("unknown " + std::string(key) + " '" + s + "' for " + r.what() +
-                 "; known: " + known + (close ? "; did you mean '" + *close + "'?" : ""));
-}
-
-Vec2 pair(json::ObjectReader& r, const char* key, Vec2 fallback) {
-  const json::Value* v = r.optional(key);
-  if (!v) return fallback;
-  if (!v->isArray() || v->size() != 2)
-    throw v->error(std::string("expected ") + key + " as [u, v], found " +
-                   (v->isArray() ? "an array of " + std::to_string(v->size()) + " elements"
-                                 : std::string(json::describe(v->type()))));
-  Vec2 out;
-  for (int i = 0; i < 2; ++i) {
-    const json::Value& x = (*v)[static_cast<size_t>(i)];
-    if (!x.isNumber() || !(std::abs(x.asNumber()) <= 1e30))
-      throw x.error(std::string(key) + ": expected a finite number");
-    out[i] = static_cast<float>(x.asNumber());
-  }
-  return out;
-}
-
-TextureMapping mapping(json::ObjectReader& r) {
-  return {pair(r, "uv_scale", Vec2(1.0f)), pair(r, "uv_offset", Vec2(0.0f))};
-}
 
 // "scale": a number or [r, g, b], each finite and >= 0.
 Vec3 scale(json::ObjectReader& r, const char* key) {
@@ -116,20 +77,10 @@ TexturePtr imageTexture(const json::Value& v, const char* key) {
   auto t = std::make_shared<SpectrumTexture>();
   t->kind = SpectrumTexture::Kind::Image;
   Vec3 s = scale(r, key);
-  t->mapping = mapping(r);
-  t->wrap = choice<TextureWrap, 3>(r, "wrap",
-                                   {{{"repeat", TextureWrap::Repeat},
-                                     {"clamp", TextureWrap::Clamp},
-                                     {"black", TextureWrap::Black}}},
-                                   TextureWrap::Repeat);
-  t->filter = choice<TextureFilter, 3>(r, "filter",
-                                       {{{"nearest", TextureFilter::Nearest},
-                                         {"bilinear", TextureFilter::Bilinear},
-                                         {"trilinear", TextureFilter::Trilinear}}},
-                                       TextureFilter::Bilinear);
-  TextureEncoding encoding = choice<TextureEncoding, 2>(
-      r, "encoding", {{{"srgb", TextureEncoding::Srgb}, {"linear", TextureEncoding::Linear}}},
-      TextureEncoding::Auto);
+  t->mapping = textureMapping(r);
+  t->wrap = textureWrap(r);
+  t->filter = textureFilter(r);
+  TextureEncoding encoding = textureEncoding(r, TextureEncoding::Auto);
   r.finish();
   t->image = loadImage(file, key, encoding, s, t->filter == TextureFilter::Trilinear);
   return t;
@@ -145,7 +96,7 @@ TexturePtr checkerboard(const json::Value& v, const char* key) {
                              : std::string(json::describe(squares.type()))));
   auto t = std::make_shared<SpectrumTexture>();
   t->kind = SpectrumTexture::Kind::Checkerboard;
-  t->mapping = mapping(r);
+  t->mapping = textureMapping(r);
   r.finish();
   std::array<CurvePtr, 2> curves;
   for (size_t i = 0; i < 2; ++i) {

@@ -17,30 +17,6 @@ bool grey(const Vec3& c) {
   return c.x == c.y && c.y == c.z;
 }
 
-// Texel index along one axis of `n` texels, or -1 outside a black border.
-int wrapIndex(int i, int n, TextureWrap wrap) {
-  if (i >= 0 && i < n) return i;
-  switch (wrap) {
-    case TextureWrap::Repeat: {
-      int m = i % n;
-      return m < 0 ? m + n : m;
-    }
-    case TextureWrap::Clamp:
-      return std::clamp(i, 0, n - 1);
-    case TextureWrap::Black:
-      return -1;
-  }
-  return -1;
-}
-
-// floor() that stays an int for any finite coordinate: uv far outside [0, 1] (a huge
-// uv_scale) would overflow the conversion; such a coordinate is clamped to a range where
-// repeat still lands in the image and clamp and black give their border.
-int floorIndex(float x) {
-  constexpr float kLimit = 1 << 30;
-  return static_cast<int>(std::floor(std::clamp(x, -kLimit, kLimit)));
-}
-
 void fillSpectra(TextureImage::Level& level) {
   level.spectra.resize(level.rgb.size());
   tbb::parallel_for(size_t(0), level.rgb.size(),
@@ -144,49 +120,21 @@ size_t TextureImage::bytes() const {
 
 void TextureImage::nearest(int lv, Vec2 uv, TextureWrap wrap, TexelTaps& taps) const {
   const Level& l = levels_[static_cast<size_t>(lv)];
-  int x = wrapIndex(floorIndex(uv.x * static_cast<float>(l.width)), l.width, wrap);
-  int y = wrapIndex(floorIndex(uv.y * static_cast<float>(l.height)), l.height, wrap);
-  if (x >= 0 && y >= 0) taps.add(lv, y * l.width + x, 1.0f);
+  nearestTaps({l.width, l.height}, lv, uv, wrap, taps);
 }
 
-// Texel centres sit at (i + 1/2) / W: s = u W - 1/2 is the position between centres
-// (Pharr, Jakob, Humphreys, "Physically Based Rendering", 4th ed., section 10.4.3).
 void TextureImage::bilinear(int lv, Vec2 uv, TextureWrap wrap, float scale, TexelTaps& taps) const {
   const Level& l = levels_[static_cast<size_t>(lv)];
-  float s = uv.x * static_cast<float>(l.width) - 0.5f;
-  float t = uv.y * static_cast<float>(l.height) - 0.5f;
-  int x0 = floorIndex(s), y0 = floorIndex(t);
-  float fx = s - static_cast<float>(x0), fy = t - static_cast<float>(y0);
-  if (!(fx >= 0.0f && fx <= 1.0f)) fx = 0.0f;  // s beyond the clamp range of floorIndex
-  if (!(fy >= 0.0f && fy <= 1.0f)) fy = 0.0f;
-  int xs[2] = {wrapIndex(x0, l.width, wrap), wrapIndex(x0 + 1, l.width, wrap)};
-  int ys[2] = {wrapIndex(y0, l.height, wrap), wrapIndex(y0 + 1, l.height, wrap)};
-  float wx[2] = {1.0f - fx, fx}, wy[2] = {1.0f - fy, fy};
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i) {
-      float w = wx[i] * wy[j] * scale;
-      if (xs[i] < 0 || ys[j] < 0 || w == 0.0f) continue;
-      taps.add(lv, ys[j] * l.width + xs[i], w);
-    }
+  bilinearTaps({l.width, l.height}, lv, uv, wrap, scale, taps);
 }
 
 TexelTaps TextureImage::lookup(Vec2 uv, TextureWrap wrap, TextureFilter filter,
                                float footprint) const {
-  TexelTaps taps;
-  if (filter == TextureFilter::Nearest) {
-    nearest(0, uv, wrap, taps);
-    return taps;
-  }
-  // The level whose texels are as wide as the footprint, blended with the next finer one
-  // (pbrt-v3's MIPMap::Lookup with a width); at most a texel wide is level 0.
-  float level =
-      filter == TextureFilter::Trilinear && footprint > 1.0f ? std::log2(footprint) : 0.0f;
-  level = std::min(level, static_cast<float>(levels() - 1));
-  int fine = static_cast<int>(level);
-  float f = level - static_cast<float>(fine);
-  bilinear(fine, uv, wrap, 1.0f - f, taps);
-  if (f > 0.0f && fine + 1 < levels()) bilinear(fine + 1, uv, wrap, f, taps);
-  return taps;
+  auto sizeOf = [this](int lv) {
+    const Level& l = levels_[static_cast<size_t>(lv)];
+    return LevelSize{l.width, l.height};
+  };
+  return lookupTaps(levels(), sizeOf, uv, wrap, filter, footprint);
 }
 
 }  // namespace prisme

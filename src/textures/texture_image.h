@@ -3,8 +3,7 @@
 // turned once into the Jakob-Hanika sigmoid of its albedo (the curve RgbAlbedoCurve gives the
 // same RGB), with a MIP pyramid of box-filtered levels.
 //
-// Layout: row 0 is the bottom row of the image (v = 0, the pbrt-v4 / OBJ convention), so
-// texel (x, y) of a W x H level covers s = u W in [x, x + 1), t = v H in [y, y + 1).
+// Layout and filtering: textures/texel_taps.h.
 //
 // Memory: 28 bytes per texel (the RGB, 12 bytes, which the rgb representation uses as it is;
 // the sigmoid, 16 bytes, which every spectral representation evaluates), times 4/3 for the
@@ -22,28 +21,9 @@
 
 #include "core/math.h"
 #include "lights/environment_map.h"
+#include "textures/texel_taps.h"
 
 namespace prisme {
-
-enum class TextureWrap { Repeat, Clamp, Black };
-enum class TextureFilter { Nearest, Bilinear, Trilinear };
-
-// The texels a lookup reads (4 for bilinear, 8 for trilinear's two levels): each tap's level,
-// its index in that level, and weights that sum to 1 minus what fell outside a "black" border.
-struct TexelTaps {
-  static constexpr int kMax = 8;
-  int count = 0;
-  int level[kMax] = {};
-  int texel[kMax] = {};
-  float weight[kMax] = {};
-
-  void add(int lv, int index, float w) {
-    level[count] = lv;
-    texel[count] = index;
-    weight[count] = w;
-    ++count;
-  }
-};
 
 // The sigmoid of an albedo in [0, 1]^3 in TexelSpectrum's centred variable (scale 1); greys
 // are exactly constant, as for RgbAlbedoCurve.

@@ -91,8 +91,8 @@ TEST(TextureValue, TextureOnAParameterThatCannotTakeOneSaysWhichCan) {
   EXPECT_NE(e.find("scene.json:3:52"), std::string::npos) << e;
   EXPECT_NE(e.find("eta does not take a texture; textures apply to kd, ks"), std::string::npos)
       << e;
-  e = errorOf(R"({"type": "cook_torrance", "roughness": {"texture": "r.png"}})", dir);
-  EXPECT_NE(e.find("roughness does not take a texture"), std::string::npos) << e;
+  e = errorOf(R"({"type": "conductor", "metal": "gold", "k": {"checkerboard": [1, 2]}})", dir);
+  EXPECT_NE(e.find("give either 'metal' or 'eta' and 'k'"), std::string::npos) << e;
   e = errorOf(R"({"type": "phong", "kd": 0.2, "ks": 0.2, "ka": {"checkerboard": [0, 1]}})", dir);
   EXPECT_NE(e.find("ka does not take a texture"), std::string::npos) << e;
 }

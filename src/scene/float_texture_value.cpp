@@ -1,0 +1,190 @@
+#include "scene/float_texture_value.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "scene/json_reader.h"
+#include "scene/spectrum_value.h"
+#include "scene/texture_options.h"
+
+namespace prisme {
+namespace {
+
+std::string formatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// Images shared between parameters and scenes while anything holds them.
+struct ScalarImageCache {
+  std::mutex mutex;
+  std::map<std::string, std::weak_ptr<const ScalarImage>> images;
+};
+ScalarImageCache& scalarImageCache() {
+  static ScalarImageCache c;
+  return c;
+}
+
+std::shared_ptr<const ScalarImage> loadScalarImage(const json::Value& file, const char* key,
+                                                   TextureEncoding encoding, TextureChannel channel,
+                                                   float s, bool pyramid) {
+  const std::string path = resolveScenePath(file, file.asString()).string();
+  std::ostringstream id;
+  id << path << '|' << static_cast<int>(encoding) << '|' << static_cast<int>(channel) << '|' << s
+     << '|' << pyramid;
+  ScalarImageCache& cache = scalarImageCache();
+  {
+    std::lock_guard lock(cache.mutex);
+    if (auto found = cache.images[id.str()].lock()) return found;
+  }
+  DecodedImage d;
+  try {
+    d = readTextureFile(path, encoding);
+  } catch (const Error& e) {
+    throw file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +
+                     ")");
+  }
+  if (d.nonFinite > 0)
+    throw file.error(std::string(key) + ": texture '" + file.asString() + "' has " +
+                     std::to_string(d.nonFinite) + " of " + std::to_string(d.rgb.size()) +
+                     " texels that are not finite (NaN or Inf); a " + key + " must be a number");
+  std::vector<float> values(d.rgb.size());
+  for (size_t i = 0; i < values.size(); ++i) values[i] = channelValue(d.rgb[i], channel) * s;
+  auto image = std::make_shared<const ScalarImage>(d.width, d.height, std::move(values), pyramid);
+  std::lock_guard lock(cache.mutex);
+  cache.images[id.str()] = image;
+  return image;
+}
+
+FloatRemap remap(json::ObjectReader& r) {
+  return textureChoice<FloatRemap, 3>(
+      r, "remap",
+      {{{"none", FloatRemap::None}, {"sqrt", FloatRemap::Sqrt}, {"square", FloatRemap::Square}}},
+      FloatRemap::None);
+}
+
+FloatTexturePtr imageTexture(const json::Value& v, const char* key,
+                             const FloatTextureDefaults& defaults) {
+  json::ObjectReader r(v, std::string(key) + " texture");
+  const json::Value& file = r.required("texture");
+  if (!file.isString())
+    throw file.error("expected the texture's file name, found " +
+                     std::string(json::describe(file.type())));
+  auto t = std::make_shared<FloatTexture>();
+  t->kind = FloatTexture::Kind::Image;
+  float s = 1.0f;
+  if (const json::Value* sv = r.optional("scale")) {
+    if (!sv->isNumber() || !(sv->asNumber() >= 0.0 && sv->asNumber() <= 1e30))
+      throw sv->error(std::string(key) + " texture scale must be a finite number >= 0");
+    s = static_cast<float>(sv->asNumber());
+  }
+  t->mapping = textureMapping(r);
+  t->wrap = textureWrap(r);
+  t->filter = textureFilter(r);
+  TextureEncoding encoding = textureEncoding(r, defaults.encoding);
+  TextureChannel channel =
+      textureChoice<TextureChannel, 4>(r, "channel",
+                                       {{{"luminance", TextureChannel::Luminance},
+                                         {"r", TextureChannel::R},
+                                         {"g", TextureChannel::G},
+                                         {"b", TextureChannel::B}}},
+                                       defaults.channel);
+  t->remap = remap(r);
+  r.finish();
+  t->image =
+      loadScalarImage(file, key, encoding, channel, s, t->filter == TextureFilter::Trilinear);
+  return t;
+}
+
+FloatTexturePtr checkerboard(const json::Value& v, const char* key) {
+  json::ObjectReader r(v, std::string(key) + " checkerboard");
+  const json::Value& squares = r.required("checkerboard");
+  if (!squares.isArray() || squares.size() != 2)
+    throw squares.error("expected [a, b]: the two numbers of the checkerboard, found " +
+                        (squares.isArray()
+                             ? "an array of " + std::to_string(squares.size()) + " elements"
+                             : std::string(json::describe(squares.type()))));
+  auto t = std::make_shared<FloatTexture>();
+  t->kind = FloatTexture::Kind::Checkerboard;
+  t->mapping = textureMapping(r);
+  t->remap = remap(r);
+  r.finish();
+  float ab[2];
+  for (size_t i = 0; i < 2; ++i) {
+    const json::Value& sq = squares[i];
+    if (!sq.isNumber() || !(std::abs(sq.asNumber()) <= 1e30))
+      throw sq.error(std::string("a ") + key +
+                     " checkerboard square takes a finite number, found " +
+                     std::string(json::describe(sq.type())));
+    ab[i] = static_cast<float>(sq.asNumber());
+  }
+  t->a = ab[0];
+  t->b = ab[1];
+  return t;
+}
+
+}  // namespace
+
+float channelValue(const Vec3& rgb, TextureChannel channel) {
+  switch (channel) {
+    case TextureChannel::R:
+      return rgb.x;
+    case TextureChannel::G:
+      return rgb.y;
+    case TextureChannel::B:
+      return rgb.z;
+    case TextureChannel::Luminance:
+      break;
+  }
+  // Rec. 709 / sRGB luminance of linear values (ITU-R BT.709); exactly the grey of a grey texel.
+  if (rgb.x == rgb.y && rgb.y == rgb.z) return rgb.x;
+  return 0.2126f * rgb.x + 0.7152f * rgb.y + 0.0722f * rgb.z;
+}
+
+FloatTexturePtr parseFloatTexture(const json::Value& v, const char* key,
+                                  const FloatTextureDefaults& defaults) {
+  if (v.find("texture") && v.find("checkerboard"))
+    throw v.keyError("checkerboard",
+                     "give either 'texture' (an image) or 'checkerboard', not both");
+  return v.find("texture") ? imageTexture(v, key, defaults) : checkerboard(v, key);
+}
+
+std::array<FloatTextureExtreme, 2> floatTextureExtremes(const json::Value& v,
+                                                        const FloatTexture& t) {
+  const std::string remapped = t.remap == FloatRemap::Sqrt     ? ", after its sqrt remap"
+                               : t.remap == FloatRemap::Square ? ", after its square remap"
+                                                               : "";
+  std::array<FloatTextureExtreme, 2> out;
+  out[0].value = t.minValue();
+  out[1].value = t.maxValue();
+  if (t.kind == FloatTexture::Kind::Checkerboard) {
+    const json::Value& squares = *v.find("checkerboard");
+    const bool aSmaller = t.a <= t.b;
+    out[0].at = &squares[aSmaller ? 0 : 1];
+    out[1].at = &squares[aSmaller ? 1 : 0];
+    out[0].note = " (the checkerboard's smaller square" + remapped + ")";
+    out[1].note = " (the checkerboard's larger square" + remapped + ")";
+    return out;
+  }
+  const ScalarImage& image = *t.image;
+  const json::Value& file = *v.find("texture");
+  auto texel = [&](size_t i, const char* which) {
+    const int x = static_cast<int>(i % static_cast<size_t>(image.width()));
+    const int y = static_cast<int>(i / static_cast<size_t>(image.width()));
+    // Rows count from the top in image viewers; row 0 here is the bottom (v = 0).
+    return std::string(" (the ") + which + " texel of '" + file.asString() + "', " +
+           formatNumber(image.texel(i)) + " at column " + std::to_string(x) + ", row " +
+           std::to_string(image.height() - 1 - y) + " from the top" + remapped + ")";
+  };
+  out[0].at = out[1].at = &file;
+  out[0].note = texel(image.minTexel(), "smallest");
+  out[1].note = texel(image.maxTexel(), "largest");
+  if (t.wrap == TextureWrap::Black && out[0].value == 0.0 && image.texel(image.minTexel()) > 0.0f)
+    out[0].note = " (the black border of '" + file.asString() + "')";
+  return out;
+}
+
+}  // namespace prisme

@@ -1,0 +1,53 @@
+#include "scene/texture_options.h"
+
+#include <cmath>
+
+namespace prisme {
+namespace {
+
+Vec2 pair(json::ObjectReader& r, const char* key, Vec2 fallback) {
+  const json::Value* v = r.optional(key);
+  if (!v) return fallback;
+  if (!v->isArray() || v->size() != 2)
+    throw v->error(std::string("expected ") + key + " as [u, v], found " +
+                   (v->isArray() ? "an array of " + std::to_string(v->size()) + " elements"
+                                 : std::string(json::describe(v->type()))));
+  Vec2 out;
+  for (int i = 0; i < 2; ++i) {
+    const json::Value& x = (*v)[static_cast<size_t>(i)];
+    if (!x.isNumber() || !(std::abs(x.asNumber()) <= 1e30))
+      throw x.error(std::string(key) + ": expected a finite number");
+    out[i] = static_cast<float>(x.asNumber());
+  }
+  return out;
+}
+
+}  // namespace
+
+TextureMapping textureMapping(json::ObjectReader& r) {
+  return {pair(r, "uv_scale", Vec2(1.0f)), pair(r, "uv_offset", Vec2(0.0f))};
+}
+
+TextureWrap textureWrap(json::ObjectReader& r) {
+  return textureChoice<TextureWrap, 3>(r, "wrap",
+                                       {{{"repeat", TextureWrap::Repeat},
+                                         {"clamp", TextureWrap::Clamp},
+                                         {"black", TextureWrap::Black}}},
+                                       TextureWrap::Repeat);
+}
+
+TextureFilter textureFilter(json::ObjectReader& r) {
+  return textureChoice<TextureFilter, 3>(r, "filter",
+                                         {{{"nearest", TextureFilter::Nearest},
+                                           {"bilinear", TextureFilter::Bilinear},
+                                           {"trilinear", TextureFilter::Trilinear}}},
+                                         TextureFilter::Bilinear);
+}
+
+TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback) {
+  return textureChoice<TextureEncoding, 2>(
+      r, "encoding", {{{"srgb", TextureEncoding::Srgb}, {"linear", TextureEncoding::Linear}}},
+      fallback);
+}
+
+}  // namespace prisme
