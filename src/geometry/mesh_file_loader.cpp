@@ -43,8 +43,30 @@ MeshFileMaterial readMaterial(const aiMaterial& a) {
   ai_real f;
   if (a.Get(AI_MATKEY_METALLIC_FACTOR, f) == aiReturn_SUCCESS) m.metallic = float(f);
   if (a.Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == aiReturn_SUCCESS) m.roughness = float(f);
+  auto first = [&](aiTextureType t) {
+    aiString s;
+    if (a.GetTextureCount(t) == 0 || a.GetTexture(t, 0, &s) != aiReturn_SUCCESS)
+      return std::string();
+    return std::string(s.C_Str());
+  };
+  // assimp's glTF 2.0 importer files the base colour texture under BASE_COLOR and DIFFUSE,
+  // metallicRoughnessTexture under UNKNOWN (AI_MATKEY_GLTF_PBRMETALLICROUGHNESS_...).
+  m.baseColorTexture = first(aiTextureType_BASE_COLOR);
+  if (m.baseColorTexture.empty()) m.baseColorTexture = first(aiTextureType_DIFFUSE);
+  m.metallicRoughnessTexture = first(aiTextureType_UNKNOWN);
+  if (m.metallicRoughnessTexture.empty())
+    m.metallicRoughnessTexture = first(aiTextureType_DIFFUSE_ROUGHNESS);
+  // Embedded images (assimp names them "*0", "*1", ...) are not read: they count as the
+  // textures that are not.
+  for (std::string* p : {&m.baseColorTexture, &m.metallicRoughnessTexture})
+    if (!p->empty() && (*p)[0] == '*') p->clear();
   for (int t = aiTextureType_DIFFUSE; t <= AI_TEXTURE_TYPE_MAX; ++t)
-    if (a.GetTextureCount(static_cast<aiTextureType>(t)) > 0) m.textured = true;
+    for (unsigned i = 0; i < a.GetTextureCount(static_cast<aiTextureType>(t)); ++i) {
+      aiString s;
+      if (a.GetTexture(static_cast<aiTextureType>(t), i, &s) != aiReturn_SUCCESS) continue;
+      const std::string path = s.C_Str();
+      if (path != m.baseColorTexture && path != m.metallicRoughnessTexture) m.textured = true;
+    }
   return m;
 }
 

@@ -11,12 +11,14 @@
 namespace prisme {
 
 // A glTF 2.0 metallic-roughness material as the file gives it (glTF 2.0 spec, section
-// 3.9.2): the factors only; textures are noted, not read.
+// 3.9.2): the factors, and the paths of the base colour and metallic-roughness textures as the
+// file gives them (relative to it; "" for none), which the scene loader reads.
 struct MeshFileMaterial {
   std::string name;
   Vec3 baseColor{1.0f};  // linear RGB, the spec's default
   float metallic = 1.0f, roughness = 1.0f;
-  bool textured = false;  // some texture multiplies one of the factors
+  std::string baseColorTexture, metallicRoughnessTexture;
+  bool textured = false;  // some other texture (normal, occlusion, emissive, ...), not read
 };
 
 struct MeshFile {

@@ -330,9 +330,22 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::string& mtlTex
     o.ns = m.shininess;
     o.ni = m.ior;
     o.illum = m.illum;
-    o.textured = !m.diffuse_texname.empty() || !m.specular_texname.empty() ||
-                 !m.specular_highlight_texname.empty() || !m.bump_texname.empty() ||
-                 !m.alpha_texname.empty();
+    auto map = [](const std::string& file, const tinyobj::texture_option_t& opt) {
+      ObjMaterial::Map result;
+      result.file = file;
+      result.scale = Vec2(static_cast<float>(opt.scale[0]), static_cast<float>(opt.scale[1]));
+      result.offset =
+          Vec2(static_cast<float>(opt.origin_offset[0]), static_cast<float>(opt.origin_offset[1]));
+      result.channel = opt.imfchan;
+      return result;
+    };
+    o.mapKd = map(m.diffuse_texname, m.diffuse_texopt);
+    o.mapNs = map(m.specular_highlight_texname, m.specular_highlight_texopt);
+    o.textured = !m.specular_texname.empty() || !m.bump_texname.empty() ||
+                 !m.alpha_texname.empty() || !m.roughness_texname.empty() ||
+                 !m.metallic_texname.empty() || !m.ambient_texname.empty() ||
+                 !m.normal_texname.empty() || !m.emissive_texname.empty() ||
+                 !m.displacement_texname.empty() || !m.reflection_texname.empty();
     out.materials.push_back(o);
   }
   return out;

@@ -26,7 +26,15 @@ struct ObjMaterial {
   Vec3 kd{0.0f}, ks{0.0f};     // Kd, Ks
   float ns = 0.0f, ni = 1.0f;  // Ns (specular exponent), Ni (index of refraction)
   int illum = 0;
-  bool textured = false;  // some map_* names a texture
+  // map_Kd and map_Ns as the file gives them (relative to the MTL; "" for none), with their
+  // -s and -o (u, v) and -imfchan options.
+  struct Map {
+    std::string file;
+    Vec2 scale{1.0f}, offset{0.0f};
+    char channel = 'l';
+  };
+  Map mapKd, mapNs;
+  bool textured = false;  // some other map_* (map_Ks, map_Pr, bump, ...) names a texture
 };
 
 struct ObjFile {

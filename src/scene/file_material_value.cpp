@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
+#include "scene/spectrum_value.h"
 #include "spectral/rgb_upsampling.h"
+#include "textures/image_file.h"
 
 namespace prisme {
 namespace {
@@ -32,6 +35,78 @@ CurvePtr reflectance(const Vec3& rgb, const std::string& what, const std::string
   return std::make_shared<RgbAlbedoCurve>(Vec3d(rgb));
 }
 
+// A texture a mesh file names, relative to the file (`where`): read, or an error naming the
+// material, the texture as the file writes it and where that resolved to.
+DecodedImage readFileTexture(const std::string& file, TextureEncoding encoding,
+                             const std::string& what, const std::string& name,
+                             const SourceLocation& where) {
+  const std::filesystem::path path = std::filesystem::path(where.file).parent_path() / file;
+  auto fail = [&](const std::string& why) {
+    return Error(where, "material '" + name + "': " + what + " '" + file + "' (resolved to " +
+                            displayPath(path) + "): " + why);
+  };
+  DecodedImage d;
+  try {
+    d = readTextureFile(path.string(), encoding);
+  } catch (const Error& e) {
+    throw fail(e.what());
+  }
+  if (d.nonFinite > 0)
+    throw fail(std::to_string(d.nonFinite) + " texels are not finite (NaN or Inf)");
+  return d;
+}
+
+// A colour texture times `factor` (in [0, 1]), and the curve that stands for it where one is
+// needed: its mean colour, as a scene's textured kd has.
+TexturePtr colourTexture(const std::string& file, TextureEncoding encoding, const Vec3& factor,
+                         TextureMapping mapping, const std::string& what, const std::string& name,
+                         const SourceLocation& where, CurvePtr& mean) {
+  DecodedImage d = readFileTexture(file, encoding, what, name, where);
+  for (Vec3& c : d.rgb) c *= factor;
+  auto t = std::make_shared<SpectrumTexture>();
+  t->kind = SpectrumTexture::Kind::Image;
+  t->mapping = mapping;
+  t->image = std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), false);
+  Vec3 m = t->image->meanRgb();
+  mean = m.x == m.y && m.y == m.z ? CurvePtr(std::make_shared<ConstantCurve>(m.x))
+                                  : CurvePtr(std::make_shared<RgbAlbedoCurve>(Vec3d(m)));
+  return t;
+}
+
+FloatTexturePtr scalarTexture(const std::string& file, int channel, float factor, FloatRemap remap,
+                              TextureMapping mapping, const std::string& what,
+                              const std::string& name, const SourceLocation& where) {
+  DecodedImage d = readFileTexture(file, TextureEncoding::Linear, what, name, where);
+  std::vector<float> values(d.rgb.size());
+  for (size_t i = 0; i < values.size(); ++i) {
+    const Vec3& c = d.rgb[i];
+    // Rec. 709 luminance for -imfchan l (MTL's default for scalar maps), else the channel.
+    values[i] =
+        factor *
+        (channel < 0
+             ? (c.x == c.y && c.y == c.z ? c.x : 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z)
+             : c[channel]);
+  }
+  auto t = std::make_shared<FloatTexture>();
+  t->kind = FloatTexture::Kind::Image;
+  t->mapping = mapping;
+  t->remap = remap;
+  t->image = std::make_shared<const ScalarImage>(d.width, d.height, std::move(values), false);
+  return t;
+}
+
+TextureMapping mapping(const ObjMaterial::Map& map) {
+  return {map.scale, map.offset};
+}
+
+// map_Kd times Kd (MTL specification); `kd` replaced by the texture's mean.
+TexturePtr mapKd(const ObjMaterial& m, const Vec3& kd, const std::string& name,
+                 const SourceLocation& where, CurvePtr& mean) {
+  if (m.mapKd.file.empty()) return nullptr;
+  return colourTexture(m.mapKd.file, TextureEncoding::Auto, kd, mapping(m.mapKd), "map_Kd", name,
+                       where, mean);
+}
+
 }  // namespace
 
 MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& name,
@@ -47,18 +122,45 @@ MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& n
     throw Error(where, "material '" + name + "': roughness " + num(m.roughness) +
                            " must lie in [0, 1] (glTF 2.0 roughnessFactor)");
   CurvePtr base = reflectance(m.baseColor, "baseColorFactor", name, where);
+  // The spec's base colour texture is sRGB-encoded and multiplies baseColorFactor.
+  TexturePtr baseTexture;
+  if (!m.baseColorTexture.empty())
+    baseTexture = colourTexture(m.baseColorTexture, TextureEncoding::Srgb, m.baseColor, {},
+                                "baseColorTexture", name, where, base);
   if (m.metallic < 0.5f) {
     d.type = MaterialType::Lambert;
     d.kd = base;
+    d.kdTexture = baseTexture;
+    if (!m.metallicRoughnessTexture.empty())
+      warnings.push_back("material '" + name + "': metallicRoughnessTexture '" +
+                         m.metallicRoughnessTexture +
+                         "' is not read: the lambert it maps to has no roughness");
   } else {
     d.type = MaterialType::CookTorrance;
     d.kd = std::make_shared<ConstantCurve>(0.0);
     d.ks = base;
+    d.ksTexture = baseTexture;
     d.distribution = MaterialDescription::Distribution::Ggx;
     d.fresnel = MaterialDescription::Fresnel::One;
     d.alphaX = d.alphaY = m.roughness * m.roughness;
+    if (!m.metallicRoughnessTexture.empty()) {
+      // Roughness is the texture's linear G channel times roughnessFactor, and α its square.
+      FloatTexturePtr t =
+          scalarTexture(m.metallicRoughnessTexture, 1, m.roughness, FloatRemap::Square, {},
+                        "metallicRoughnessTexture", name, where);
+      if (!(t->minValue() >= 0.0f && t->maxValue() <= 1.0f))
+        throw Error(where, "material '" + name + "': metallicRoughnessTexture '" +
+                               m.metallicRoughnessTexture +
+                               "' gives a roughness outside [0, 1] (glTF 2.0: its G channel)");
+      d.alphaXTexture = d.alphaYTexture = t;
+      d.alphaX = d.alphaY = t->maxValue();
+      warnings.push_back("material '" + name + "': the metallic (B) channel of '" +
+                         m.metallicRoughnessTexture +
+                         "' is not read; metallicFactor alone chooses the model");
+    }
   }
   d.ka = d.type == MaterialType::Lambert ? d.kd : d.ks;
+  d.kaTexture = baseTexture;
   return d;
 }
 
@@ -100,11 +202,40 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
     if (!(m.ns >= 0.0f && std::isfinite(m.ns)))
       throw Error(where, "material '" + name + "': Ns " + num(m.ns) + " must be >= 0");
     d.exponent = m.ns;
+    d.kdTexture = mapKd(m, kd, name, where, d.kd);
+    if (!m.mapNs.file.empty()) {
+      // A scalar map multiplies Ns (MTL specification, map_Ns).
+      const char c = m.mapNs.channel;
+      FloatTexturePtr t =
+          scalarTexture(m.mapNs.file,
+                        c == 'r'   ? 0
+                        : c == 'g' ? 1
+                        : c == 'b' ? 2
+                                   : -1,
+                        m.ns, FloatRemap::None, mapping(m.mapNs), "map_Ns", name, where);
+      if (!(t->minValue() >= 0.0f && std::isfinite(t->maxValue())))
+        throw Error(where, "material '" + name + "': map_Ns '" + m.mapNs.file +
+                               "' gives an exponent below 0 or not finite");
+      d.exponentTexture = t;
+      d.exponent = t->maxValue();
+    }
   } else {
     d.type = MaterialType::Lambert;
     d.kd = reflectance(m.kd, "Kd", name, where);
+    d.kdTexture = mapKd(m, m.kd, name, where, d.kd);
   }
-  if (d.kd) d.ka = d.kd;
+  const bool hasKd = d.type == MaterialType::Lambert || d.type == MaterialType::BlinnPhong;
+  if (!m.mapKd.file.empty() && !hasKd)
+    warnings.push_back("material '" + name + "': map_Kd '" + m.mapKd.file + "' is not read: the " +
+                       (d.type == MaterialType::Mirror ? "mirror" : "glass") +
+                       " it maps to has no diffuse colour");
+  if (!m.mapNs.file.empty() && d.type != MaterialType::BlinnPhong)
+    warnings.push_back("material '" + name + "': map_Ns '" + m.mapNs.file +
+                       "' is not read: the model it maps to has no exponent");
+  if (d.kd) {
+    d.ka = d.kd;
+    d.kaTexture = d.kdTexture;
+  }
   return d;
 }
 

@@ -20,8 +20,11 @@ namespace prisme {
 //  - metallic >= 0.5: cook_torrance with GGX α = roughness² (the spec's α), kd = 0,
 //    ks = baseColor and Fresnel "none": the spec's Schlick F0 = baseColor, without its rise
 //    to white at grazing angles.
+//  - baseColorTexture: the textured kd or ks (sRGB, times baseColorFactor);
+//    metallicRoughnessTexture: the metal's roughness (linear G times roughnessFactor, squared).
 // Metallic strictly between 0 and 1 is rounded (a warning in `warnings`). Throws a
-// prisme::Error at `where` when baseColor leaves [0, 1].
+// prisme::Error at `where` (the mesh file, whose directory texture paths are relative to)
+// when baseColor leaves [0, 1] or a texture is missing or unreadable.
 MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& name,
                                  const SourceLocation& where, std::vector<std::string>& warnings);
 
@@ -31,6 +34,8 @@ MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& n
 //  - otherwise with Ks > 0: blinn_phong kd = Kd, ks = Ks, n = Ns (illum 2 is the
 //    spec's (N.H)^Ns highlight); kd + ks scaled down to 1 where they exceed it (a warning).
 //  - otherwise: lambert, kd = Kd.
+// map_Kd multiplies Kd as a textured kd (lambert, blinn_phong), map_Ns multiplies Ns as the
+// blinn_phong exponent; on the other models they are warnings.
 MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
                                 const SourceLocation& where, std::vector<std::string>& warnings);
 

@@ -388,7 +388,7 @@ float roughnessValue(const json::Value& v, FloatTexturePtr& texture) {
     return texture->maxValue();
   }
   if (!v.isNumber())
-    throw v.error("expected a number or a scalar texture for roughness, found " +
+    throw v.error("expected a number for roughness, found " +
                   std::string(json::describe(v.type())));
   double a = v.asNumber();
   checkRoughness(a, v, "");

@@ -21,8 +21,9 @@ std::string lower(std::string s) {
 void warnTexturesOnce(bool textured, const std::string& file, std::vector<std::string>& warnings) {
   if (textured)
     warnings.push_back(file +
-                       ": the file's textures are not read (the scene format has none); its "
-                       "materials use their constant factors only");
+                       ": some of the file's textures are not read (prisme reads glTF's "
+                       "baseColorTexture and metallicRoughnessTexture, MTL's map_Kd and map_Ns); "
+                       "for the others the materials use their constant factors");
 }
 
 FileMeshShape meshFile(const std::string& path, const std::string& file, bool wantMaterials,

@@ -6,11 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include "../textures/texture_files.h"
 #include "core/error.h"
 #include "integrators/render.h"
 #include "scene/scene_loader.h"
@@ -220,30 +223,129 @@ TEST(MeshShapeValue, TheScenesMaterialOverridesTheGltfMaterials) {
   EXPECT_EQ(s.shapes[0].mesh.triangleCount(), 24u);
 }
 
-TEST(MeshShapeValue, GltfTexturesAreWarnedAboutOncePerFile) {
-  fs::path dir = tempDir();
+// blocks.gltf with a base colour texture on both materials, a metallic-roughness texture on
+// the gold one and a normal texture (not read) on the blue one.
+std::string texturedBlocks() {
   std::string gltf;
   {
     std::ifstream in(std::string(PRISME_SOURCE_DIR) + "/scenes/meshes/blocks.gltf");
     gltf.assign(std::istreambuf_iterator<char>(in), {});
   }
-  // Both materials take a base colour texture.
   for (const char* name : {"\"gold\"", "\"blue\""}) {
     size_t at = gltf.find("\"name\": " + std::string(name));
-    ASSERT_NE(at, std::string::npos);
     size_t pbr = gltf.find("\"pbrMetallicRoughness\": {", at) + 25;
-    gltf.insert(pbr, "\"baseColorTexture\": {\"index\": 0},");
+    gltf.insert(pbr, std::string("\"baseColorTexture\": {\"index\": 0},") +
+                         (name[1] == 'g' ? "\"metallicRoughnessTexture\": {\"index\": 1}," : ""));
+    if (name[1] == 'b')
+      gltf.insert(gltf.find("\"pbrMetallicRoughness\"", at), "\"normalTexture\": {\"index\": 2}, ");
   }
   size_t end = gltf.rfind('}');
-  gltf.insert(end, R"(, "textures": [{"source": 0}], "images": [{"uri": "wood.png"}])");
-  write(dir / "textured.gltf", gltf);
+  gltf.insert(end, R"(, "textures": [{"source": 0}, {"source": 1}, {"source": 2}],
+    "images": [{"uri": "tex/wood.png"}, {"uri": "tex/mr.png"}, {"uri": "tex/normal.png"}])");
+  return gltf;
+}
+
+TEST(MeshShapeValue, GltfBaseColourAndRoughnessTexturesAreReadAndOthersWarnedAboutOnce) {
+  fs::path dir = tempDir();
+  fs::create_directories(dir / "tex");
+  write(dir / "textured.gltf", texturedBlocks());
+  // sRGB 8-bit: 255 decodes to 1 and 0 to 0; the factor multiplies the texel.
+  testing::writeImage(dir / "tex/wood.png", 2, 1, 3, {255, 255, 255, 0, 0, 0},
+                      OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "tex/mr.png", 1, 1, 3, {0, 128, 255}, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "tex/normal.png", 1, 1, 3, {128, 128, 255}, OIIO::TypeDesc::UINT8);
   SceneDescription s = parseScene(
       R"({"camera": {"position": [0, 0, -5]}, "shapes": [{"type": "mesh", "file": "textured.gltf"}]})",
       (dir / "s.json").string());
-  ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("textured.gltf: the file's textures are not read"),
-            std::string::npos)
-      << s.warnings[0];
+  const MaterialDescription *gold = nullptr, *blue = nullptr;
+  for (const MaterialDescription& m : s.materials) {
+    if (m.name == "textured.gltf:gold") gold = &m;
+    if (m.name == "textured.gltf:blue") blue = &m;
+  }
+  ASSERT_TRUE(gold && blue);
+  ASSERT_TRUE(gold->ksTexture);
+  ASSERT_TRUE(blue->kdTexture);
+  EXPECT_EQ(blue->kdTexture->image->width(), 2);
+  // Texel 0 is white: kd there is baseColorFactor (blue's z is 0.7); texel 1 is black.
+  EXPECT_NEAR(blue->kdTexture->image->level(0).rgb[0].z, 0.7f, 1e-6f);
+  EXPECT_EQ(blue->kdTexture->image->level(0).rgb[1].z, 0.0f);
+  // Roughness = roughnessFactor 0.4 x the linear G 128/255, and alpha its square.
+  ASSERT_TRUE(gold->alphaXTexture);
+  EXPECT_EQ(gold->alphaYTexture, gold->alphaXTexture);
+  EXPECT_NEAR(gold->alphaXTexture->eval(Vec2(0.5f)), std::pow(0.4f * 128.0f / 255.0f, 2.0f), 1e-6f);
+  std::string all;
+  for (const std::string& w : s.warnings) all += w + "\n";
+  ASSERT_EQ(s.warnings.size(), 2u) << all;
+  EXPECT_NE(all.find("the metallic (B) channel of 'tex/mr.png' is not read"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("textured.gltf: some of the file's textures are not read"), std::string::npos)
+      << all;
+}
+
+TEST(MeshShapeValue, AMissingGltfTextureIsAnErrorNamingTheMeshFileAndTheTexture) {
+  fs::path dir = tempDir();
+  fs::remove_all(dir / "tex");
+  write(dir / "textured.gltf", texturedBlocks());
+  std::string m = errorOf(
+      R"({"camera": {"position": [0, 0, -5]}, "shapes": [{"type": "mesh", "file": "textured.gltf"}]})",
+      (dir / "s.json").string());
+  EXPECT_NE(m.find("textured.gltf: error: material 'textured.gltf:"), std::string::npos) << m;
+  EXPECT_NE(m.find("baseColorTexture 'tex/wood.png'"), std::string::npos) << m;
+  EXPECT_NE(m.find("does not exist"), std::string::npos) << m;
+  EXPECT_NE(m.find("referenced from"), std::string::npos) << m;
+}
+
+TEST(MeshShapeValue, MtlMapKdRendersEachTexelTimesKdAndMapNsScalesNs) {
+  fs::path dir = tempDir();
+  // uv (0, 0) at (1, -1, 0): from the camera on -z that corner is the image's bottom left.
+  write(dir / "quad.obj",
+        "mtllib quad.mtl\nv 1 -1 0\nv -1 -1 0\nv -1 1 0\nv 1 1 0\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl clay\nf 1/1 2/2 3/3 4/4\n"
+        "usemtl shiny\nf 1/1 2/2 3/3\n");
+  write(dir / "quad.mtl",
+        "newmtl clay\nKd 0.5 0.5 0.5\nmap_Kd g.exr\nillum 1\n"
+        "newmtl shiny\nKd 0.2 0.2 0.2\nKs 0.3 0.3 0.3\nNs 50\nmap_Ns g.exr\nillum 2\n");
+  // Greys, top row first, in 2 x 2 blocks so that bilinear filtering (MTL has no other) is
+  // exact around each quadrant's centre: top left 0.6, top right 0.8, bottom left 0.2,
+  // bottom right 0.4.
+  const std::vector<float> top = {0.6f, 0.6f, 0.8f, 0.8f}, bottom = {0.2f, 0.2f, 0.4f, 0.4f};
+  std::vector<float> texels;
+  for (const auto* row : {&top, &top, &bottom, &bottom})
+    texels.insert(texels.end(), row->begin(), row->end());
+  testing::writeImage(dir / "g.exr", 4, 4, 1, texels, OIIO::TypeDesc::FLOAT);
+  const std::string text = R"({
+    "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [64, 64]},
+    "render": {"spp": 64, "max_depth": 4, "seed": 7},
+    "shapes": [{"type": "obj", "file": "quad.obj"}],
+    "lights": [{"type": "environment", "radiance": 1}]})";
+  SceneDescription s = parseScene(text, (dir / "s.json").string());
+  const MaterialDescription* shiny = nullptr;
+  for (const MaterialDescription& m : s.materials)
+    if (m.name == "quad.obj:shiny") shiny = &m;
+  ASSERT_TRUE(shiny && shiny->exponentTexture);
+  EXPECT_NEAR(shiny->exponentTexture->eval(Vec2(0.75f, 0.25f)), 50.0f * 0.4f, 1e-4f);
+  EXPECT_NEAR(shiny->exponentTexture->eval(Vec2(0.25f, 0.75f)), 50.0f * 0.6f, 1e-4f);
+  EXPECT_TRUE(s.warnings.empty());
+  // Render the clay quad alone: each quadrant has radiance kd Le = 0.5 x texel.
+  s.shapes.erase(std::remove_if(s.shapes.begin(), s.shapes.end(),
+                                [&](const ShapeDescription& sh) {
+                                  return s.materials[sh.material].name != "quad.obj:clay";
+                                }),
+                 s.shapes.end());
+  ASSERT_EQ(s.shapes.size(), 1u);
+  RenderResult r = render(s, RenderOptions{});
+  struct Region {
+    int cx, cy;
+    double kd;
+  };
+  for (const Region& region :
+       {Region{21, 43, 0.1}, Region{43, 43, 0.2}, Region{21, 21, 0.3}, Region{43, 21, 0.4}}) {
+    double sum = 0.0;
+    int n = 0;
+    for (int y = region.cy - 3; y <= region.cy + 3; ++y)
+      for (int x = region.cx - 3; x <= region.cx + 3; ++x) sum += r.film.xyz(x, y).y, ++n;
+    EXPECT_NEAR(sum / n, region.kd, 0.02) << region.cx << ", " << region.cy;
+  }
 }
 
 TEST(MeshShapeValue, AnMtlLambertRendersLikeTheSameLambertWrittenInTheScene) {
