@@ -72,26 +72,44 @@ std::optional<JsonOut> Converter::textured(const ParamList& params, const std::s
 
 std::optional<JsonOut> Converter::material(const std::string& type, const ParamList& params,
                                            const Loc& at, const std::string& what) {
-  auto roughnessOf = [&](const char* key, double fallback) {
+  // A roughness is a number or a float texture; a texture becomes prisme's scalar texture
+  // with "remap": "sqrt" under remaproughness, which takes the square root after filtering,
+  // where pbrt-v4 applies RoughnessToAlpha to the filtered value.
+  const bool remap = params.getBool("remaproughness", true);
+  auto roughnessOf = [&](const char* key, const JsonOut& fallback) -> JsonOut {
     const Param* p = params.find(key);
-    if (p && p->type == "texture") {
+    if (!p) return fallback;
+    if (p->type != "texture") {
+      double r = params.getFloat(key, 0.0);
+      if (r < 0.0) throw at.error(what + ": roughness must be >= 0");
+      return remap ? std::sqrt(r) : r;
+    }
+    std::optional<JsonOut> t = textured(params, key, what, true);
+    if (!t) {
       unsupported(p->loc, what + "/" + key,
-                  "a textured roughness is not supported (alpha = sqrt(roughness) has no "
-                  "texture form in prisme); " +
-                      std::to_string(fallback) + " used");
+                  what + ": its " + key + " texture was skipped; " + fallback.compact() + " used");
       return fallback;
     }
-    return params.getFloat(key, fallback);
+    if (t->isNumber()) {
+      if (t->number() < 0.0) throw at.error(what + ": roughness must be >= 0");
+      return remap ? std::sqrt(t->number()) : t->number();
+    }
+    if (remap) t->set("remap", "sqrt");
+    return *t;
   };
+  // The (u, v) alphas, each a number or a texture object.
   auto alphas = [&](double fallback) {
-    double r = roughnessOf("roughness", fallback);
-    double u = roughnessOf("uroughness", r), v = roughnessOf("vroughness", r);
-    bool remap = params.getBool("remaproughness", true);
-    if (u < 0.0 || v < 0.0) throw at.error(what + ": roughness must be >= 0");
-    return remap ? std::make_pair(std::sqrt(u), std::sqrt(v)) : std::make_pair(u, v);
+    JsonOut r = roughnessOf("roughness", remap ? std::sqrt(fallback) : fallback);
+    return std::make_pair(roughnessOf("uroughness", r), roughnessOf("vroughness", r));
   };
-  auto roughnessJson = [](std::pair<double, double> a) {
-    return a.first == a.second ? JsonOut(a.first) : JsonOut::numbers({a.first, a.second});
+  // pbrt-v4's EffectivelySmooth, known at import only for constants: a texture counts as rough.
+  auto smooth = [](const std::pair<JsonOut, JsonOut>& a) {
+    return a.first.isNumber() && a.second.isNumber() &&
+           std::max(a.first.number(), a.second.number()) < kSmoothAlpha;
+  };
+  auto roughnessJson = [](const std::pair<JsonOut, JsonOut>& a) {
+    if (a.first.compact() == a.second.compact()) return a.first;
+    return JsonOut(JsonOut::Array{a.first, a.second});
   };
 
   JsonOut m;
@@ -105,9 +123,8 @@ std::optional<JsonOut> Converter::material(const std::string& type, const ParamL
   } else if (type == "conductor") {
     const Param* eta = params.find("eta");
     const Param* k = params.find("k");
-    std::pair<double, double> a = alphas(0.0);
-    bool smooth = std::max(a.first, a.second) < kSmoothAlpha;
-    if (smooth) {
+    std::pair<JsonOut, JsonOut> a = alphas(0.0);
+    if (smooth(a)) {
       m.set("type", "conductor");
     } else {
       m.set("type", "cook_torrance");
@@ -150,8 +167,8 @@ std::optional<JsonOut> Converter::material(const std::string& type, const ParamL
     } else if (eta) {
       if (std::optional<JsonOut> e = spectrum(*eta, what)) m.set("eta", *e);
     }
-    std::pair<double, double> a = alphas(0.0);
-    if (std::max(a.first, a.second) >= kSmoothAlpha) {
+    std::pair<JsonOut, JsonOut> a = alphas(0.0);
+    if (!smooth(a)) {
       m.set("roughness", roughnessJson(a));
       m.set("distribution", "ggx");
     }
@@ -181,9 +198,9 @@ std::optional<JsonOut> Converter::material(const std::string& type, const ParamL
     m.set("fresnel", "dielectric");
     m.set("eta", params.getFloat("eta", 1.5));
     m.set("distribution", "ggx");
-    std::pair<double, double> a = alphas(0.0);
-    a.first = std::max(a.first, kMinCoatAlpha);
-    a.second = std::max(a.second, kMinCoatAlpha);
+    std::pair<JsonOut, JsonOut> a = alphas(0.0);
+    for (JsonOut* x : {&a.first, &a.second})
+      if (x->isNumber()) *x = std::max(x->number(), kMinCoatAlpha);
     m.set("roughness", roughnessJson(a));
     // Thickness and the coat's medium only shape what the approximation leaves out.
     params.find("thickness");

@@ -1,5 +1,7 @@
 // Texture: imagemap, checkerboard, scale and constant in the texture syntax the scene loader
 // shares with prisme's own scenes (a texture object where a reflectance goes).
+#include <cctype>
+
 #include "scene/pbrt/pbrt_converter.h"
 
 namespace prisme::pbrt {
@@ -43,7 +45,16 @@ void Converter::texture(const std::string& name, const std::string& kind, const 
     else
       unsupported(params.find("filter")->loc, what + "/filter",
                   what + ": filter \"" + filter + "\" is unknown; bilinear used");
-    if (const Param* e = params.find("encoding")) {
+    // pbrt-v4 decodes a .png as sRGB unless told otherwise, float textures too; prisme's
+    // scalar textures are linear by default, so the importer says so.
+    const Param* e = params.find("encoding");
+    if (isFloat && !e) {
+      std::string lower = file;
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (lower.size() >= 4 && lower.compare(lower.size() - 4, 4, ".png") == 0)
+        t.set("encoding", "srgb");
+    }
+    if (e) {
       std::string enc = params.getString("encoding", "");
       if (enc == "sRGB")
         t.set("encoding", "srgb");
@@ -56,7 +67,8 @@ void Converter::texture(const std::string& name, const std::string& kind, const 
     if (params.getBool("invert", false))
       unsupported(params.find("invert")->loc, what + "/invert",
                   what + ": invert is not supported; skipped");
-    if (isFloat) t.set("channel", 0);
+    // pbrt-v4's float image textures read the first channel (MIPMap::Texel<Float>).
+    if (isFloat) t.set("channel", "r");
     result = t;
   } else if (cls == "checkerboard") {
     if (params.getInt("dimension", 2) != 2)
