@@ -36,7 +36,10 @@ std::optional<double> siPrefix(std::string_view prefix) {
 
 }  // namespace
 
-std::string emissiveChannelName(double nm) {
+namespace {
+
+// "<nm with six decimals, comma as the decimal point>nm".
+std::string wavelengthSuffix(double nm) {
   // to_chars, unlike printf, ignores the C locale, whose decimal point could be a comma
   // already (or something else entirely).
   std::array<char, 64> buffer{};
@@ -46,7 +49,17 @@ std::string emissiveChannelName(double nm) {
   for (char& c : value) {
     if (c == '.') c = ',';
   }
-  return "S0." + value + "nm";
+  return value + "nm";
+}
+
+}  // namespace
+
+std::string emissiveChannelName(double nm) {
+  return "S0." + wavelengthSuffix(nm);
+}
+
+std::string reflectiveChannelName(double nm) {
+  return "T." + wavelengthSuffix(nm);
 }
 
 std::optional<double> parseSpectralChannel(std::string_view name) {

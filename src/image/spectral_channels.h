@@ -14,6 +14,9 @@ struct ExrImage;
 // "S0.<nm with six decimals>nm", e.g. 550 -> "S0.550,000000nm", 432.5 -> "S0.432,500000nm".
 std::string emissiveChannelName(double nm);
 
+// "T.<nm with six decimals>nm": the reflective channel of the layout, e.g. "T.550,000000nm".
+std::string reflectiveChannelName(double nm);
+
 // The wavelength in nm of an S0..S3 or T channel, or nullopt when name is not a spectral
 // channel ("R", "S0.abc", "S4.550nm", ...). Besides "nm", any SI-prefixed metre or hertz
 // unit the layout allows is accepted and converted ("0,55um", "545THz").

@@ -90,8 +90,9 @@ CurvePtr spectrum(const json::Value& v, SpectrumRole role, const char* key) {
 // upper bound. maxValue() is exact for tables and constants and a tight bound for the RGB
 // curves, so it is what the message quotes.
 // A textured parameter (`texture` given) sets *texture and returns the curve that stands for
-// it where one curve is needed: an image's mean colour, a checkerboard's spectral square if
-// it has one (so that the scene counts as spectral), else its first.
+// it where one curve is needed: an image's mean colour (a spectral image's mean spectrum), a
+// checkerboard's spectral square if it has one (so that the scene counts as spectral), else
+// its first.
 CurvePtr reflectance(json::ObjectReader& r, const char* key, bool required, double fallback = -1.0,
                      TexturePtr* texture = nullptr) {
   const json::Value* v = required ? &r.required(key) : r.optional(key);
@@ -99,6 +100,7 @@ CurvePtr reflectance(json::ObjectReader& r, const char* key, bool required, doub
   if (texture && isTextureValue(*v)) {
     *texture = parseTexture(*v, key);
     const SpectrumTexture& t = **texture;
+    if (t.kind == SpectrumTexture::Kind::SpectralImage) return t.spectral->meanCurve();
     if (t.kind == SpectrumTexture::Kind::Image) {
       Vec3 mean = t.image->meanRgb();
       if (mean.x == mean.y && mean.y == mean.z) return constant(mean.x);

@@ -8,6 +8,7 @@
 
 #include "core/suggest.h"
 #include "scene/json_reader.h"
+#include "scene/spectral_texture_value.h"
 #include "scene/spectrum_value.h"
 #include "textures/image_file.h"
 
@@ -131,7 +132,13 @@ TexturePtr imageTexture(const json::Value& v, const char* key) {
       r, "encoding", {{{"srgb", TextureEncoding::Srgb}, {"linear", TextureEncoding::Linear}}},
       TextureEncoding::Auto);
   r.finish();
-  t->image = loadImage(file, key, encoding, s, t->filter == TextureFilter::Trilinear);
+  const bool pyramid = t->filter == TextureFilter::Trilinear;
+  if (isSpectralTextureFile(resolveScenePath(file, file.asString()).string())) {
+    t->kind = SpectrumTexture::Kind::SpectralImage;
+    t->spectral = loadSpectralTexture(v, file, key, pyramid);
+    return t;
+  }
+  t->image = loadImage(file, key, encoding, s, pyramid);
   return t;
 }
 

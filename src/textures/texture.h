@@ -1,7 +1,7 @@
 #pragma once
 // A textured reflectance as the scene describes it, independent of the representation:
-// an image (TextureImage) or a procedural checkerboard of two spectra, each behind a (u, v)
-// mapping. TextureParam binds one to a representation.
+// an RGB image (TextureImage), a spectral one (SpectralImage) or a procedural checkerboard of two
+// spectra, each behind a (u, v) mapping. TextureParam binds one to a representation.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "core/math.h"
 #include "spectral/spectral_curve.h"
+#include "textures/spectral_image.h"
 #include "textures/texture_image.h"
 
 namespace prisme {
@@ -20,11 +21,14 @@ struct TextureMapping {
 };
 
 struct SpectrumTexture {
-  enum class Kind { Image, Checkerboard };
+  enum class Kind { Image, Checkerboard, SpectralImage };
   Kind kind = Kind::Image;
   TextureMapping mapping;
   // Image: texels already multiplied by "scale" and clamped to [0, 1].
   std::shared_ptr<const TextureImage> image;
+  // SpectralImage: samples already multiplied by "scale", each in [0, 1] (the reader refuses
+  // others). `wrap` and `filter` apply to it as to an image.
+  std::shared_ptr<const SpectralImage> spectral;
   TextureWrap wrap = TextureWrap::Repeat;
   TextureFilter filter = TextureFilter::Bilinear;
   // Checkerboard (pbrt-v4's): `a` where floor(s) + floor(t) is even, `b` where it is odd.
@@ -33,13 +37,18 @@ struct SpectrumTexture {
   // The largest reflectance at any (u, v) and wavelength.
   double maxReflectance() const {
     if (kind == Kind::Image) return image->maxReflectance();
+    if (kind == Kind::SpectralImage) return spectral->maxReflectance();
     return std::max(a->maxValue(), b->maxValue());
   }
   // The largest reflectance at any (u, v) per wavelength, what bounds kd + ks: a checkerboard's
-  // exactly (the larger square at each 1 nm), an image's at TextureImage::kEnvelopeStepNm.
+  // exactly (the larger square at each 1 nm), an image's at TextureImage::kEnvelopeStepNm, a
+  // spectral image's exactly (the largest sample at each of its wavelengths).
   CurvePtr upperEnvelope() const {
     std::vector<double> nm, value;
-    if (kind == Kind::Image) {
+    if (kind == Kind::SpectralImage) {
+      nm = spectral->wavelengths();
+      value = spectral->envelope();
+    } else if (kind == Kind::Image) {
       nm = image->envelopeNm();
       value = image->envelope();
     } else {

@@ -9,10 +9,12 @@
 // texture gives the values of the constant colour, and it costs 4 sigmoid evaluations per
 // tap and channel instead of a projection stored per texel and channel (full:5 would need
 // 96 floats a texel). rgb uses the texel's RGB as it is, as it does for an RGB constant.
+// Spectral images: SpectralTexelParam, each representation's project() of the texel's curve.
 #include <type_traits>
 
 #include "spectral/rgb_representation.h"
 #include "spectral/spectrum_param.h"
+#include "textures/spectral_texel_param.h"
 #include "textures/texture.h"
 
 namespace prisme {
@@ -28,6 +30,8 @@ class TextureParam {
       a_ = SpectrumParam<R>(repr, texture_->a, CurveRole::Reflectance);
       b_ = SpectrumParam<R>(repr, texture_->b, CurveRole::Reflectance);
     }
+    if (texture_ && texture_->kind == SpectrumTexture::Kind::SpectralImage)
+      spectral_ = SpectralTexelParam<R>(repr, *texture_->spectral);
   }
 
   bool valid() const { return texture_ != nullptr; }
@@ -37,6 +41,8 @@ class TextureParam {
     Vec2 st = t.mapping(uv);
     if (t.kind == SpectrumTexture::Kind::Checkerboard)
       return checkerSquare(st) == 0 ? Spectrum(a_(repr, wl)) : Spectrum(b_(repr, wl));
+    if (t.kind == SpectrumTexture::Kind::SpectralImage)
+      return spectral_(*t.spectral, t.spectral->lookup(st, t.wrap, t.filter), wl);
     const TextureImage& image = *t.image;
     TexelTaps taps = image.lookup(st, t.wrap, t.filter);
     Spectrum out(0.0f);
@@ -59,6 +65,7 @@ class TextureParam {
  private:
   TexturePtr texture_;
   SpectrumParam<R> a_, b_;
+  SpectralTexelParam<R> spectral_;
 };
 
 }  // namespace prisme
