@@ -190,6 +190,11 @@ add_executable(prisme_make_texture EXCLUDE_FROM_ALL src/tools/make_texture.cpp)
 target_compile_options(prisme_make_texture PRIVATE ${PRISME_WARNINGS})
 target_link_libraries(prisme_make_texture PRIVATE prisme_lib)
 
+# Writes the spectral texture of scenes/textures/ (run by hand).
+add_executable(prisme_make_spectral_texture EXCLUDE_FROM_ALL src/tools/make_spectral_texture.cpp)
+target_compile_options(prisme_make_spectral_texture PRIVATE ${PRISME_WARNINGS})
+target_link_libraries(prisme_make_spectral_texture PRIVATE prisme_lib)
+
 if(PRISME_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -82,6 +82,7 @@ constexpr Row kScenes[] = {
     {"shading/mach_bands.json", "none", "local", "rgb"},
     {"shading/quad_diagonal.json", "none", "local", "rgb"},
     {"textures/checker_and_image.json", "shadows, indirect, spectral", "path", "full:5"},
+    {"textures/spectral_patches.json", "shadows, indirect, spectral", "path", "full:5"},
     {"tests/bad_obj_index.json", nullptr, nullptr, nullptr},
     {"tests/missing_obj.json", nullptr, nullptr, nullptr},
     {"tests/obj_mesh.json", "shadows, indirect", "path", "rgb"},
