@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scene/json_reader.h"
+#include "scene/spectral_texture_value.h"
 #include "scene/spectrum_value.h"
 #include "scene/texture_options.h"
 #include "textures/image_file.h"
@@ -82,7 +83,13 @@ TexturePtr imageTexture(const json::Value& v, const char* key) {
   t->filter = textureFilter(r);
   TextureEncoding encoding = textureEncoding(r, TextureEncoding::Auto);
   r.finish();
-  t->image = loadImage(file, key, encoding, s, t->filter == TextureFilter::Trilinear);
+  const bool pyramid = t->filter == TextureFilter::Trilinear;
+  if (isSpectralTextureFile(resolveScenePath(file, file.asString()).string())) {
+    t->kind = SpectrumTexture::Kind::SpectralImage;
+    t->spectral = loadSpectralTexture(v, file, key, pyramid);
+    return t;
+  }
+  t->image = loadImage(file, key, encoding, s, pyramid);
   return t;
 }
 
