@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "spectral/spectral_curve.h"
-#include "textures/texel_lookup.h"
+#include "textures/texel_taps.h"
 
 namespace prisme {
 
@@ -60,7 +60,9 @@ class SpectralImage {
   size_t bytes() const;
 
   TexelTaps lookup(Vec2 uv, TextureWrap wrap, TextureFilter filter, float footprint = 0.0f) const {
-    return lookupTaps(sizes_, uv, wrap, filter, footprint);
+    return lookupTaps(
+        static_cast<int>(sizes_.size()), [&](int i) { return sizes_[static_cast<size_t>(i)]; }, uv,
+        wrap, filter, footprint);
   }
 
  private:

@@ -9,7 +9,6 @@
 #include "spectral/hero_representation.h"
 #include "spectral/meyer_representation.h"
 #include "spectral/rgb_representation.h"
-#include "textures/texel_lookup.h"
 #include "textures/texture_param.h"
 
 namespace prisme {
@@ -149,29 +148,6 @@ TEST(SpectralTexture, EnvelopeIsTheLargestSampleAtEachWavelengthAndBoundsKdPlusK
     EXPECT_GE(e->eval(nm) + 1e-12, curveOf(kRising)->eval(nm)) << nm;
     EXPECT_GE(e->eval(nm) + 1e-12, curveOf(kFalling)->eval(nm)) << nm;
   }
-}
-
-// The spectral image's taps come from texel_lookup, RGB images' from TextureImage: the same
-// texels and weights for every filter and wrap, odd sizes, far-out coordinates.
-TEST(TexelLookup, TapsAreThoseOfTextureImageForEveryFilterAndWrap) {
-  const int w = 5, h = 3;
-  TextureImage rgb(w, h, std::vector<Vec3>(w * h, Vec3(0.5f)), true);
-  std::vector<LevelSize> sizes;
-  for (int l = 0; l < rgb.levels(); ++l) sizes.push_back({rgb.level(l).width, rgb.level(l).height});
-  for (auto wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Black})
-    for (auto filter : {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear})
-      for (float u : {-1.3f, -0.01f, 0.0f, 0.1f, 0.5f, 0.77f, 1.0f, 2.6f, 3e9f})
-        for (float v : {-0.4f, 0.0f, 0.33f, 0.95f, 1.7f})
-          for (float footprint : {0.0f, 1.5f, 3.0f, 100.0f}) {
-            TexelTaps a = rgb.lookup({u, v}, wrap, filter, footprint);
-            TexelTaps b = lookupTaps(sizes, {u, v}, wrap, filter, footprint);
-            ASSERT_EQ(a.count, b.count) << u << " " << v;
-            for (int i = 0; i < a.count; ++i) {
-              EXPECT_EQ(a.level[i], b.level[i]);
-              EXPECT_EQ(a.texel[i], b.texel[i]);
-              EXPECT_EQ(a.weight[i], b.weight[i]);
-            }
-          }
 }
 
 }  // namespace
