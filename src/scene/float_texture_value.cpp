@@ -60,7 +60,7 @@ std::shared_ptr<const ScalarImage> loadScalarImage(const json::Value& file, cons
 }
 
 FloatRemap remap(json::ObjectReader& r) {
-  return textureChoice<FloatRemap, 3>(
+  return namedChoice<FloatRemap, 3>(
       r, "remap",
       {{{"none", FloatRemap::None}, {"sqrt", FloatRemap::Sqrt}, {"square", FloatRemap::Square}}},
       FloatRemap::None);
@@ -86,7 +86,7 @@ FloatTexturePtr imageTexture(const json::Value& v, const char* key,
   t->filter = textureFilter(r);
   TextureEncoding encoding = textureEncoding(r, defaults.encoding);
   TextureChannel channel =
-      textureChoice<TextureChannel, 4>(r, "channel",
+      namedChoice<TextureChannel, 4>(r, "channel",
                                        {{{"luminance", TextureChannel::Luminance},
                                          {"r", TextureChannel::R},
                                          {"g", TextureChannel::G},

@@ -29,7 +29,7 @@ TextureMapping textureMapping(json::ObjectReader& r) {
 }
 
 TextureWrap textureWrap(json::ObjectReader& r) {
-  return textureChoice<TextureWrap, 3>(r, "wrap",
+  return namedChoice<TextureWrap, 3>(r, "wrap",
                                        {{{"repeat", TextureWrap::Repeat},
                                          {"clamp", TextureWrap::Clamp},
                                          {"black", TextureWrap::Black}}},
@@ -37,7 +37,7 @@ TextureWrap textureWrap(json::ObjectReader& r) {
 }
 
 TextureFilter textureFilter(json::ObjectReader& r) {
-  return textureChoice<TextureFilter, 3>(r, "filter",
+  return namedChoice<TextureFilter, 3>(r, "filter",
                                          {{{"nearest", TextureFilter::Nearest},
                                            {"bilinear", TextureFilter::Bilinear},
                                            {"trilinear", TextureFilter::Trilinear}}},
@@ -45,7 +45,7 @@ TextureFilter textureFilter(json::ObjectReader& r) {
 }
 
 TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback) {
-  return textureChoice<TextureEncoding, 2>(
+  return namedChoice<TextureEncoding, 2>(
       r, "encoding", {{{"srgb", TextureEncoding::Srgb}, {"linear", TextureEncoding::Linear}}},
       fallback);
 }
