@@ -7,7 +7,11 @@
 # directory, removed).
 #
 #   bash benchmarks/sampler_convergence.sh [--reference-spp N] [--out DIR] [--scene FILE]
+#                                          [--white-point WP]
 #
+# The Lab white's chromaticity is the scene's illuminant unless --white-point names another
+# (d65: the white under which the independent sampler's figures in README's performance
+# targets are reproduced); its luminance is the reference's 99th-percentile Y either way.
 # The reference (full:1, 4096 spp by default) takes most of the time: about 15 minutes on
 # 2 cores; compare caches it in OUT/.cache, so a second run with the same OUT is quick.
 set -euo pipefail
@@ -16,12 +20,14 @@ prisme="${PRISME:-$root/build/prisme}"
 ref_spp=4096
 out=""
 scene="$root/scenes/cornell_box.json"
+white_point=scene
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --reference-spp) ref_spp="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --scene) scene="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --white-point) white_point="$2"; shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "sampler_convergence.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -35,7 +41,8 @@ sed -E 's/"max_depth": *[0-9]+/"max_depth": 5/' "$scene" > "$work/${name}_depth5
 grep -q '"max_depth": 5' "$work/${name}_depth5.json" ||
   { echo "sampler_convergence.sh: $scene has no max_depth to set" >&2; exit 2; }
 "$prisme" compare "$work/${name}_depth5.json" -r hero:4,full:5,rgb --sampler sobol,independent \
-  --reference full:1 --reference-spp "$ref_spp" --spp 256 --width 256 -o "$out" >&2
+  --reference full:1 --reference-spp "$ref_spp" --spp 256 --width 256 \
+  --white-point "$white_point" -o "$out" >&2
 csv="$out/${name}_depth5/sweep.csv"
 [[ -f "$csv" ]] || csv="$(find "$out" -name sweep.csv | head -1)"
 echo "| representation | sampler | dE2000 mean, 64 spp | 256 spp | noise rms, 64 spp | 256 spp |"
@@ -50,4 +57,5 @@ END {
     printf "| %s | %.2f | %.2f | %.2f | %.2f |\n", k, de[k, 64], de[k, 256], noise[k, 64], noise[k, 256] }
 }' "$csv"
 echo
-echo "Reference: full:1 at $ref_spp spp (sobol), $(basename "$scene") at max depth 5, width 256."
+echo "Reference: full:1 at $ref_spp spp (sobol), $(basename "$scene") at max depth 5, width 256;"
+echo "Lab white: chromaticity $white_point, luminance the reference's 99th-percentile Y."
