@@ -87,11 +87,11 @@ FloatTexturePtr imageTexture(const json::Value& v, const char* key,
   TextureEncoding encoding = textureEncoding(r, defaults.encoding);
   TextureChannel channel =
       namedChoice<TextureChannel, 4>(r, "channel",
-                                       {{{"luminance", TextureChannel::Luminance},
-                                         {"r", TextureChannel::R},
-                                         {"g", TextureChannel::G},
-                                         {"b", TextureChannel::B}}},
-                                       defaults.channel);
+                                     {{{"luminance", TextureChannel::Luminance},
+                                       {"r", TextureChannel::R},
+                                       {"g", TextureChannel::G},
+                                       {"b", TextureChannel::B}}},
+                                     defaults.channel);
   t->remap = remap(r);
   r.finish();
   t->image =

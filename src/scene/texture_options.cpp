@@ -30,18 +30,18 @@ TextureMapping textureMapping(json::ObjectReader& r) {
 
 TextureWrap textureWrap(json::ObjectReader& r) {
   return namedChoice<TextureWrap, 3>(r, "wrap",
-                                       {{{"repeat", TextureWrap::Repeat},
-                                         {"clamp", TextureWrap::Clamp},
-                                         {"black", TextureWrap::Black}}},
-                                       TextureWrap::Repeat);
+                                     {{{"repeat", TextureWrap::Repeat},
+                                       {"clamp", TextureWrap::Clamp},
+                                       {"black", TextureWrap::Black}}},
+                                     TextureWrap::Repeat);
 }
 
 TextureFilter textureFilter(json::ObjectReader& r) {
   return namedChoice<TextureFilter, 3>(r, "filter",
-                                         {{{"nearest", TextureFilter::Nearest},
-                                           {"bilinear", TextureFilter::Bilinear},
-                                           {"trilinear", TextureFilter::Trilinear}}},
-                                         TextureFilter::Bilinear);
+                                       {{{"nearest", TextureFilter::Nearest},
+                                         {"bilinear", TextureFilter::Bilinear},
+                                         {"trilinear", TextureFilter::Trilinear}}},
+                                       TextureFilter::Bilinear);
 }
 
 TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback) {
