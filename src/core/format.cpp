@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 namespace prisme {
 
@@ -81,6 +82,12 @@ std::string formatDuration(double seconds) {
     std::snprintf(buf, sizeof buf, "%lld h %02lld min", m / 60, m % 60);
   }
   return buf;
+}
+
+std::string formatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
 
 }  // namespace prisme

@@ -8,6 +8,10 @@
 
 namespace prisme {
 
+// A number as an error message quotes a scene's value: std::ostream's default form (up to six
+// significant digits, an exponent for very large or small values): 0.5 -> "0.5", 1e20 -> "1e+20".
+std::string formatNumber(double x);
+
 // `digits` significant digits in positional notation, trailing zeros dropped:
 // 0.0848195 -> "0.0848", 2.80 -> "2.8", 1240670 -> "1240000", -3.5 -> "-3.5".
 // Non-finite values give "inf", "-inf" or "nan".

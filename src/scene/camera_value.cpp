@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/format.h"
 #include "core/memory_budget.h"
 #include "core/suggest.h"
 #include "integrators/integrator_registry.h"
@@ -17,12 +18,6 @@
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 double degrees(double radians) {
   return radians * 180.0 / 3.14159265358979323846;

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/format.h"
 #include "core/memory_budget.h"
 #include "image/exr_io.h"
 #include "lights/environment_map.h"
@@ -13,12 +14,6 @@
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 // What the map holds per texel once loaded: the RGB, its fitted spectrum, the two levels
 // of the sampling distribution and, while building, their double-precision weights.

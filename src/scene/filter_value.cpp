@@ -5,18 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "core/format.h"
 #include "core/suggest.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 // The table behind the sampler has 32 cells per pixel of radius per axis; 16 pixels (a
 // 33-pixel-wide filter) keeps it at 512 cells.

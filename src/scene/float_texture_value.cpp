@@ -1,32 +1,15 @@
 #include "scene/float_texture_value.h"
 
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <sstream>
 
+#include "core/format.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
 #include "scene/texture_options.h"
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-// Images shared between parameters and scenes while anything holds them.
-struct ScalarImageCache {
-  std::mutex mutex;
-  std::map<std::string, std::weak_ptr<const ScalarImage>> images;
-};
-ScalarImageCache& scalarImageCache() {
-  static ScalarImageCache c;
-  return c;
-}
 
 std::shared_ptr<const ScalarImage> loadScalarImage(const json::Value& file, const char* key,
                                                    TextureEncoding encoding, TextureChannel channel,
@@ -35,28 +18,12 @@ std::shared_ptr<const ScalarImage> loadScalarImage(const json::Value& file, cons
   std::ostringstream id;
   id << path << '|' << static_cast<int>(encoding) << '|' << static_cast<int>(channel) << '|' << s
      << '|' << pyramid;
-  ScalarImageCache& cache = scalarImageCache();
-  {
-    std::lock_guard lock(cache.mutex);
-    if (auto found = cache.images[id.str()].lock()) return found;
-  }
-  DecodedImage d;
-  try {
-    d = readTextureFile(path, encoding);
-  } catch (const Error& e) {
-    throw file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +
-                     ")");
-  }
-  if (d.nonFinite > 0)
-    throw file.error(std::string(key) + ": texture '" + file.asString() + "' has " +
-                     std::to_string(d.nonFinite) + " of " + std::to_string(d.rgb.size()) +
-                     " texels that are not finite (NaN or Inf); a " + key + " must be a number");
-  std::vector<float> values(d.rgb.size());
-  for (size_t i = 0; i < values.size(); ++i) values[i] = channelValue(d.rgb[i], channel) * s;
-  auto image = std::make_shared<const ScalarImage>(d.width, d.height, std::move(values), pyramid);
-  std::lock_guard lock(cache.mutex);
-  cache.images[id.str()] = image;
-  return image;
+  return sharedImage<ScalarImage>(id.str(), [&] {
+    DecodedImage d = readSceneTexture(file, key, path, encoding, std::string("a ") + key);
+    std::vector<float> values(d.rgb.size());
+    for (size_t i = 0; i < values.size(); ++i) values[i] = channelValue(d.rgb[i], channel) * s;
+    return std::make_shared<const ScalarImage>(d.width, d.height, std::move(values), pyramid);
+  });
 }
 
 FloatRemap remap(json::ObjectReader& r) {

@@ -5,18 +5,13 @@
 #include <sstream>
 #include <string>
 
+#include "core/format.h"
 #include "scene/environment_value.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 // The spectrum under `key` times "scale".
 CurvePtr scaledSpectrum(json::ObjectReader& r, const char* key) {

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "core/format.h"
 #include "core/suggest.h"
 #include "scene/float_texture_value.h"
 #include "scene/json_choice.h"
@@ -40,12 +41,6 @@ constexpr int kMaxMixNesting = 16;
 const char* const kTypes =
     "lambert, phong, phong_classic, blinn_phong, mirror, dielectric, conductor, cook_torrance, "
     "ward, mix, fluorescent";
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 std::string lower(std::string_view s) {
   std::string out(s);

@@ -9,6 +9,7 @@
 #include <string>
 #include <system_error>
 
+#include "core/format.h"
 #include "core/suggest.h"
 #include "geometry/shapes.h"
 #include "scene/json_reader.h"
@@ -19,12 +20,6 @@
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 std::vector<Vec3> parseVec3List(const json::Value& list, const std::string& what) {
   if (!list.isArray() || list.size() == 0)

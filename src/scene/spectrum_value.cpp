@@ -7,6 +7,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/format.h"
 #include "scene/json_reader.h"
 #include "spectral/curve_checks.h"
 #include "spectral/rgb_upsampling.h"
@@ -14,12 +15,6 @@
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string list;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "scene/spectrum_value.h"
+
 namespace prisme {
 namespace {
 
@@ -48,6 +50,22 @@ TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback)
   return namedChoice<TextureEncoding, 2>(
       r, "encoding", {{{"srgb", TextureEncoding::Srgb}, {"linear", TextureEncoding::Linear}}},
       fallback);
+}
+
+DecodedImage readSceneTexture(const json::Value& file, const char* key, const std::string& path,
+                              TextureEncoding encoding, const std::string& what) {
+  DecodedImage d;
+  try {
+    d = readTextureFile(path, encoding);
+  } catch (const Error& e) {
+    throw file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +
+                     ")");
+  }
+  if (d.nonFinite > 0)
+    throw file.error(std::string(key) + ": texture '" + file.asString() + "' has " +
+                     std::to_string(d.nonFinite) + " of " + std::to_string(d.rgb.size()) +
+                     " texels that are not finite (NaN or Inf); " + what + " must be a number");
+  return d;
 }
 
 }  // namespace prisme

@@ -1,7 +1,11 @@
 #pragma once
 // The options colour and scalar textures share in a scene file: "uv_scale", "uv_offset",
-// "wrap", "filter", "encoding" (README, "Textures").
+// "wrap", "filter", "encoding" (README, "Textures"), and the reading of texture files they
+// name, with the images shared between parameters and scenes while anything holds them.
 #include <array>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,5 +21,27 @@ TextureMapping textureMapping(json::ObjectReader& r);
 TextureWrap textureWrap(json::ObjectReader& r);
 TextureFilter textureFilter(json::ObjectReader& r);
 TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback);
+
+// The file `path` (the scene value `file` resolved) decoded, with errors located at `file`:
+// an unreadable file, and texels that are not finite (`what`: what a texel must be, "a
+// reflectance").
+DecodedImage readSceneTexture(const json::Value& file, const char* key, const std::string& path,
+                              TextureEncoding encoding, const std::string& what);
+
+// The image of `id` (a file and the options it was decoded with) if one is still held,
+// else make()'s, kept for the next lookup of the same id.
+template <class Image, class Make>
+std::shared_ptr<const Image> sharedImage(const std::string& id, Make&& make) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const Image>> images;
+  {
+    std::lock_guard lock(mutex);
+    if (auto found = images[id].lock()) return found;
+  }
+  std::shared_ptr<const Image> image = make();
+  std::lock_guard lock(mutex);
+  images[id] = image;
+  return image;
+}
 
 }  // namespace prisme

@@ -2,8 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <sstream>
 
 #include "scene/json_reader.h"
@@ -30,43 +28,17 @@ Vec3 scale(json::ObjectReader& r, const char* key) {
   return Vec3(one((*v)[0]), one((*v)[1]), one((*v)[2]));
 }
 
-// Images shared between parameters and scenes while anything holds them.
-struct ImageCache {
-  std::mutex mutex;
-  std::map<std::string, std::weak_ptr<const TextureImage>> images;
-};
-ImageCache& imageCache() {
-  static ImageCache c;
-  return c;
-}
-
 std::shared_ptr<const TextureImage> loadImage(const json::Value& file, const char* key,
                                               TextureEncoding encoding, Vec3 s, bool pyramid) {
   const std::string path = resolveScenePath(file, file.asString()).string();
   std::ostringstream id;
   id << path << '|' << static_cast<int>(encoding) << '|' << s.x << ',' << s.y << ',' << s.z << '|'
      << pyramid;
-  ImageCache& cache = imageCache();
-  {
-    std::lock_guard lock(cache.mutex);
-    if (auto found = cache.images[id.str()].lock()) return found;
-  }
-  DecodedImage d;
-  try {
-    d = readTextureFile(path, encoding);
-  } catch (const Error& e) {
-    throw file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +
-                     ")");
-  }
-  if (d.nonFinite > 0)
-    throw file.error(std::string(key) + ": texture '" + file.asString() + "' has " +
-                     std::to_string(d.nonFinite) + " of " + std::to_string(d.rgb.size()) +
-                     " texels that are not finite (NaN or Inf); a reflectance must be a number");
-  for (Vec3& c : d.rgb) c *= s;
-  auto image = std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);
-  std::lock_guard lock(cache.mutex);
-  cache.images[id.str()] = image;
-  return image;
+  return sharedImage<TextureImage>(id.str(), [&] {
+    DecodedImage d = readSceneTexture(file, key, path, encoding, "a reflectance");
+    for (Vec3& c : d.rgb) c *= s;
+    return std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);
+  });
 }
 
 TexturePtr imageTexture(const json::Value& v, const char* key) {

@@ -7,16 +7,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/format.h"
 #include "scene/json_reader.h"
 
 namespace prisme {
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 float finiteFloat(const json::Value& v, std::string_view what) {
   double x = v.asNumber();
