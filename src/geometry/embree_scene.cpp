@@ -197,6 +197,42 @@ bool EmbreeScene::intersect(const Ray& ray, Hit& hit) const {
   return true;
 }
 
+void EmbreeScene::intersectPacket(const Ray* rays, int count, Hit* hits, bool* found) const {
+  alignas(32) RTCRayHit8 rh;
+  alignas(32) int valid[kPacket];
+  for (int i = 0; i < kPacket; ++i) {
+    const bool live = i < count && traceable(rays[i]);
+    if (i < count && !live) s_->untraceableRays.fetch_add(1, std::memory_order_relaxed);
+    valid[i] = live ? -1 : 0;
+    // Inactive lanes still hold a valid ray: Embree's debug checks read every lane.
+    const Ray& r = live ? rays[i] : Ray{};
+    rh.ray.org_x[i] = r.origin.x;
+    rh.ray.org_y[i] = r.origin.y;
+    rh.ray.org_z[i] = r.origin.z;
+    rh.ray.tnear[i] = r.tMin;
+    rh.ray.dir_x[i] = r.direction.x;
+    rh.ray.dir_y[i] = r.direction.y;
+    rh.ray.dir_z[i] = r.direction.z;
+    rh.ray.time[i] = 0.0f;
+    rh.ray.tfar[i] = live ? r.tMax : 0.0f;
+    rh.ray.mask[i] = ~0u;
+    rh.ray.id[i] = 0;
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect8(valid, s_->scene, &context, &rh);
+  for (int i = 0; i < count; ++i) {
+    found[i] = valid[i] != 0 && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (found[i])
+      hits[i] = {rh.ray.tfar[i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]};
+  }
+}
+
 bool EmbreeScene::occluded(const Ray& ray) const {
   // A shadow ray that cannot be traced carries no light: treated as blocked.
   if (!traceable(ray)) {

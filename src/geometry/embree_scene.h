@@ -61,7 +61,14 @@ class EmbreeScene {
   // count it (untraceableRays).
   bool intersect(const Ray& ray, Hit& hit) const;  // closest hit in [tMin, tMax]
   bool occluded(const Ray& ray) const;             // any hit in [tMin, tMax]
-  uint64_t untraceableRays() const;                // so far, over all threads
+  // Closest hits of up to kPacket rays in one Embree packet query (rtcIntersect8): for
+  // coherent rays, such as the camera rays of neighbouring pixels, it traverses the BVH once
+  // for all of them. found[i] and hits[i] as intersect() would give for rays[i] (the
+  // packet kernel's barycentrics and distance may differ from the single-ray kernel's in the
+  // last bits); untraceable rays are left out of the packet, reported as misses and counted.
+  static constexpr int kPacket = 8;
+  void intersectPacket(const Ray* rays, int count, Hit* hits, bool* found) const;
+  uint64_t untraceableRays() const;  // so far, over all threads
   // withTangents = false skips the uv and dpdu computation of meshes (dpdu is then an
   // arbitrary tangent): for isotropic, untextured shading, which is most hits.
   SurfaceInteraction interaction(const Ray& ray, const Hit& hit, bool withTangents = true) const;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include <vector>
 #include "core/frame.h"
@@ -36,8 +37,11 @@ class PathTracer {
   // and the caller converts the result to XYZ with the updated wavelengths.
   // `reradiated`, when given, receives the part of the result that went through a change
   // of wavelength at a fluorescent vertex (the EXR's reradiated layer).
+  // `cameraHit`, when given, is the camera ray's closest hit already found (the render loop
+  // traces camera rays in packets; an empty optional is a miss).
   Spectrum radiance(Ray ray, Wl& wl, const Sampler& sampler, PathStats& stats,
-                    Spectrum* reradiated = nullptr) const {
+                    Spectrum* reradiated = nullptr,
+                    const std::optional<Hit>* cameraHit = nullptr) const {
     const R& repr = s_.repr;
     const EmbreeScene& embree = s_.geometry.embree;
     EmissionCache emission(s_, wl);
@@ -66,7 +70,10 @@ class PathTracer {
       if (!isFinite(ray.origin) || !isFinite(ray.direction))
         return Spectrum(std::numeric_limits<float>::quiet_NaN());
       Hit hit;
-      if (!embree.intersect(ray, hit)) {
+      const bool found =
+          depth == 0 && cameraHit ? cameraHit->has_value() : embree.intersect(ray, hit);
+      if (found && depth == 0 && cameraHit) hit = **cameraHit;
+      if (!found) {
         if (s_.environment >= 0) {
           const Light<R>& env = s_.lights[s_.environment];
           float w = 1.0f;

@@ -6,9 +6,11 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <tuple>
 
 #include "core/error.h"
@@ -24,12 +26,23 @@
 
 namespace prisme {
 
+// Whether the tracer takes the camera ray's first hit from the caller (PathTracer does).
+template <class Tracer, class Spectrum, class Wl>
+constexpr bool takesFirstHit = requires(const Tracer& t, const Ray& r, Wl& w, const Sampler& s,
+                                        PathStats& st, Spectrum* rr, const std::optional<Hit>* h) {
+  t.radiance(r, w, s, st, rr, h);
+};
+
 // One camera path through `tracer`; with `reradiated`, also the part of it that changed
 // wavelength at a fluorescent vertex (zero for tracers that do not simulate fluorescence).
+// `firstHit`: the camera ray's closest hit, for tracers that take it (else null).
 template <class Tracer, class Spectrum, class Wl>
 Spectrum traceCameraPath(const Tracer& tracer, const Ray& ray, Wl& wl, const Sampler& sampler,
-                         PathStats& stats, Spectrum* reradiated) {
-  if constexpr (requires { tracer.radiance(ray, wl, sampler, stats, reradiated); }) {
+                         PathStats& stats, Spectrum* reradiated,
+                         const std::optional<Hit>* firstHit = nullptr) {
+  if constexpr (takesFirstHit<Tracer, Spectrum, Wl>) {
+    return tracer.radiance(ray, wl, sampler, stats, reradiated, firstHit);
+  } else if constexpr (requires { tracer.radiance(ray, wl, sampler, stats, reradiated); }) {
     return tracer.radiance(ray, wl, sampler, stats, reradiated);
   } else {
     if (reradiated) *reradiated = Spectrum(0.0f);
@@ -99,6 +112,9 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
   };
 
   constexpr int kTile = kRenderTile;
+  constexpr int kPacket = EmbreeScene::kPacket;
+  using Wl = Wavelengths<R::kCapacity>;
+  constexpr bool kTakesFirstHit = takesFirstHit<Tracer, typename R::Spectrum, Wl>;
   const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
   size_t ownTiles = 0;
   for (int t = 0; t < tilesX * tilesY; ++t) ownTiles += shard.ownsTile(t) ? 1 : 0;
@@ -125,29 +141,55 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                 dropped = true;
                 continue;
               }
+              const int xEnd = std::min(width, (tx + 1) * kTile);
               for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-                for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
-                  uint64_t pixel = static_cast<uint64_t>(y) * width + x;
+                for (int x0 = tx * kTile; x0 < xEnd; x0 += kPacket) {
+                  const int lanes = std::min(kPacket, xEnd - x0);
                   for (int s = begin; s < end; ++s) {
-                    Sampler sampler(samplerKind, seed, pixel, static_cast<uint32_t>(s));
-                    auto wl = repr.sampleWavelengths(sampler.get1D(sample_dim::kWavelength));
-                    FilterSample film = filter.sample(sampler.get2D(sample_dim::kFilm));
-                    Ray ray = camera.generateRay(x + film.p.x, y + film.p.y,
-                                                 sampler.get2D(sample_dim::kLens));
-                    typename R::Spectrum reradiated(0.0f);
-                    auto L = traceCameraPath(tracer, ray, wl, sampler, local,
-                                             keepReradiated ? &reradiated : nullptr);
-                    if (!L.allFinite()) {
-                      ++local.nonFiniteSamples;
-                      continue;
+                    // Sample s of up to kPacket neighbouring pixels of a row: their camera
+                    // rays are coherent, so the tracers that take a first hit get them from
+                    // one packet query. Which rays share a packet depends only on the pixel
+                    // and the sample, never on passes or threads: images stay bit-identical.
+                    std::array<Wl, kPacket> wl;
+                    std::array<FilterSample, kPacket> film;
+                    std::array<Ray, kPacket> rays;
+                    for (int i = 0; i < lanes; ++i) {
+                      const uint64_t pixel = static_cast<uint64_t>(y) * width + (x0 + i);
+                      const Sampler sampler(samplerKind, seed, pixel, static_cast<uint32_t>(s));
+                      wl[i] = repr.sampleWavelengths(sampler.get1D(sample_dim::kWavelength));
+                      film[i] = filter.sample(sampler.get2D(sample_dim::kFilm));
+                      rays[i] = camera.generateRay(x0 + i + film[i].p.x, y + film[i].p.y,
+                                                   sampler.get2D(sample_dim::kLens));
                     }
-                    ++acc.kept[pixel];
-                    // The filter's weight f / pdf: exactly 1 for the box and the Gaussian.
-                    const double w = film.weight;
-                    acc.xyz[pixel] += w * repr.toXyz(L, wl);
-                    if (keepReradiated) acc.reradiated[pixel] += w * repr.toXyz(reradiated, wl);
-                    for (int c = 0; c < channels; ++c)
-                      acc.spectral[pixel * channels + c] += w * L[c];
+                    std::array<std::optional<Hit>, kPacket> firstHits;
+                    if constexpr (kTakesFirstHit) {
+                      std::array<Hit, kPacket> hits;
+                      std::array<bool, kPacket> found{};
+                      geometry.embree.intersectPacket(rays.data(), lanes, hits.data(),
+                                                      found.data());
+                      for (int i = 0; i < lanes; ++i)
+                        if (found[i]) firstHits[i] = hits[i];
+                    }
+                    for (int i = 0; i < lanes; ++i) {
+                      const uint64_t pixel = static_cast<uint64_t>(y) * width + (x0 + i);
+                      const Sampler sampler(samplerKind, seed, pixel, static_cast<uint32_t>(s));
+                      typename R::Spectrum reradiated(0.0f);
+                      auto L = traceCameraPath(tracer, rays[i], wl[i], sampler, local,
+                                               keepReradiated ? &reradiated : nullptr,
+                                               kTakesFirstHit ? &firstHits[i] : nullptr);
+                      if (!L.allFinite()) {
+                        ++local.nonFiniteSamples;
+                        continue;
+                      }
+                      ++acc.kept[pixel];
+                      // The filter's weight f / pdf: exactly 1 for the box and the Gaussian.
+                      const double w = film[i].weight;
+                      acc.xyz[pixel] += w * repr.toXyz(L, wl[i]);
+                      if (keepReradiated)
+                        acc.reradiated[pixel] += w * repr.toXyz(reradiated, wl[i]);
+                      for (int c = 0; c < channels; ++c)
+                        acc.spectral[pixel * channels + c] += w * L[c];
+                    }
                   }
                 }
               progress.tick(static_cast<size_t>(end - begin));

@@ -191,3 +191,72 @@ TEST(EmbreeScene, NonFiniteRaysAreCountedAndNeverReachEmbree) {
 
 }  // namespace
 }  // namespace prisme
+
+namespace prisme {
+namespace {
+
+// A packet query must be a drop-in for the single-ray one: same hit or miss, same
+// primitive, and the distance and barycentrics to float rounding, for full and partial
+// packets, with untraceable rays in them.
+TEST(EmbreeScene, PacketQueriesFindTheHitsOfSingleRayQueries) {
+  EmbreeScene scene;
+  scene.addMesh(makeUvSphere({0, 0, 0}, 1.0f, 20000));
+  scene.addSphere({2.5f, 0, 0}, 1.0f);
+  scene.addMesh(makeQuad({-4, -1.2f, -4}, {4, -1.2f, -4}, {4, -1.2f, 4}, {-4, -1.2f, 4}));
+  scene.commit();
+  Rng rng(5, 11);
+  int compared = 0, hitsFound = 0;
+  for (int packet = 0; packet < 600; ++packet) {
+    const int count = 1 + packet % EmbreeScene::kPacket;
+    Ray rays[EmbreeScene::kPacket];
+    for (int i = 0; i < count; ++i) {
+      // Neighbouring directions, as camera rays of one row are, and some far apart.
+      Vec3 target(rng.nextFloat() * 5 - 1.5f, rng.nextFloat() * 3 - 1.5f, rng.nextFloat() * 2 - 1);
+      rays[i] = makeRay({0.5f, 0.3f, -6}, target - Vec3(0.5f, 0.3f, -6));
+      if (packet % 5 == 0) rays[i].tMax = 5.5f + rng.nextFloat();  // some end before the hit
+    }
+    Hit hits[EmbreeScene::kPacket];
+    bool found[EmbreeScene::kPacket];
+    scene.intersectPacket(rays, count, hits, found);
+    for (int i = 0; i < count; ++i) {
+      Hit single;
+      const bool expected = scene.intersect(rays[i], single);
+      ASSERT_EQ(found[i], expected) << "packet " << packet << " ray " << i;
+      ++compared;
+      if (!expected) continue;
+      ++hitsFound;
+      EXPECT_EQ(hits[i].shapeId, single.shapeId);
+      EXPECT_EQ(hits[i].primId, single.primId);
+      EXPECT_NEAR(hits[i].t, single.t, 1e-5f * single.t);
+      EXPECT_NEAR(hits[i].u, single.u, 1e-4f);
+      EXPECT_NEAR(hits[i].v, single.v, 1e-4f);
+    }
+  }
+  EXPECT_EQ(compared, 600 / 8 * 36);
+  EXPECT_GT(hitsFound, compared / 3);  // the comparison is not only of misses
+  EXPECT_GT(compared - hitsFound, 50);
+  EXPECT_EQ(scene.untraceableRays(), 0u);
+}
+
+TEST(EmbreeScene, UntraceableRaysInAPacketAreCountedMissesAndSpareTheOthers) {
+  EmbreeScene scene;
+  scene.addMesh(makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));
+  scene.commit();
+  Ray rays[3];
+  rays[0] = makeRay({0, 0, -1}, {0, 0, 1});
+  rays[1].origin = Vec3(0, 0, -1);
+  rays[1].direction = Vec3(std::nanf(""), 0, 1);
+  rays[2] = makeRay({0.5f, 0, -2}, {0, 0, 1});
+  Hit hits[3];
+  bool found[3] = {false, true, false};
+  scene.intersectPacket(rays, 3, hits, found);
+  EXPECT_TRUE(found[0]);
+  EXPECT_FALSE(found[1]);
+  EXPECT_TRUE(found[2]);
+  EXPECT_NEAR(hits[0].t, 1.0f, 1e-6f);
+  EXPECT_NEAR(hits[2].t, 2.0f, 1e-6f);
+  EXPECT_EQ(scene.untraceableRays(), 1u);
+}
+
+}  // namespace
+}  // namespace prisme
