@@ -111,6 +111,9 @@ struct RawRay {
 
 struct RawRays {
   std::vector<RawRay> camera, secondary, shadow;
+  // The same camera rays ordered as the renderer traces them in packets: per tile row and
+  // sample, 8 neighbouring pixels after another.
+  std::vector<RawRay> cameraPackets;
 };
 
 RawRay toRaw(const Ray& r) {
@@ -132,6 +135,16 @@ RawRays makeRawRays(const SceneDescription& scene, const SceneGeometry& geometry
           for (int s = 0; s < spp; ++s) {
             Rng rng(hashMix(7, uint64_t(y) * w + x, s), 1);
             out.camera.push_back(
+                toRaw(camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat())));
+          }
+
+  for (int ty = 0; ty < h; ty += kTile)
+    for (int tx = 0; tx < w; tx += kTile)
+      for (int y = ty; y < std::min(h, ty + kTile); ++y)
+        for (int s = 0; s < spp; ++s)
+          for (int x = tx; x < std::min(w, tx + kTile); ++x) {
+            Rng rng(hashMix(7, uint64_t(y) * w + x, s), 1);
+            out.cameraPackets.push_back(
                 toRaw(camera.generateRay(x + rng.nextFloat(), y + rng.nextFloat())));
           }
 
@@ -224,6 +237,48 @@ Span timeRaw(RTCScene scene, const std::vector<RawRay>& rays, bool occlusion, in
   });
 }
 
+// The same for rtcIntersect8 over consecutive groups of 8 rays (the renderer's camera
+// packets; image widths here are multiples of 8, so no group spans two rows).
+Span timeRawPackets(RTCScene scene, const std::vector<RawRay>& rays, int repeat) {
+  return timed([&] {
+    for (int r = 0; r < repeat; ++r)
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size() / 8, 128),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          RTCIntersectContext context;
+                          rtcInitIntersectContext(&context);
+                          context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                          uint64_t hits = 0;
+                          for (size_t b = range.begin(); b < range.end(); ++b) {
+                            alignas(32) RTCRayHit8 rh;
+                            alignas(32) int valid[8];
+                            for (int i = 0; i < 8; ++i) {
+                              const RawRay& rr = rays[b * 8 + i];
+                              valid[i] = -1;
+                              rh.ray.org_x[i] = rr.origin.x;
+                              rh.ray.org_y[i] = rr.origin.y;
+                              rh.ray.org_z[i] = rr.origin.z;
+                              rh.ray.tnear[i] = 0.0f;
+                              rh.ray.dir_x[i] = rr.direction.x;
+                              rh.ray.dir_y[i] = rr.direction.y;
+                              rh.ray.dir_z[i] = rr.direction.z;
+                              rh.ray.time[i] = 0.0f;
+                              rh.ray.tfar[i] = rr.tMax;
+                              rh.ray.mask[i] = ~0u;
+                              rh.ray.id[i] = 0;
+                              rh.ray.flags[i] = 0;
+                              rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+                              rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+                              rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+                            }
+                            rtcIntersect8(valid, scene, &context, &rh);
+                            for (int i = 0; i < 8; ++i)
+                              hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+                          }
+                          g_sink.fetch_add(hits, std::memory_order_relaxed);
+                        });
+  });
+}
+
 // Enough passes over the ray set that one measurement lasts about `seconds`.
 int calibrateRepeat(RTCScene scene, const std::vector<RawRay>& rays, bool occlusion,
                     double seconds) {
@@ -289,7 +344,8 @@ struct ThroughputResult {
   // Per round: renderer rays/s and render time; raw rate of each kind; the time raw Embree
   // needs for the render's own rays, each kind at its own rate, and the same mix priced as
   // in earlier reports (shadow rays at the rtcIntersect1 rate of cosine rays).
-  std::vector<double> renderer, rendererSeconds, rawCamera, rawSecondary, rawShadow;
+  std::vector<double> renderer, rendererSeconds, rawCamera, rawCameraPackets, rawSecondary,
+      rawShadow;
   std::vector<double> rawSeconds, rawMix, ratio, ratioCpu, ratioIntersectOnly;
   double meanY = 0.0;
 };
@@ -313,6 +369,10 @@ ThroughputResult measureThroughput(const std::string& name, const SceneDescripti
   for (int round = 0; round < c.rounds; ++round) {
     Render r = renderOnce(scene, geometry, "rgb", t.spp);
     Rate rc = rawRate(handle, rays.camera, false, repCamera);
+    {
+      Span tp = timeRawPackets(handle, rays.cameraPackets, repCamera);
+      t.rawCameraPackets.push_back(double(rays.cameraPackets.size() / 8 * 8) * repCamera / tp.wall);
+    }
     Rate rs = rawRate(handle, rays.secondary, false, repSecondary);
     Rate rsh = rays.shadow.empty() ? rs : rawRate(handle, rays.shadow, true, repShadow);
     const PathStats& st = r.result.stats;
@@ -487,6 +547,9 @@ int run(const Config& c) {
   });
   row("raw rtcIntersect1, camera rays",
       [](const ThroughputResult& t) { return mrays(median(t.rawCamera)); });
+  row("raw rtcIntersect8, the same camera rays in packets of 8 pixels of a row, as the "
+      "renderer traces them (context)",
+      [](const ThroughputResult& t) { return mrays(median(t.rawCameraPackets)); });
   row("raw rtcIntersect1, extension rays (cosine rays from first hits)",
       [](const ThroughputResult& t) { return mrays(median(t.rawSecondary)); });
   row("raw rtcOccluded1, shadow rays to the light",
@@ -501,9 +564,12 @@ int run(const Config& c) {
   row("render time / raw Embree time for its rays", [](const ThroughputResult& t) {
     return fmt("%.2f s", median(t.rendererSeconds)) + " / " + fmt("%.2f s", median(t.rawSeconds));
   });
-  row("**renderer / raw** = raw Embree time / render time (target >= 0.6)",
+  // The targets: 0.6 on the Cornell box, where Embree is cheap and the renderer's own work
+  // dominates; 0.7 on the mesh, where traversal dominates.
+  const auto ratioTarget = [&](const ThroughputResult& t) { return &t == &tc ? 0.6 : 0.7; };
+  row("**renderer / raw** = raw Embree time / render time (target >= 0.6 box, >= 0.7 mesh)",
       [&](const ThroughputResult& t) {
-        bool pass = median(t.ratio) >= 0.6;
+        bool pass = median(t.ratio) >= ratioTarget(t);
         allPass &= pass;
         return "**" + fmt("%.2f", median(t.ratio)) + "** " + spread(t.ratio, "%.2f") + " " +
                verdict(pass);
