@@ -4,7 +4,7 @@
 namespace prisme::app {
 
 // `prisme montage IN.png... -o OUT.png [--columns N]`: the images in a grid, each captioned
-// with its file name (tools/contact_sheet.sh builds the material gallery with it).
+// with its file name (tools/scene_sheet.sh makes the material and hard-case sheets with it).
 void addMontageCommand(CLI::App& app);
 
 }  // namespace prisme::app

@@ -1,5 +1,5 @@
 // Every scene of the material gallery (scenes/materials/*.json) loads: the renders of
-// tools/contact_sheet.sh can only fail for rendering reasons, never for a typo in a scene.
+// tools/scene_sheet.sh can only fail for rendering reasons, never for a typo in a scene.
 #include <gtest/gtest.h>
 
 #include <algorithm>
