@@ -11,24 +11,9 @@ namespace prisme {
 namespace {
 
 SceneDescription furnace(float albedo) {
-  SceneDescription s;
-  s.file = "<furnace>";
-  s.camera.position = Vec3(0, 0, -4);
-  s.camera.lookAt = Vec3(0, 0, 0);
-  s.camera.verticalFovDegrees = 40.0f;
-  s.camera.width = s.camera.height = 32;
   MaterialDescription m;
   m.kd = std::make_shared<ConstantCurve>(albedo);
-  s.materials.push_back(m);
-  ShapeDescription sphere;
-  sphere.kind = ShapeDescription::Kind::Sphere;
-  sphere.radius = 1.0f;
-  sphere.material = 0;
-  s.shapes.push_back(sphere);
-  LightDescription env;
-  env.kind = LightDescription::Kind::Environment;
-  env.spectrum = std::make_shared<ConstantCurve>(1.0);
-  s.lights.push_back(env);
+  SceneDescription s = testing::sphereFurnace(m, 32);
   s.render.spp = 32;
   return s;
 }

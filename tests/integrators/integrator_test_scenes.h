@@ -4,6 +4,7 @@
 // closed form can be evaluated at the very point the renderer shaded.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
 #include "core/rng.h"
@@ -24,6 +25,43 @@ inline std::string representationParamName(const ::testing::TestParamInfo<const 
 
 inline CurvePtr flat(double v) {
   return std::make_shared<ConstantCurve>(v);
+}
+
+// The scene the integrator tests start from: a unit sphere at the origin, filling most of the
+// view of a camera at (0, 0, -4); with the uniform environment, a furnace (a sphere that neither
+// absorbs nor emits is then invisible: every pixel sees the radiance).
+inline SceneDescription sphereScene(const MaterialDescription& material, int pixels,
+                                    float verticalFovDegrees = 40.0f,
+                                    std::string file = "<sphere>") {
+  SceneDescription s;
+  s.file = std::move(file);
+  s.camera.position = Vec3(0, 0, -4);
+  s.camera.lookAt = Vec3(0, 0, 0);
+  s.camera.verticalFovDegrees = verticalFovDegrees;
+  s.camera.width = s.camera.height = pixels;
+  s.materials.push_back(material);
+  ShapeDescription sphere;
+  sphere.kind = ShapeDescription::Kind::Sphere;
+  sphere.radius = 1.0f;
+  sphere.material = 0;
+  s.shapes.push_back(sphere);
+  return s;
+}
+
+// A uniform environment of `radiance` at every wavelength.
+inline void addUniformEnvironment(SceneDescription& s, double radiance = 1.0) {
+  LightDescription env;
+  env.kind = LightDescription::Kind::Environment;
+  env.spectrum = flat(radiance);
+  s.lights.push_back(env);
+}
+
+inline SceneDescription sphereFurnace(const MaterialDescription& material, int pixels,
+                                      float verticalFovDegrees = 40.0f,
+                                      std::string file = "<furnace>") {
+  SceneDescription s = sphereScene(material, pixels, verticalFovDegrees, std::move(file));
+  addUniformEnvironment(s);
+  return s;
 }
 
 // The render loop's first sample of a pixel (render_loop.h): the sampler keyed by (seed,

@@ -3,6 +3,7 @@
 // and never produces NaN or Inf.
 #include <gtest/gtest.h>
 
+#include "integrator_test_scenes.h"
 #include "integrators/render.h"
 #include "spectral/dispersion.h"
 
@@ -138,21 +139,7 @@ std::vector<Case> cases() {
 }
 
 SceneDescription furnace(const MaterialDescription& material) {
-  SceneDescription s;
-  s.camera.position = Vec3(0, 0, -4);
-  s.camera.lookAt = Vec3(0, 0, 0);
-  s.camera.verticalFovDegrees = 30.0f;
-  s.camera.width = s.camera.height = 20;
-  s.materials.push_back(material);
-  ShapeDescription sphere;
-  sphere.kind = ShapeDescription::Kind::Sphere;
-  sphere.radius = 1.0f;
-  sphere.material = 0;
-  s.shapes.push_back(sphere);
-  LightDescription env;
-  env.kind = LightDescription::Kind::Environment;
-  env.spectrum = constant(1.0);
-  s.lights.push_back(env);
+  SceneDescription s = testing::sphereFurnace(material, 20, 30.0f);
   s.render.spp = 24;
   s.render.maxDepth = 32;  // glass needs many bounces to let all light out again
   return s;

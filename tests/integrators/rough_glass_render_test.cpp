@@ -7,6 +7,7 @@
 
 #include "core/frame.h"
 #include "core/rng.h"
+#include "integrator_test_scenes.h"
 #include "integrators/render.h"
 #include "materials/models/rough_dielectric.h"
 #include "scene/camera.h"
@@ -32,21 +33,7 @@ MaterialDescription roughGlass(float alpha, MaterialDescription::Distribution nd
 // A unit sphere at the origin filling the whole 20x20 frame, in a uniform environment of
 // radiance 1.
 SceneDescription furnace(const MaterialDescription& material) {
-  SceneDescription s;
-  s.camera.position = Vec3(0, 0, -4);
-  s.camera.lookAt = Vec3(0, 0, 0);
-  s.camera.verticalFovDegrees = 19.0f;
-  s.camera.width = s.camera.height = 20;
-  s.materials.push_back(material);
-  ShapeDescription sphere;
-  sphere.kind = ShapeDescription::Kind::Sphere;
-  sphere.radius = 1.0f;
-  sphere.material = 0;
-  s.shapes.push_back(sphere);
-  LightDescription env;
-  env.kind = LightDescription::Kind::Environment;
-  env.spectrum = constant(1.0);
-  s.lights.push_back(env);
+  SceneDescription s = testing::sphereFurnace(material, 20, 19.0f);
   s.render.spp = 64;
   s.render.maxDepth = 32;
   return s;
@@ -149,17 +136,7 @@ TEST(RoughGlassRender, PathTracerAgreesWithABsdfOnlyWalkInAFurnace) {
 
 // Rough glass in front of an emitting wall: what it shows is the refracted wall.
 SceneDescription window(const MaterialDescription& material) {
-  SceneDescription s;
-  s.camera.position = Vec3(0, 0, -4);
-  s.camera.lookAt = Vec3(0, 0, 0);
-  s.camera.verticalFovDegrees = 40.0f;
-  s.camera.width = s.camera.height = 24;
-  s.materials.push_back(material);
-  ShapeDescription sphere;
-  sphere.kind = ShapeDescription::Kind::Sphere;
-  sphere.radius = 1.0f;
-  sphere.material = 0;
-  s.shapes.push_back(sphere);
+  SceneDescription s = testing::sphereScene(material, 24, 40.0f, "<rough glass window>");
   ShapeDescription wall;
   wall.mesh.positions = {{-1.5f, -3, 3}, {-1.5f, 3, 3}, {3, 3, 3}, {3, -3, 3}};
   wall.mesh.indices = {{0, 1, 2}, {0, 2, 3}};

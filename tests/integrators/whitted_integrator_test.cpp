@@ -263,23 +263,10 @@ TEST(Whitted, AGlassSlabOffsetsTheRayByTheAnalyticLateralDisplacement) {
 }
 
 TEST(Whitted, AGlassSphereUnderAUniformSkyIsInvisibleBecauseBothBranchesKeepAllEnergy) {
-  SceneDescription s;
-  s.file = "<glass furnace>";
-  s.camera.position = Vec3(0, 0, -4);
-  s.camera.lookAt = Vec3(0, 0, 0);
-  s.camera.width = s.camera.height = 24;
   MaterialDescription glass;
   glass.type = MaterialType::Dielectric;
   glass.eta = flat(1.5);
-  s.materials = {glass};
-  ShapeDescription sphere;
-  sphere.kind = ShapeDescription::Kind::Sphere;
-  sphere.material = 0;
-  s.shapes = {sphere};
-  LightDescription sky;
-  sky.kind = LightDescription::Kind::Environment;
-  sky.spectrum = flat(1.0);
-  s.lights = {sky};
+  SceneDescription s = testing::sphereFurnace(glass, 24, 40.0f, "<glass furnace>");
   s.render.spp = 1;
   s.render.maxDepth = 16;
   s.render.integrator = "whitted";
