@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../support/scene_error.h"
 #include "core/error.h"
 #include "scene/scene_loader.h"
 
@@ -11,12 +12,7 @@ namespace prisme {
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, "inline.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text);
 }
 
 // The camera object on line 2 from column 13.
@@ -24,9 +20,7 @@ std::string scene(const std::string& camera) {
   return "{\n  \"camera\": " + camera + "\n}";
 }
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::contains;
 
 TEST(CameraValue, WithoutLensKeysTheCameraIsAPinhole) {
   SceneDescription s = parseScene(scene(R"({"fov": 40})"), "inline.json");

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "../support/scene_error.h"
 #include "core/error.h"
 #include "scene/scene_loader.h"
 
@@ -13,12 +14,7 @@ namespace prisme {
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, "inline.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text);
 }
 
 // The filter value on line 2 from column 13.
@@ -30,9 +26,7 @@ PixelFilter filterOf(const std::string& filter) {
   return parseScene(scene(filter), "inline.json").camera.filter;
 }
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::contains;
 
 TEST(FilterValue, TheDefaultIsTheBoxOfOnePixel) {
   PixelFilter f = parseScene("{\"camera\": {}}", "inline.json").camera.filter;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/scene_error.h"
 #include "core/error.h"
 #include "scene/scene_loader.h"
 #include "spectral/curve_checks.h"
@@ -20,21 +21,14 @@ namespace {
 const std::string kSceneFile = std::string(PRISME_SOURCE_DIR) + "/scenes/tests/inline.json";
 
 std::string error(const std::string& text) {
-  try {
-    parseScene(text, kSceneFile);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text, kSceneFile);
 }
 
 std::string withCamera(const std::string& camera, const std::string& rest = "") {
   return "{\"camera\": " + camera + (rest.empty() ? "" : ", " + rest) + "}";
 }
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::contains;
 
 TEST(HostileFloats, CameraFarBeyondTheCoordinateBoundIsRefusedForThatReason) {
   std::string e = error(withCamera(R"({"position": [6e30, 0, 0], "look_at": [0, 0, 0]})"));
@@ -106,7 +100,7 @@ TEST(HostileSpectra, TableNegativeBetweenWholeNanometresIsRefused) {
 TEST(HostileSpectra, SpectrumFileNegativeOnlyBetweenWholeNanometresIsRefusedInAScene) {
   // The file is 1 at 500 and 501 nm, where the 1 nm grid looks, and -0.5 at its knot at
   // 500.5 nm in between.
-  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "prisme_dip";
+  std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "prisme_dip";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "dip.spd") << "# columns: wavelength_nm value\n300 1\n500 1\n500.5 -0.5\n"
                                     "501 1\n830 1\n";

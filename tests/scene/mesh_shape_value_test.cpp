@@ -13,6 +13,7 @@
 #include <iterator>
 #include <string>
 
+#include "../support/scene_error.h"
 #include "../textures/texture_files.h"
 #include "core/error.h"
 #include "integrators/render.h"
@@ -89,12 +90,7 @@ Vec3d rgbOf(const CurvePtr& c) {
 }
 
 std::string errorOf(const std::string& text, const std::string& file) {
-  try {
-    parseScene(text, file);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text, file);
 }
 
 TEST(MeshShapeValue, ObjMtlMaterialsBecomeOneShapePerMaterialWithTheMappedModels) {

@@ -3,6 +3,7 @@
 // SPECTRUM like any other (defaults to none).
 #include <gtest/gtest.h>
 
+#include "../support/scene_error.h"
 #include "core/error.h"
 #include "integrators/integrator_registry.h"
 #include "scene/scene_loader.h"
@@ -11,12 +12,7 @@ namespace prisme {
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, "inline.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text);
 }
 
 const char* kCamera = R"("camera": {"position": [0, 0, -5], "fov": 40})";

@@ -2,6 +2,7 @@
 // error with a suggestion; the choice reaches the render and changes its numbers.
 #include <gtest/gtest.h>
 
+#include "../support/scene_error.h"
 #include "core/error.h"
 #include "integrators/render.h"
 #include "scene/scene_loader.h"
@@ -10,12 +11,7 @@ namespace prisme {
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, "inline.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text);
 }
 
 const char* kScene = R"(

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "../support/scene_error.h"
 #include "core/error.h"
 #include "geometry/shapes.h"
 #include "scene/scene_loader.h"
@@ -23,12 +24,7 @@ std::string scene(const std::string& shapes) {
 }
 
 std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, kFile);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::sceneErrorOf(text, kFile);
 }
 
 // "file:line:column: error: " of the first character after `marker` in `text`.
