@@ -11,29 +11,18 @@
 
 #include "core/rng.h"
 #include "materials/testing/chi_square.h"
+#include "pixel_filter_cases.h"
 
 namespace prisme {
 namespace {
 
-PixelFilter make(FilterKind kind, double radius, double sigma = 0.5, double b = 1.0 / 3.0,
-                 double c = 1.0 / 3.0) {
-  PixelFilter f;
-  f.kind = kind;
-  f.radius = radius;
-  f.sigma = sigma;
-  f.b = b;
-  f.c = c;
-  return f;
-}
-
-std::string describe(const PixelFilter& f) {
-  return std::string(filterName(f.kind)) + " r=" + std::to_string(f.radius);
-}
+using testing::describe;
+using testing::makeFilter;
 
 std::vector<PixelFilter> filters() {
-  return {make(FilterKind::Box, 1.0), make(FilterKind::Gaussian, 1.5, 0.5),
-          make(FilterKind::Gaussian, 1.0, 2.0), make(FilterKind::Mitchell, 2.0),
-          make(FilterKind::Mitchell, 1.5, 0.5, 0.0, 0.5)};
+  return {makeFilter(FilterKind::Box, 1.0), makeFilter(FilterKind::Gaussian, 1.5, 0.5),
+          makeFilter(FilterKind::Gaussian, 1.0, 2.0), makeFilter(FilterKind::Mitchell, 2.0),
+          makeFilter(FilterKind::Mitchell, 1.5, 0.5, 0.0, 0.5)};
 }
 
 // ∫ |f1| over [a, b], composite Simpson on a fine grid (|f1| has a kink where f1 changes

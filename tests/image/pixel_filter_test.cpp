@@ -1,6 +1,7 @@
 // The pixel filters' closed forms: each integrates to 1, vanishes at its radius, and has the
 // sign its definition gives (Mitchell's negative lobes, none for the others).
 #include "image/pixel_filter.h"
+#include "pixel_filter_cases.h"
 
 #include <gtest/gtest.h>
 
@@ -11,36 +12,22 @@
 namespace prisme {
 namespace {
 
-PixelFilter make(FilterKind kind, double radius, double sigma = 0.5, double b = 1.0 / 3.0,
-                 double c = 1.0 / 3.0) {
-  PixelFilter f;
-  f.kind = kind;
-  f.radius = radius;
-  f.sigma = sigma;
-  f.b = b;
-  f.c = c;
-  return f;
-}
-
-std::string describe(const PixelFilter& f) {
-  return std::string(filterName(f.kind)) + " r=" + std::to_string(f.radius) +
-         " sigma=" + std::to_string(f.sigma) + " b=" + std::to_string(f.b) +
-         " c=" + std::to_string(f.c);
-}
+using testing::describe;
+using testing::makeFilter;
 
 // Box, Gaussians with sigma small, comparable and large against the radius (the last one on
 // the series branch of the normalisation), Mitchell's recommended filter, Catmull-Rom
 // (B = 0, C = 1/2) and the cubic B-spline (B = 1, C = 0).
 std::vector<PixelFilter> filters() {
-  return {make(FilterKind::Box, 0.5),
-          make(FilterKind::Box, 1.25),
-          make(FilterKind::Gaussian, 1.5, 0.5),
-          make(FilterKind::Gaussian, 1.0, 0.2),
-          make(FilterKind::Gaussian, 1.0, 5.0),
-          make(FilterKind::Gaussian, 0.5, 100.0),
-          make(FilterKind::Mitchell, 2.0),
-          make(FilterKind::Mitchell, 1.5, 0.5, 0.0, 0.5),
-          make(FilterKind::Mitchell, 2.0, 0.5, 1.0, 0.0)};
+  return {makeFilter(FilterKind::Box, 0.5),
+          makeFilter(FilterKind::Box, 1.25),
+          makeFilter(FilterKind::Gaussian, 1.5, 0.5),
+          makeFilter(FilterKind::Gaussian, 1.0, 0.2),
+          makeFilter(FilterKind::Gaussian, 1.0, 5.0),
+          makeFilter(FilterKind::Gaussian, 0.5, 100.0),
+          makeFilter(FilterKind::Mitchell, 2.0),
+          makeFilter(FilterKind::Mitchell, 1.5, 0.5, 0.0, 0.5),
+          makeFilter(FilterKind::Mitchell, 2.0, 0.5, 1.0, 0.0)};
 }
 
 // Composite Simpson over [-r, r] with n (even) intervals.
@@ -98,8 +85,8 @@ TEST(PixelFilter, MitchellHasNegativeLobesAndTheOthersNone) {
 // sides must agree there to rounding.
 TEST(PixelFilter, GaussianNormalisationIsContinuousWhereItsSeriesTakesOver) {
   const double edge = 1.5 / std::sqrt(2.0);
-  const double below = make(FilterKind::Gaussian, 1.5, edge * (1.0 - 1e-12)).evaluate1D(0.3);
-  const double above = make(FilterKind::Gaussian, 1.5, edge * (1.0 + 1e-12)).evaluate1D(0.3);
+  const double below = makeFilter(FilterKind::Gaussian, 1.5, edge * (1.0 - 1e-12)).evaluate1D(0.3);
+  const double above = makeFilter(FilterKind::Gaussian, 1.5, edge * (1.0 + 1e-12)).evaluate1D(0.3);
   EXPECT_NEAR(below, above, 1e-9 * above);
 }
 
