@@ -18,6 +18,7 @@
 #include "core/math.h"
 #include "textures/texel_taps.h"
 #include "textures/texture.h"
+#include "textures/uv_footprint.h"
 
 namespace prisme {
 
@@ -78,15 +79,24 @@ struct FloatTexture {
   float a = 0.0f, b = 0.0f;
   FloatRemap remap = FloatRemap::None;
 
-  float eval(Vec2 uv) const {
-    Vec2 st = mapping(uv);
+  // `at`: the hit's uv and, for trilinear filtering, its change per pixel.
+  float eval(const UvFootprint& at) const {
+    Vec2 st = mapping(at.uv);
     if (kind == Kind::Checkerboard) return checkerSquare(st) == 0 ? a : b;
-    TexelTaps taps = image->lookup(st, wrap, filter);
+    const float footprint = filter == TextureFilter::Trilinear
+                                ? at.texels(mapping.scale, image->width(), image->height())
+                                : 0.0f;
+    TexelTaps taps = image->lookup(st, wrap, filter, footprint);
     float out = 0.0f;
     for (int i = 0; i < taps.count; ++i)
       out +=
           taps.weight[i] * image->level(taps.level[i]).values[static_cast<size_t>(taps.texel[i])];
     return applyRemap(remap, out);
+  }
+
+  // True when a lookup reads the footprint (UvFootprint's derivatives).
+  bool filtersByFootprint() const {
+    return kind == Kind::Image && filter == TextureFilter::Trilinear;
   }
 
   // The bounds of eval() over every (u, v), after the remap.

@@ -11,6 +11,7 @@
 #include "spectral/spectral_curve.h"
 #include "textures/spectral_image.h"
 #include "textures/texture_image.h"
+#include "textures/uv_footprint.h"
 
 namespace prisme {
 
@@ -33,6 +34,18 @@ struct SpectrumTexture {
   TextureFilter filter = TextureFilter::Bilinear;
   // Checkerboard (pbrt-v4's): `a` where floor(s) + floor(t) is even, `b` where it is odd.
   CurvePtr a, b;
+
+  // The lookup's width in level-0 texels of `image` (a TextureImage or a SpectralImage):
+  // only trilinear filtering reads one, the others cost nothing.
+  template <class Image>
+  float footprint(const UvFootprint& at, const Image& image) const {
+    if (filter != TextureFilter::Trilinear) return 0.0f;
+    return at.texels(mapping.scale, image.width(), image.height());
+  }
+  // True when a lookup reads the footprint (UvFootprint's derivatives).
+  bool filtersByFootprint() const {
+    return kind != Kind::Checkerboard && filter == TextureFilter::Trilinear;
+  }
 
   // The largest reflectance at any (u, v) and wavelength.
   double maxReflectance() const {

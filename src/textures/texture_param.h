@@ -36,15 +36,18 @@ class TextureParam {
 
   bool valid() const { return texture_ != nullptr; }
 
-  Spectrum operator()(const R& repr, Vec2 uv, const Wavelengths<R::kCapacity>& wl) const {
+  // `at`: the hit's uv and, for trilinear filtering, its change per pixel.
+  Spectrum operator()(const R& repr, const UvFootprint& at,
+                      const Wavelengths<R::kCapacity>& wl) const {
     const SpectrumTexture& t = *texture_;
-    Vec2 st = t.mapping(uv);
+    Vec2 st = t.mapping(at.uv);
     if (t.kind == SpectrumTexture::Kind::Checkerboard)
       return checkerSquare(st) == 0 ? Spectrum(a_(repr, wl)) : Spectrum(b_(repr, wl));
     if (t.kind == SpectrumTexture::Kind::SpectralImage)
-      return spectral_(*t.spectral, t.spectral->lookup(st, t.wrap, t.filter), wl);
+      return spectral_(*t.spectral,
+                       t.spectral->lookup(st, t.wrap, t.filter, t.footprint(at, *t.spectral)), wl);
     const TextureImage& image = *t.image;
-    TexelTaps taps = image.lookup(st, t.wrap, t.filter);
+    TexelTaps taps = image.lookup(st, t.wrap, t.filter, t.footprint(at, image));
     Spectrum out(0.0f);
     for (int i = 0; i < taps.count; ++i) {
       const TextureImage::Level& level = image.level(taps.level[i]);
