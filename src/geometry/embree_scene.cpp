@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/frame.h"
+#include "geometry/surface_partials.h"
 
 namespace prisme {
 
@@ -229,8 +230,9 @@ SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
   // pbrt-v4's sphere parameterisation with +Y as the pole: u = φ / 2π, v = 1 - θ / π, so v = 0
   // at the bottom (-Y) like an image's bottom row.
   si.uv = Vec2(phi * kInv2Pi, 1.0f - std::acos(std::clamp(n.y, -1.0f, 1.0f)) * kInvPi);
-  si.dpdu = 2.0f * kPi * s.radius * Vec3(-n.z, 0.0f, n.x);
-  if (!(glm::dot(si.dpdu, si.dpdu) > 1e-12f * s.radius * s.radius)) si.dpdu = fallbackTangent(n);
+  SurfacePartials sp = spherePartials(n, s.radius, withTangents);
+  si.dpdu = sp.dpdu == Vec3(0.0f) ? fallbackTangent(n) : sp.dpdu;
+  si.dpdv = sp.dpdv;
   si.t = hit.t;
   si.shapeId = hit.shapeId;
   si.primId = 0;
@@ -287,10 +289,9 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Vec
     duv1 = t1 - t0;
     duv2 = t2 - t0;
   }
-  float det = duv1.x * duv2.y - duv1.y * duv2.x;
-  si.dpdu = (duv2.y * dp1 - duv1.y * dp2) / det;
-  if (!(std::abs(det) > 1e-20f) || !isFinite(si.dpdu) || glm::dot(si.dpdu, si.dpdu) == 0.0f)
-    si.dpdu = fallbackTangent(si.ng);
+  SurfacePartials sp = trianglePartials(dp1, dp2, duv1, duv2, faceNormal != Vec3(0.0f));
+  si.dpdu = sp.dpdu == Vec3(0.0f) ? fallbackTangent(si.ng) : sp.dpdu;
+  si.dpdv = sp.dpdv;
   return si;
 }
 

@@ -62,8 +62,9 @@ class EmbreeScene {
   bool intersect(const Ray& ray, Hit& hit) const;  // closest hit in [tMin, tMax]
   bool occluded(const Ray& ray) const;             // any hit in [tMin, tMax]
   uint64_t untraceableRays() const;                // so far, over all threads
-  // withTangents = false skips the uv and dpdu computation of meshes (dpdu is then an
-  // arbitrary tangent): for isotropic, untextured shading, which is most hits.
+  // withTangents = false skips the uv, dpdu and dpdv computation of meshes (dpdu is then an
+  // arbitrary tangent, dpdv zero) and a sphere's dpdv: for isotropic, untextured shading,
+  // which is most hits.
   SurfaceInteraction interaction(const Ray& ray, const Hit& hit, bool withTangents = true) const;
 
   RTCScene handle() const;  // for benchmarks that call rtcIntersect1 themselves

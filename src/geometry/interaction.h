@@ -5,6 +5,7 @@
 
 #include "core/math.h"
 #include "geometry/shading_mode.h"
+#include "textures/uv_footprint.h"
 
 namespace prisme {
 
@@ -23,6 +24,12 @@ struct SurfaceInteraction {
                   // Gouraud; always in the same hemisphere as ng
   Vec2 uv{0.0f};
   Vec3 dpdu{0.0f};  // surface tangent along u; never zero (falls back to a frame vector)
+  // The partial derivative along v; zero where the parameterisation is degenerate (then dpdu
+  // is the fallback tangent, and the uv derivatives below are zero).
+  Vec3 dpdv{0.0f};
+  // The change of uv per pixel, when computeUvDifferentials has been called (trilinear
+  // textures); zero otherwise, which reads level 0.
+  Vec2 duvdx{0.0f}, duvdy{0.0f};
   float t = 0.0f;
   uint32_t shapeId = 0, primId = 0;
   bool frontFace = true;  // dot(ray direction, ng) < 0
@@ -36,6 +43,15 @@ struct SurfaceInteraction {
 
   // ng oriented to the side of `w`: the normal to offset a ray leaving in direction w.
   Vec3 ngFacing(const Vec3& w) const { return glm::dot(ng, w) < 0.0f ? -ng : ng; }
+
+  // duv/dx and duv/dy from the change of p per pixel (dpdx, dpdy, in the tangent plane): the
+  // least-squares solution of dp = dpdu du + dpdv dv (pbrt-v4's
+  // SurfaceInteraction::ComputeDifferentials; Pharr, Jakob, Humphreys, "Physically Based
+  // Rendering", 4th ed., section 10.1.1). Clamped to finite values; a degenerate
+  // parameterisation or footprint gives 0, never NaN.
+  void computeUvDifferentials(const Vec3& dpdx, const Vec3& dpdy);
+  // What a texture lookup reads.
+  UvFootprint uvFootprint() const { return {uv, duvdx, duvdy}; }
 };
 
 }  // namespace prisme
