@@ -32,6 +32,7 @@ class LocalIntegrator {
     int materialIndex = s_.shapeMaterial[hit.shapeId];
     bool tangents = materialIndex >= 0 && s_.materials[materialIndex].needsTangents();
     SurfaceInteraction si = embree.interaction(ray, hit, tangents);
+    s_.addUvDifferentials(si, materialIndex);
     Vec3 wo = -ray.direction;
     Spectrum L(0.0f);
     if (int lightIndex = s_.shapeLight[si.shapeId]; lightIndex >= 0) {
@@ -48,19 +49,21 @@ class LocalIntegrator {
         Vec3 toEye = ray.origin - v.p[k];
         float d = glm::length(toEye);
         Vec3 woVertex = d > 0.0f ? toEye / d : wo;
-        L += localRadianceAt(s_, v.p[k], v.n[k], woVertex, material, wl, sampler, k + 1, si.uv) *
+        L += localRadianceAt(s_, v.p[k], v.n[k], woVertex, material, wl, sampler, k + 1,
+                             si.uvFootprint()) *
              si.barycentric[k];
       }
       return L;
     }
-    auto bsdf = material.bsdf(s_.repr, wl, wl.keptChannel, si.uv);
+    auto bsdf = material.bsdf(s_.repr, wl, wl.keptChannel, si.uvFootprint());
     Vec3 ng = si.ngFacing(wo);
     Frame frame = shadingFrame(bsdf, si.ns, ng, material.anisotropic() ? &si.dpdu : nullptr);
     // No object hides a light, but a surface does not light itself from behind: the light
     // must be on the viewer's side of the true surface, as for the path tracer.
     auto sameSide = [&](const LightSample<R::kCapacity>& ls) { return glm::dot(ls.wi, ng) > 0.0f; };
     L += localRadianceWith(s_, si.p, frame, frame.toLocal(wo), bsdf,
-                           material.ambient(s_.repr, wl, si.uv), wl, sampler, 0, 0, sameSide);
+                           material.ambient(s_.repr, wl, si.uvFootprint()), wl, sampler, 0, 0,
+                           sameSide);
     return L;
   }
 

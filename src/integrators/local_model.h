@@ -65,13 +65,14 @@ typename R::Spectrum localRadianceWith(const PreparedScene<R>& s, const Vec3& p,
 // The local model at a point given only its shading normal, for callers that have no
 // surface hit (Gouraud shading evaluates it at a triangle's vertices): no visibility, the
 // shading normal as the only normal, and no tangent (anisotropic lobes get an arbitrary one).
-// `uv`: where textured parameters are read; Gouraud passes the hit's, so a texture modulates
-// the interpolated lighting instead of being sampled at three corners only.
+// `uv`: where textured parameters are read; Gouraud passes the hit's (with its footprint), so
+// a texture modulates the interpolated lighting instead of being sampled at three corners
+// only.
 template <class R>
 typename R::Spectrum localRadianceAt(const PreparedScene<R>& s, const Vec3& p, const Vec3& ns,
                                      const Vec3& wo, const Material<R>& material,
                                      const Wavelengths<R::kCapacity>& wl, const Sampler& sampler,
-                                     int corner, Vec2 uv = Vec2(0.0f)) {
+                                     int corner, const UvFootprint& uv = {}) {
   auto bsdf = material.bsdf(s.repr, wl, wl.keptChannel, uv);
   Frame frame = shadingFrame(bsdf, ns, glm::dot(ns, wo) < 0.0f ? -ns : ns);
   return localRadianceWith(s, p, frame, frame.toLocal(wo), bsdf, material.ambient(s.repr, wl, uv),

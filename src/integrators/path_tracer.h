@@ -83,6 +83,7 @@ class PathTracer {
       int hitMaterial = s_.shapeMaterial[hit.shapeId];
       bool tangents = hitMaterial >= 0 && s_.materials[hitMaterial].needsTangents();
       SurfaceInteraction si = embree.interaction(ray, hit, tangents);
+      s_.addUvDifferentials(si, hitMaterial);
       Vec3 wo = -ray.direction;
       int lightIndex = s_.shapeLight[si.shapeId];
       if (lightIndex >= 0) {
@@ -134,7 +135,7 @@ class PathTracer {
         L = Spectrum(0.0f);
         beta = Spectrum(1.0f);
       }
-      auto bsdf = material.bsdf(repr, wl, wl.keptChannel, si.uv);
+      auto bsdf = material.bsdf(repr, wl, wl.keptChannel, si.uvFootprint());
       // One-sided models see the side the viewer is on: the shading frame is turned towards
       // it. Transmissive ones (glass) need to know inside from outside: the frame follows
       // the geometric normal. A shading normal that puts the viewer or the light below the

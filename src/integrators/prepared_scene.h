@@ -6,6 +6,7 @@
 #include "integrators/scene_geometry.h"
 #include "lights/light.h"
 #include "materials/material.h"
+#include "scene/camera.h"
 #include "spectral/cie.h"
 
 namespace prisme {
@@ -23,12 +24,16 @@ struct PreparedScene {
   std::vector<float> lightPmf;
   int environment = -1;
   SpectrumParam<R> ambient;  // Ia of the local and Whitted models; invalid = 0
+  // What texture footprints are measured against: the scene's camera and the render's
+  // samples per pixel (the scene's unless the render loop is told otherwise).
+  Camera camera;
+  int spp = 1;
 
   // `reradiation`: whether the integrator simulates fluorescence (else fluorescent
   // materials are their diagonal).
   PreparedScene(const R& r, const SceneDescription& d, const SceneGeometry& g,
                 bool reradiation = true)
-      : repr(r), desc(d), geometry(g) {
+      : repr(r), desc(d), geometry(g), camera(d.camera), spp(d.render.spp) {
     if (d.ambient) ambient = SpectrumParam<R>(r, d.ambient, CurveRole::Emission);
     for (const MaterialDescription& m : d.materials)
       if (m.reradiation && !m.diagonalOnly) fluorescent_ = true;
@@ -112,6 +117,16 @@ struct PreparedScene {
     for (size_t i = 0; i < d.materials.size(); ++i)
       materials.emplace_back(r, d.materials, static_cast<int>(i), excitationImportance,
                              reradiation);
+  }
+
+  // The hit's uv derivatives per pixel, when its material (index `material`, -1: none) has a
+  // trilinear texture; other hits keep zero derivatives and pay one test. The integrators'
+  // one call per hit, after the tangents (Camera::approximateDpDxy, pbrt-v4's approximation
+  // at every vertex).
+  void addUvDifferentials(SurfaceInteraction& si, int material) const {
+    if (material < 0 || !materials[material].needsUvDifferentials()) return;
+    Camera::PositionDifferentials d = camera.approximateDpDxy(si.p, si.ng, spp);
+    si.computeUvDifferentials(d.dpdx, d.dpdy);
   }
 
   // Picks a light proportionally to power; returns its index (or -1) and probability.

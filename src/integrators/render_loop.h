@@ -194,6 +194,7 @@ RenderResult renderWith(const R& repr, const SceneDescription& scene, const Scen
   const bool reradiation =
       (findIntegrator(integrator)->simulates & integrator_effects::kFluorescence) != 0;
   PreparedScene<R> prepared(repr, scene, geometry, reradiation);
+  prepared.spp = options.spp.value_or(scene.render.spp);
   RenderResult result = withIntegrator<R>(integrator, prepared, [&](const auto& tracer) {
     return renderImage(repr, scene, geometry, options, tracer, start);
   });

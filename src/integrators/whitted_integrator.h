@@ -59,6 +59,7 @@ class WhittedIntegrator {
       int materialIndex = s_.shapeMaterial[hit.shapeId];
       bool tangents = materialIndex >= 0 && s_.materials[materialIndex].needsTangents();
       SurfaceInteraction si = embree.interaction(b.ray, hit, tangents);
+      s_.addUvDifferentials(si, materialIndex);
       Vec3 wo = -b.ray.direction;
       if (int lightIndex = s_.shapeLight[si.shapeId]; lightIndex >= 0) {
         const Light<R>& light = s_.lights[lightIndex];
@@ -71,7 +72,7 @@ class WhittedIntegrator {
                           sampler.get1D(sample_dim::bounce(b.depth, sample_dim::Use::Dispersion)),
                           b.beta, L, pending);
 
-      auto bsdf = material.bsdf(repr, wl, wl.keptChannel, si.uv);
+      auto bsdf = material.bsdf(repr, wl, wl.keptChannel, si.uvFootprint());
       Vec3 ng = si.ngFacing(wo);
       Frame frame = shadingFrame(bsdf, si.ns, ng, material.anisotropic() ? &si.dpdu : nullptr);
       Vec3 woLocal = frame.toLocal(wo);
@@ -80,9 +81,9 @@ class WhittedIntegrator {
       auto visible = [&](const LightSample<N>& ls) {
         return glm::dot(ls.wi, ng) > 0.0f && unoccluded(embree, si.p, ng, ls, stats);
       };
-      Spectrum local =
-          localRadianceWith(s_, si.p, frame, woLocal, bsdf, material.ambient(repr, wl, si.uv), wl,
-                            sampler, b.depth, 0, visible);
+      Spectrum local = localRadianceWith(s_, si.p, frame, woLocal, bsdf,
+                                         material.ambient(repr, wl, si.uvFootprint()), wl, sampler,
+                                         b.depth, 0, visible);
       L += b.beta * local;
 
       DeltaLobe<N> lobes[Bsdf<N>::kMaxDeltaLobes];

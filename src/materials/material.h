@@ -54,7 +54,10 @@ class Material {
     excitationImportance_ = nullptr;
     const MaterialDescription& d = all[index];
     if (d.ka) ka_ = SpectrumParam<R>(repr, d.ka, CurveRole::Reflectance);
-    if (d.kaTexture) kaTexture_ = TextureParam<R>(repr, d.kaTexture);
+    if (d.kaTexture) {
+      kaTexture_ = TextureParam<R>(repr, d.kaTexture);
+      if (d.kaTexture->filtersByFootprint()) footprint_ = textured_ = true;
+    }
   }
 
   // The material that shades one hit: itself, or for a mix with a fluorescent layer one of
@@ -76,11 +79,15 @@ class Material {
   bool anisotropic() const { return anisotropic_; }
   // True when the hit's uv is needed: anisotropic lobes (dpdu) or a textured parameter.
   bool needsTangents() const { return anisotropic_ || textured_; }
+  // True when a texture filters by the pixel footprint (trilinear): only then are the hit's
+  // uv derivatives computed (SurfaceInteraction::computeUvDifferentials). Implies
+  // needsTangents().
+  bool needsUvDifferentials() const { return footprint_; }
 
   // `channel`: the wavelength channel a dispersive path has kept (-1: none), whose index
-  // of refraction then applies to all channels. `uv`: the hit's texture coordinates, read
-  // only by textured parameters.
-  Bsdf<N> bsdf(const R& repr, const Wl& wl, int channel, Vec2 uv = Vec2(0.0f)) const {
+  // of refraction then applies to all channels. `uv`: the hit's texture coordinates (and
+  // their change per pixel, for trilinear textures), read only by textured parameters.
+  Bsdf<N> bsdf(const R& repr, const Wl& wl, int channel, const UvFootprint& uv = {}) const {
     Bsdf<N> b;
     for (const Component& c : components_) addComponent(b, c, repr, wl, channel, uv);
     b.updateLobes();
@@ -97,7 +104,7 @@ class Material {
   const std::string& droppedFluorescence() const { return droppedFluorescence_; }
 
   // The ambient coefficient ka, used only by the local illumination model.
-  Spectrum ambient(const R& repr, const Wl& wl, Vec2 uv = Vec2(0.0f)) const {
+  Spectrum ambient(const R& repr, const Wl& wl, const UvFootprint& uv = {}) const {
     if (kaTexture_.valid()) return kaTexture_(repr, uv, wl);
     return ka_.valid() ? ka_(repr, wl) : Spectrum(0.0f);
   }
@@ -153,6 +160,7 @@ class Material {
       if (!t) return;
       p = TextureParam<R>(repr, t);
       textured_ = true;
+      if (t->filtersByFootprint()) footprint_ = true;
     };
     bindTexture(c.kdTex, d.kdTexture);
     bindTexture(c.ksTex, d.ksTexture);
@@ -161,6 +169,8 @@ class Material {
     // A scalar texture needs the hit's uv; a roughness pair is anisotropic unless both are the
     // same constant or the same texture.
     if (d.alphaXTexture || d.alphaYTexture || d.exponentTexture) textured_ = true;
+    for (const FloatTexturePtr& t : {d.alphaXTexture, d.alphaYTexture, d.exponentTexture})
+      if (t && t->filtersByFootprint()) footprint_ = true;
     if ((d.type == MaterialType::CookTorrance || d.type == MaterialType::Ward ||
          (d.type == MaterialType::Dielectric && d.rough)) &&
         (d.alphaX != d.alphaY || d.alphaXTexture != d.alphaYTexture))
@@ -208,7 +218,7 @@ class Material {
 
   // A parameter that may be textured: untextured ones take assign()'s path unchanged.
   static void assign(Spectrum& out, const SpectrumParam<R>& p, const TextureParam<R>& t,
-                     const R& repr, const Wl& wl, Vec2 uv, float fallback) {
+                     const R& repr, const Wl& wl, const UvFootprint& uv, float fallback) {
     if (t.valid())
       out = t(repr, uv, wl);
     else
@@ -216,7 +226,7 @@ class Material {
   }
 
   void addComponent(Bsdf<N>& b, const Component& c, const R& repr, const Wl& wl, int channel,
-                    Vec2 uv) const {
+                    const UvFootprint& uv) const {
     const MaterialDescription& d = *c.d;
     switch (d.type) {
       case MaterialType::Lambert:
@@ -313,7 +323,8 @@ class Material {
   }
 
   template <class Model>
-  static void fillPhong(Model* m, const Component& c, const R& repr, const Wl& wl, Vec2 uv) {
+  static void fillPhong(Model* m, const Component& c, const R& repr, const Wl& wl,
+                        const UvFootprint& uv) {
     if (!m) return;
     assign(m->kd, c.kd, c.kdTex, repr, wl, uv, 0.0f);
     assign(m->ks, c.ks, c.ksTex, repr, wl, uv, 0.0f);
@@ -322,7 +333,7 @@ class Material {
 
   // The roughness pair at the hit: a constant costs the null checks only.
   template <class Model>
-  static void setAlpha(Model& m, const MaterialDescription& d, Vec2 uv) {
+  static void setAlpha(Model& m, const MaterialDescription& d, const UvFootprint& uv) {
     m.alphaX = d.alphaXTexture ? d.alphaXTexture->eval(uv) : d.alphaX;
     if (d.alphaYTexture == d.alphaXTexture && d.alphaXTexture)
       m.alphaY = m.alphaX;
@@ -341,6 +352,7 @@ class Material {
   SpectrumParam<R> ka_;
   TextureParam<R> kaTexture_;
   bool textured_ = false;
+  bool footprint_ = false;
   bool dispersive_ = false;
   bool anisotropic_ = false;
 };
