@@ -31,12 +31,13 @@ class Camera {
     up_ = glm::cross(right_, forward_);
     tanHalf_ = std::tan(glm::radians(d.verticalFovDegrees) * 0.5f);
     aspect_ = static_cast<float>(d.width) / static_cast<float>(d.height);
-    // The camera's smallest change of direction per pixel, in camera space (x right, y up,
-    // z forward): the unit ray one pixel right of (below) the image centre minus the central
-    // one, where a pixel spans the most angle (pbrt-v4's FindMinimumDifferentials searches
-    // the image for it). A pixel is 2 tan(fov/2) / height wide on the image plane along
-    // either axis. A thin lens shares the pinhole's differentials: pbrt-v4 takes them at
-    // the lens centre.
+    // The camera's change of direction per pixel, in camera space (x right, y up, z
+    // forward): the unit ray one pixel right of (below) the image centre minus the central
+    // one. A pixel is 2 tan(fov/2) / height wide on the image plane along either axis, and
+    // spans the most angle at the centre; pbrt-v4's FindMinimumDifferentials takes the
+    // smallest over the image instead (towards the corners, up to cos² of their angle off
+    // axis smaller), so these footprints are that much wider there: they blur, not alias.
+    // A thin lens shares the pinhole's differentials, as pbrt-v4's at the lens centre.
     const float pixel = 2.0f * tanHalf_ / static_cast<float>(d.height);
     minDirX_ = glm::normalize(Vec3(pixel, 0.0f, 1.0f)) - Vec3(0.0f, 0.0f, 1.0f);
     minDirY_ = glm::normalize(Vec3(0.0f, -pixel, 1.0f)) - Vec3(0.0f, 0.0f, 1.0f);
