@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/shapes.h"
+#include "integrator_test_scenes.h"
 #include "integrators/render.h"
 #include "materials/models/cook_torrance.h"
 #include "sample_stats.h"
@@ -231,18 +232,7 @@ TEST(TransportFurnace, CookTorranceSphereInUniformLightReflectsItsNumericalAlbed
 
       // A narrow camera aimed at the point of the unit sphere whose normal makes θo with
       // the view direction: the 0.1° field covers ±0.6° of θo, where the albedo is flat.
-      SceneDescription s;
-      s.file = "<cook-torrance furnace>";
-      s.materials.push_back(m);
-      ShapeDescription sphere;
-      sphere.kind = ShapeDescription::Kind::Sphere;
-      sphere.radius = 1.0f;
-      sphere.material = 0;
-      s.shapes.push_back(sphere);
-      LightDescription env;
-      env.kind = LightDescription::Kind::Environment;
-      env.spectrum = constant(1.0);
-      s.lights.push_back(env);
+      SceneDescription s = testing::sphereFurnace(m, 1, 40.0f, "<cook-torrance furnace>");
       const Vec3 p(0.0f, 0.0f, -1.0f);
       const float t = glm::radians(static_cast<float>(thetaO));
       const Vec3 toCamera(std::sin(t), 0.0f, -std::cos(t));
