@@ -17,6 +17,7 @@
 #include "scene/pbrt/pbrt_import.h"
 #include "scene/scene_loader.h"
 #include "spectral/representation_dispatch.h"
+#include "textures/tile_cache.h"
 
 namespace prisme::app {
 namespace {
@@ -41,6 +42,8 @@ struct Options {
   double checkpointMinutes = 0.0;
   std::string shard;  // --shard I/N
   std::string shardBy = "tiles";
+  // Texture texels held at most, in MB: a texture larger is tiled (TileCache).
+  double textureMemoryMB = TileCache::kDefaultBudgetBytes / double(1 << 20);
 };
 
 // A shard writes one part for `prisme merge`: an EXR only, complete or not at all.
@@ -145,6 +148,7 @@ void run(Options o) {
   if (o.checkpointMinutes > 0.0 && paths.exr.empty())
     throw Error("prisme: error: --checkpoint writes a resumable EXR; -o '" + o.output +
                 "' writes only a display PNG (use -o NAME.exr)");
+  TileCache::textures().setBudget(static_cast<size_t>(o.textureMemoryMB * double(1 << 20)));
   std::vector<std::string> imported;  // located pbrt import warnings and notes
   SceneDescription scene =
       pbrt::isPbrtPath(o.scene) ? pbrt::loadScene(o.scene, imported) : loadScene(o.scene);
@@ -305,6 +309,12 @@ void run(Options o) {
                 : paths.png.empty() ? paths.exr
                                     : paths.exr + " and " + paths.png)
             << "\n";
+  const TileCacheStats tiles = TileCache::textures().stats();
+  if (tiles.made > 0)
+    std::cout << "texture tiles: " << tiles.made << " made, " << tiles.hits << " cache hits, "
+              << tiles.evictions << " evicted, peak " << formatNumber(tiles.peakBytes / 1048576.0)
+              << " MB of the " << formatNumber(tiles.budget / 1048576.0)
+              << " MB --texture-memory\n";
   if (!r.droppedEffects.empty())
     std::cerr << "prisme: warning: " << r.representation << " with " << r.integrator << " drops "
               << r.droppedEffects << "\n";
@@ -377,6 +387,11 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember({"tiles", "samples"}))
       ->capture_default_str()
       ->needs(shard);
+  cmd->add_option("--texture-memory", o->textureMemoryMB,
+                  "MB of texture texels held in memory: a texture larger is read in tiles on "
+                  "demand, kept in a cache of this size")
+      ->check(CLI::Range(1.0, 1048576.0))
+      ->capture_default_str();
   cmd->callback([o, workingSpace] {
     o->workingSpaceGiven = workingSpace->count() > 0;
     run(*o);

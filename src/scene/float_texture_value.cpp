@@ -18,7 +18,15 @@ std::shared_ptr<const ScalarImage> loadScalarImage(const json::Value& file, cons
   std::ostringstream id;
   id << path << '|' << static_cast<int>(encoding) << '|' << static_cast<int>(channel) << '|' << s
      << '|' << pyramid;
-  return sharedImage<ScalarImage>(id.str(), [&] {
+  return sharedImage<ScalarImage>(id.str(), [&]() -> std::shared_ptr<const ScalarImage> {
+    if (tiledSceneTexture(file, key, path, encoding, ScalarImage::residentBytes, pyramid))
+      return tiledSceneImage<ScalarImage>(
+          file, key, path, encoding, std::string("a ") + key,
+          [&](std::shared_ptr<const TexelFile> f, size_t& nonFinite) {
+            return ScalarImage::tiled(
+                std::move(f), [channel, s](const Vec3& c) { return channelValue(c, channel) * s; },
+                pyramid, nonFinite);
+          });
     DecodedImage d = readSceneTexture(file, key, path, encoding, std::string("a ") + key);
     std::vector<float> values(d.rgb.size());
     for (size_t i = 0; i < values.size(); ++i) values[i] = channelValue(d.rgb[i], channel) * s;

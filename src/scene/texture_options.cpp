@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "core/memory_budget.h"
 #include "scene/spectrum_value.h"
+#include "textures/tile_cache.h"
 
 namespace prisme {
 namespace {
@@ -52,20 +54,44 @@ TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback)
       fallback);
 }
 
+Error locatedTextureError(const json::Value& file, const char* key, const std::string& path,
+                          const Error& e) {
+  return file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +
+                    ")");
+}
+
+Error nonFiniteTextureError(const json::Value& file, const char* key, size_t nonFinite,
+                            long long texels, const std::string& what) {
+  return file.error(std::string(key) + ": texture '" + file.asString() + "' has " +
+                    std::to_string(nonFinite) + " of " + std::to_string(texels) +
+                    " texels that are not finite (NaN or Inf); " + what + " must be a number");
+}
+
 DecodedImage readSceneTexture(const json::Value& file, const char* key, const std::string& path,
                               TextureEncoding encoding, const std::string& what) {
   DecodedImage d;
   try {
     d = readTextureFile(path, encoding);
   } catch (const Error& e) {
-    throw file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +
-                     ")");
+    throw locatedTextureError(file, key, path, e);
   }
   if (d.nonFinite > 0)
-    throw file.error(std::string(key) + ": texture '" + file.asString() + "' has " +
-                     std::to_string(d.nonFinite) + " of " + std::to_string(d.rgb.size()) +
-                     " texels that are not finite (NaN or Inf); " + what + " must be a number");
+    throw nonFiniteTextureError(file, key, d.nonFinite, static_cast<long long>(d.rgb.size()), what);
   return d;
+}
+
+bool tiledSceneTexture(const json::Value& file, const char* key, const std::string& path,
+                       TextureEncoding encoding, size_t (*residentBytes)(int, int, bool),
+                       bool pyramid) {
+  TextureFileInfo info;
+  try {
+    info = probeTextureFile(path, encoding);
+  } catch (const Error& e) {
+    throw locatedTextureError(file, key, path, e);
+  }
+  const size_t bytes = residentBytes(info.width, info.height, pyramid);
+  return static_cast<long long>(info.width) * info.height > (1ll << 28) ||
+         bytes > TileCache::textures().budget() || exceedsMemory(bytes, "", "").has_value();
 }
 
 }  // namespace prisme

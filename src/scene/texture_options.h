@@ -10,8 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "scene/json_choice.h"
 #include "textures/image_file.h"
+#include "textures/texel_file.h"
 #include "textures/texel_taps.h"
 #include "textures/texture.h"
 
@@ -27,6 +29,41 @@ TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback)
 // reflectance").
 DecodedImage readSceneTexture(const json::Value& file, const char* key, const std::string& path,
                               TextureEncoding encoding, const std::string& what);
+
+// The errors of readSceneTexture, for the tiled reader: `e` located at `file`, and the
+// refusal of `nonFinite` of `texels` texels.
+Error locatedTextureError(const json::Value& file, const char* key, const std::string& path,
+                          const Error& e);
+Error nonFiniteTextureError(const json::Value& file, const char* key, size_t nonFinite,
+                            long long texels, const std::string& what);
+
+// How the image of `path` is held: whole when its resident texels (`residentBytes`) fit the
+// tile cache's budget, the machine's memory and the whole-file reader's 2^28 texels, else
+// tiled (README, "Textures", Memory). Reads the header only; errors located as
+// readSceneTexture's.
+bool tiledSceneTexture(const json::Value& file, const char* key, const std::string& path,
+                       TextureEncoding encoding, size_t (*residentBytes)(int, int, bool),
+                       bool pyramid);
+// The tiled image make() builds from the file of `path`, its errors located as
+// readSceneTexture's: an unreadable file or pixels, texels that are not finite (make() sets
+// its count and returns null).
+template <class Image, class Make>
+std::shared_ptr<const Image> tiledSceneImage(const json::Value& file, const char* key,
+                                             const std::string& path, TextureEncoding encoding,
+                                             const std::string& what, Make&& make) {
+  std::shared_ptr<const Image> image;
+  size_t nonFinite = 0;
+  long long texels = 0;
+  try {
+    auto texelFile = std::make_shared<const TexelFile>(path, encoding);
+    texels = static_cast<long long>(texelFile->width()) * texelFile->height();
+    image = make(texelFile, nonFinite);
+  } catch (const Error& e) {
+    throw locatedTextureError(file, key, path, e);
+  }
+  if (!image) throw nonFiniteTextureError(file, key, nonFinite, texels, what);
+  return image;
+}
 
 // The image of `id` (a file and the options it was decoded with) if one is still held,
 // else make()'s, kept for the next lookup of the same id.

@@ -34,7 +34,13 @@ std::shared_ptr<const TextureImage> loadImage(const json::Value& file, const cha
   std::ostringstream id;
   id << path << '|' << static_cast<int>(encoding) << '|' << s.x << ',' << s.y << ',' << s.z << '|'
      << pyramid;
-  return sharedImage<TextureImage>(id.str(), [&] {
+  return sharedImage<TextureImage>(id.str(), [&]() -> std::shared_ptr<const TextureImage> {
+    if (tiledSceneTexture(file, key, path, encoding, TextureImage::residentBytes, pyramid))
+      return tiledSceneImage<TextureImage>(
+          file, key, path, encoding, "a reflectance",
+          [&](std::shared_ptr<const TexelFile> f, size_t& nonFinite) {
+            return TextureImage::tiled(std::move(f), s, pyramid, nonFinite);
+          });
     DecodedImage d = readSceneTexture(file, key, path, encoding, "a reflectance");
     for (Vec3& c : d.rgb) c *= s;
     return std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <tbb/parallel_for.h>
+
+#include "textures/texture_image.h"
+
 namespace prisme {
 namespace {
 
@@ -45,6 +49,93 @@ ScalarImage::ScalarImage(int width, int height, std::vector<float> values, bool 
   levels_.push_back({width, height, std::move(values)});
   while (pyramid && (levels_.back().width > 1 || levels_.back().height > 1))
     levels_.push_back(halve(levels_.back()));
+}
+
+size_t ScalarImage::residentBytes(int width, int height, bool pyramid) {
+  size_t n = 0;
+  for (;;) {
+    n += static_cast<size_t>(width) * height * sizeof(float);
+    if (!pyramid || (width == 1 && height == 1)) return n;
+    width = std::max(1, (width + 1) / 2);
+    height = std::max(1, (height + 1) / 2);
+  }
+}
+
+std::shared_ptr<const ScalarImage> ScalarImage::tiled(std::shared_ptr<const TexelFile> file,
+                                                      TiledTexels::ScalarOf scalarOf, bool pyramid,
+                                                      size_t& nonFinite) {
+  std::shared_ptr<ScalarImage> image(new ScalarImage());
+  ScalarImage& im = *image;
+  std::vector<LevelSize> sizes{{file->width(), file->height()}};
+  while (pyramid && (sizes.back().width > 1 || sizes.back().height > 1))
+    sizes.push_back(
+        {std::max(1, (sizes.back().width + 1) / 2), std::max(1, (sizes.back().height + 1) / 2)});
+  const size_t share = TileCache::textures().budget() / TextureImage::kResidentShare;
+  im.tiledLevels_ = 1;
+  while (im.tiledLevels_ < static_cast<int>(sizes.size()) &&
+         residentBytes(sizes[im.tiledLevels_].width, sizes[im.tiledLevels_].height, false) > share)
+    ++im.tiledLevels_;
+  // The statistics in one pass, bottom row first: the resident image's order.
+  const int width = sizes[0].width, height = sizes[0].height;
+  const int rows = std::clamp(TextureImage::kStripTexels / width, 1, height);
+  std::vector<Vec3> strip;
+  double sum = 0.0;
+  float lo = 0.0f, hi = 0.0f;
+  size_t index = 0;
+  nonFinite = 0;
+  for (int y0 = 0; y0 < height; y0 += rows) {
+    file->read(0, width, y0, std::min(height, y0 + rows), strip);
+    for (const Vec3& c : strip) {
+      if (!isFinite(c)) ++nonFinite;
+      if (nonFinite > 0) continue;
+      const float v = scalarOf(c);
+      if (index == 0 || v < lo) {
+        lo = v;
+        im.min_ = index;
+      }
+      if (index == 0 || v > hi) {
+        hi = v;
+        im.max_ = index;
+      }
+      sum += v;
+      ++index;
+    }
+  }
+  if (nonFinite > 0) return nullptr;
+  im.mean_ = sum / (static_cast<double>(width) * height);
+  for (const LevelSize& s : sizes) im.levels_.push_back({s.width, s.height, {}});
+  const int t = im.tiledLevels_;
+  im.tiles_ = std::make_shared<TiledTexels>(
+      file, std::vector<LevelSize>(sizes.begin(), sizes.begin() + t), std::move(scalarOf));
+  if (t == static_cast<int>(sizes.size())) return image;
+  // The first resident level from the last tiled one, tile by tile (each finer tile is then
+  // made once, whatever the cache holds), with the arithmetic of halve().
+  constexpr int kTile = TiledTexels::kTile, kHalf = kTile / 2;
+  const LevelSize fine = sizes[static_cast<size_t>(t) - 1];
+  Level& first = im.levels_[static_cast<size_t>(t)];
+  first.values.resize(static_cast<size_t>(first.width) * first.height);
+  const int tilesX = (fine.width + kTile - 1) / kTile, tilesY = (fine.height + kTile - 1) / kTile;
+  tbb::parallel_for(0, tilesX * tilesY, [&](int k) {
+    const int tx = k % tilesX, ty = k / tilesX;
+    const TilePtr tile = im.tiles_->tile(t - 1, tx, ty);
+    for (int y = ty * kHalf; y < std::min(first.height, (ty + 1) * kHalf); ++y)
+      for (int x = tx * kHalf; x < std::min(first.width, (tx + 1) * kHalf); ++x) {
+        double s = 0.0;
+        int n = 0;
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) {
+            int fx = 2 * x + dx, fy = 2 * y + dy;
+            if (fx >= fine.width || fy >= fine.height) continue;
+            s += tile->values[static_cast<size_t>(fy - ty * kTile) * tile->width +
+                              (fx - tx * kTile)];
+            ++n;
+          }
+        first.values[static_cast<size_t>(y) * first.width + x] = static_cast<float>(s / n);
+      }
+  });
+  for (size_t l = static_cast<size_t>(t) + 1; l < sizes.size(); ++l)
+    im.levels_[l] = halve(im.levels_[l - 1]);
+  return image;
 }
 
 TexelTaps ScalarImage::lookup(Vec2 uv, TextureWrap wrap, TextureFilter filter,

@@ -9,6 +9,9 @@
 // trilinear lookups are convex combinations of texels (a "black" border adds 0), the coarser
 // levels are box means, and the remap is monotonic; so checking a parameter's bounds at the
 // two extremes checks it everywhere.
+//
+// Memory: 4 bytes per texel, 4/3 of that with the pyramid; one larger than the tile cache's
+// budget is tiled, as a colour image (textures/texture_image.h).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -18,6 +21,7 @@
 #include "core/math.h"
 #include "textures/texel_taps.h"
 #include "textures/texture.h"
+#include "textures/tiled_texels.h"
 
 namespace prisme {
 
@@ -29,6 +33,24 @@ class ScalarImage {
   };
   // `values`: width * height finite texels, bottom row first (a logic error otherwise).
   ScalarImage(int width, int height, std::vector<float> values, bool pyramid);
+  // The image of `file`, each texel `scalarOf` its decoded RGB, tiled as TextureImage::tiled
+  // tiles (textures/tiled_texels.h) and with the same statistics as the resident image, taken
+  // in one pass over the file; null with `nonFinite` set when texels are not finite.
+  static std::shared_ptr<const ScalarImage> tiled(std::shared_ptr<const TexelFile> file,
+                                                  TiledTexels::ScalarOf scalarOf, bool pyramid,
+                                                  size_t& nonFinite);
+  static size_t residentBytes(int width, int height, bool pyramid);
+  bool tiled() const { return tiledLevels_ > 0; }
+
+  // Texel `texel` (its index in the level) of `level`, from the resident array or the tiles.
+  float value(int level, int texel) const {
+    if (level < tiledLevels_) {
+      int at = 0;
+      TilePtr t = tiles_->tileOf(level, texel, at);
+      return t->values[static_cast<size_t>(at)];
+    }
+    return levels_[static_cast<size_t>(level)].values[static_cast<size_t>(texel)];
+  }
 
   int levels() const { return static_cast<int>(levels_.size()); }
   const Level& level(int i) const { return levels_[static_cast<size_t>(i)]; }
@@ -37,13 +59,17 @@ class ScalarImage {
   // Level-0 index of the smallest and the largest texel (the first one if several tie).
   size_t minTexel() const { return min_; }
   size_t maxTexel() const { return max_; }
-  float texel(size_t i) const { return levels_[0].values[i]; }
+  float texel(size_t i) const { return value(0, static_cast<int>(i)); }
   double mean() const { return mean_; }
 
   TexelTaps lookup(Vec2 uv, TextureWrap wrap, TextureFilter filter, float footprint = 0.0f) const;
 
  private:
+  ScalarImage() = default;
+
   std::vector<Level> levels_;
+  std::shared_ptr<const TiledTexels> tiles_;
+  int tiledLevels_ = 0;
   size_t min_ = 0, max_ = 0;
   double mean_ = 0.0;
 };
@@ -84,8 +110,7 @@ struct FloatTexture {
     TexelTaps taps = image->lookup(st, wrap, filter);
     float out = 0.0f;
     for (int i = 0; i < taps.count; ++i)
-      out +=
-          taps.weight[i] * image->level(taps.level[i]).values[static_cast<size_t>(taps.texel[i])];
+      out += taps.weight[i] * image->value(taps.level[i], taps.texel[i]);
     return applyRemap(remap, out);
   }
 

@@ -15,6 +15,12 @@ float srgbToLinear(float e) {
   return e <= 0.04045f ? e / 12.92f : std::pow((e + 0.055f) / 1.055f, 2.4f);
 }
 
+bool decodesSrgb(TextureEncoding encoding, int basetype) {
+  const bool integer = basetype != OIIO::TypeDesc::HALF && basetype != OIIO::TypeDesc::FLOAT &&
+                       basetype != OIIO::TypeDesc::DOUBLE;
+  return encoding == TextureEncoding::Srgb || (encoding == TextureEncoding::Auto && integer);
+}
+
 DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -38,23 +44,14 @@ DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding) 
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data()))
     throw Error("cannot read the pixels of texture '" + path + "': " + in->geterror());
   in->close();
-  const bool integer = spec.format.basetype != OIIO::TypeDesc::HALF &&
-                       spec.format.basetype != OIIO::TypeDesc::FLOAT &&
-                       spec.format.basetype != OIIO::TypeDesc::DOUBLE;
-  out.srgbDecoded =
-      encoding == TextureEncoding::Srgb || (encoding == TextureEncoding::Auto && integer);
+  out.srgbDecoded = decodesSrgb(encoding, spec.format.basetype);
   out.rgb.resize(static_cast<size_t>(texels));
   for (int y = 0; y < spec.height; ++y) {
     // The file's first row is the top of the image; v = 0 is the bottom.
     const float* row = pixels.data() + static_cast<size_t>(spec.height - 1 - y) * spec.width * nc;
     for (int x = 0; x < spec.width; ++x) {
-      const float* p = row + static_cast<size_t>(x) * nc;
-      Vec3 c = nc >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
-      if (!isFinite(c)) {
-        ++out.nonFinite;
-      } else if (out.srgbDecoded) {
-        for (int i = 0; i < 3; ++i) c[i] = srgbToLinear(std::clamp(c[i], 0.0f, 1.0f));
-      }
+      Vec3 c = decodeTexel(row + static_cast<size_t>(x) * nc, nc, out.srgbDecoded);
+      if (!isFinite(c)) ++out.nonFinite;
       out.rgb[static_cast<size_t>(y) * spec.width + x] = c;
     }
   }

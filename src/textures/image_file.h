@@ -1,6 +1,7 @@
 #pragma once
 // Texture images read through OpenImageIO's ImageInput (any format it reads: PNG, JPEG, TIFF,
 // EXR, HDR, ...) and decoded to linear floats.
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -23,6 +24,20 @@ struct DecodedImage {
   bool srgbDecoded = false;
   int channels = 0;  // in the file; 1 or 2 (grey, grey + alpha) become grey RGB, alpha is unused
 };
+
+// One texel of `nc` stored channels (as floats, the file's scale) made linear RGB: 1 or 2
+// channels become grey, an sRGB one is clamped to [0, 1] and decoded; a non-finite one is
+// left as it is, for the caller to refuse. Shared by the whole-file and the tiled readers so
+// that both give the same texels.
+inline Vec3 decodeTexel(const float* p, int nc, bool srgb) {
+  Vec3 c = nc >= 3 ? Vec3(p[0], p[1], p[2]) : Vec3(p[0]);
+  if (srgb && isFinite(c))
+    for (int i = 0; i < 3; ++i) c[i] = srgbToLinear(std::clamp(c[i], 0.0f, 1.0f));
+  return c;
+}
+
+// Whether stored values of this OIIO base type are display-encoded under `encoding`.
+bool decodesSrgb(TextureEncoding encoding, int basetype);
 
 // Throws prisme::Error naming `path` when the file is missing, unreadable or has no pixels.
 DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding);

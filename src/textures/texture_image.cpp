@@ -46,6 +46,13 @@ TextureImage::Level halve(const TextureImage::Level& fine) {
   return coarse;
 }
 
+std::vector<double> envelopeWavelengths() {
+  std::vector<double> nm;
+  for (double x = kLambdaMinUv; x < kLambdaMax; x += TextureImage::kEnvelopeStepNm) nm.push_back(x);
+  nm.push_back(kLambdaMax);
+  return nm;
+}
+
 }  // namespace
 
 TexelSpectrum albedoTexel(const Vec3& rgb) {
@@ -83,12 +90,17 @@ TextureImage::TextureImage(int width, int height, std::vector<Vec3> rgb, bool py
   while (pyramid && (levels_.back().width > 1 || levels_.back().height > 1))
     levels_.push_back(halve(levels_.back()));
   for (Level& level : levels_) fillSpectra(level);
-  // A fitted sigmoid may peak above its largest channel: the bounds are taken from the curves.
-  for (double nm = kLambdaMinUv; nm < kLambdaMax; nm += kEnvelopeStepNm) envelopeNm_.push_back(nm);
-  envelopeNm_.push_back(kLambdaMax);
-  const std::vector<TexelSpectrum>& spectra = levels_[0].spectra;
+  envelopeNm_ = envelopeWavelengths();
+  envelope_.assign(envelopeNm_.size(), 0.0);
+  computeBounds(levels_[0].rgb, levels_[0].spectra);
+}
+
+// A fitted sigmoid may peak above its largest channel: the bounds are taken from the curves.
+// Both are maxima, so the tiled image's pass, strip by strip, gives the same bounds.
+void TextureImage::computeBounds(const std::vector<Vec3>& rgb,
+                                 const std::vector<TexelSpectrum>& spectra) {
   using Envelope = std::vector<double>;
-  envelope_ = tbb::parallel_reduce(
+  Envelope strip = tbb::parallel_reduce(
       tbb::blocked_range<size_t>(0, spectra.size()), Envelope(envelopeNm_.size(), 0.0),
       [&](const tbb::blocked_range<size_t>& range, Envelope e) {
         for (size_t i = range.begin(); i != range.end(); ++i)
@@ -101,7 +113,8 @@ TextureImage::TextureImage(int width, int height, std::vector<Vec3> rgb, bool py
         for (size_t k = 0; k < a.size(); ++k) a[k] = std::max(a[k], b[k]);
         return a;
       });
-  for (const Vec3& c : levels_[0].rgb) {
+  for (size_t k = 0; k < strip.size(); ++k) envelope_[k] = std::max(envelope_[k], strip[k]);
+  for (const Vec3& c : rgb) {
     if (grey(c)) {
       maxReflectance_ = std::max(maxReflectance_, static_cast<double>(c.x));
       continue;
@@ -111,11 +124,106 @@ TextureImage::TextureImage(int width, int height, std::vector<Vec3> rgb, bool py
   }
 }
 
+size_t TextureImage::residentBytes(int width, int height, bool pyramid) {
+  size_t n = 0;
+  for (;;) {
+    n += static_cast<size_t>(width) * height * (sizeof(Vec3) + sizeof(TexelSpectrum));
+    if (!pyramid || (width == 1 && height == 1)) return n;
+    width = std::max(1, (width + 1) / 2);
+    height = std::max(1, (height + 1) / 2);
+  }
+}
+
 size_t TextureImage::bytes() const {
   size_t n = 0;
   for (const Level& l : levels_)
     n += l.rgb.size() * sizeof(Vec3) + l.spectra.size() * sizeof(TexelSpectrum);
   return n;
+}
+
+std::shared_ptr<const TextureImage> TextureImage::tiled(std::shared_ptr<const TexelFile> file,
+                                                        Vec3 scale, bool pyramid,
+                                                        size_t& nonFinite) {
+  std::shared_ptr<TextureImage> image(new TextureImage());
+  TextureImage& im = *image;
+  std::vector<LevelSize> sizes{{file->width(), file->height()}};
+  while (pyramid && (sizes.back().width > 1 || sizes.back().height > 1))
+    sizes.push_back(
+        {std::max(1, (sizes.back().width + 1) / 2), std::max(1, (sizes.back().height + 1) / 2)});
+  const size_t share = TileCache::textures().budget() / kResidentShare;
+  im.tiledLevels_ = 1;
+  while (im.tiledLevels_ < static_cast<int>(sizes.size()) &&
+         residentBytes(sizes[im.tiledLevels_].width, sizes[im.tiledLevels_].height, false) > share)
+    ++im.tiledLevels_;
+
+  // The statistics in one pass of full-width strips, bottom row first: the order in which
+  // the resident image sums its mean.
+  im.envelopeNm_ = envelopeWavelengths();
+  im.envelope_.assign(im.envelopeNm_.size(), 0.0);
+  const int width = sizes[0].width, height = sizes[0].height;
+  const int rows = std::clamp(kStripTexels / width, 1, height);
+  std::vector<Vec3> strip;
+  std::vector<TexelSpectrum> spectra;
+  Vec3d sum(0.0);
+  nonFinite = 0;
+  for (int y0 = 0; y0 < height; y0 += rows) {
+    file->read(0, width, y0, std::min(height, y0 + rows), strip);
+    for (Vec3& c : strip) {
+      if (!isFinite(c)) ++nonFinite;
+      if (nonFinite > 0) continue;  // only counting them from here on
+      c *= scale;
+      Vec3 clamped = glm::clamp(c, Vec3(0.0f), Vec3(1.0f));
+      if (clamped != c) ++im.clamped_;
+      c = clamped;
+      sum += Vec3d(c);
+    }
+    if (nonFinite > 0) continue;
+    spectra.resize(strip.size());
+    tbb::parallel_for(size_t(0), strip.size(),
+                      [&](size_t i) { spectra[i] = albedoTexel(strip[i]); });
+    im.computeBounds(strip, spectra);
+  }
+  if (nonFinite > 0) return nullptr;
+  im.mean_ = Vec3(sum / (static_cast<double>(width) * height));
+
+  for (const LevelSize& s : sizes) {
+    Level l;
+    l.width = s.width;
+    l.height = s.height;
+    im.levels_.push_back(std::move(l));
+  }
+  const int t = im.tiledLevels_;
+  im.tiles_ = std::make_shared<TiledTexels>(
+      file, std::vector<LevelSize>(sizes.begin(), sizes.begin() + t), scale);
+  if (t == static_cast<int>(sizes.size())) return image;
+  // The first resident level from the last tiled one, tile by tile (each finer tile is then
+  // made once, whatever the cache holds), with the arithmetic of halve().
+  constexpr int kTile = TiledTexels::kTile, kHalf = kTile / 2;
+  const LevelSize fine = sizes[static_cast<size_t>(t) - 1];
+  Level& first = im.levels_[static_cast<size_t>(t)];
+  first.rgb.resize(static_cast<size_t>(first.width) * first.height);
+  const int tilesX = (fine.width + kTile - 1) / kTile, tilesY = (fine.height + kTile - 1) / kTile;
+  tbb::parallel_for(0, tilesX * tilesY, [&](int k) {
+    const int tx = k % tilesX, ty = k / tilesX;
+    const TilePtr tile = im.tiles_->tile(t - 1, tx, ty);
+    for (int y = ty * kHalf; y < std::min(first.height, (ty + 1) * kHalf); ++y)
+      for (int x = tx * kHalf; x < std::min(first.width, (tx + 1) * kHalf); ++x) {
+        Vec3 s(0.0f);
+        int n = 0;
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) {
+            int fx = 2 * x + dx, fy = 2 * y + dy;
+            if (fx >= fine.width || fy >= fine.height) continue;
+            s += tile->rgb[static_cast<size_t>(fy - ty * kTile) * tile->width + (fx - tx * kTile)];
+            ++n;
+          }
+        first.rgb[static_cast<size_t>(y) * first.width + x] = s / static_cast<float>(n);
+      }
+  });
+  for (size_t l = static_cast<size_t>(t) + 1; l < sizes.size(); ++l)
+    im.levels_[l] = halve(im.levels_[l - 1]);
+  for (size_t l = static_cast<size_t>(t); l < sizes.size(); ++l) fillSpectra(im.levels_[l]);
+  return image;
 }
 
 void TextureImage::nearest(int lv, Vec2 uv, TextureWrap wrap, TexelTaps& taps) const {

@@ -47,15 +47,14 @@ class TextureParam {
     TexelTaps taps = image.lookup(st, t.wrap, t.filter);
     Spectrum out(0.0f);
     for (int i = 0; i < taps.count; ++i) {
-      const TextureImage::Level& level = image.level(taps.level[i]);
       const float w = taps.weight[i];
       if constexpr (std::is_same_v<R, RgbRepresentation>) {
-        const Vec3& c = level.rgb[static_cast<size_t>(taps.texel[i])];
+        const Vec3 c = image.rgb(taps.level[i], taps.texel[i]);
         out[0] += w * c.x;
         out[1] += w * c.y;
         out[2] += w * c.z;
       } else {
-        const TexelSpectrum& s = level.spectra[static_cast<size_t>(taps.texel[i])];
+        const TexelSpectrum s = image.spectrum(taps.level[i], taps.texel[i]);
         for (int j = 0; j < R::kCapacity; ++j) out[j] += w * s.eval(wl.nm[j]);
       }
     }

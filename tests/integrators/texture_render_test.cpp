@@ -8,6 +8,7 @@
 #include "../textures/texture_files.h"
 #include "integrators/render.h"
 #include "scene/scene_loader.h"
+#include "textures/tile_cache.h"
 
 namespace prisme {
 namespace {
@@ -95,6 +96,54 @@ TEST_P(TextureRender, TexelRegionsOfALitPlaneHaveRadianceKdTimesEOverPi) {
     // The bound must be tight enough to tell the texels apart (they are 0.2 apart).
     EXPECT_LT(5 * se + 2e-3, 0.05) << GetParam();
   }
+}
+
+TEST_P(TextureRender, TextureTiledUnderASmallBudgetRendersBitIdenticalToTheResidentOne) {
+  auto dir = testing::textureTestDir();
+  const int w = 150, h = 97;
+  std::vector<float> texels(static_cast<size_t>(w) * h * 3);
+  uint32_t state = 5;
+  for (float& v : texels) {
+    state = state * 1664525u + 1013904223u;
+    v = static_cast<float>(state >> 24);
+  }
+  testing::writeImage(dir / "n.png", w, h, 3, texels, OIIO::TypeDesc::UINT8);
+  // A lambert plane with the colour texture, and in front of it a cook_torrance sphere with a
+  // roughness from the same file: a scalar image, tiled too.
+  const std::string text =
+      R"({
+  "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [32, 32]},
+  "render": {"spp": 4, "max_depth": 4, "seed": 7},
+  "materials": {
+    "m": {"type": "lambert", "kd": {"texture": "n.png", "uv_scale": [3, 2], "filter": "trilinear"}},
+    "g": {"type": "cook_torrance", "kd": 0, "ks": 1, "fresnel": "none",
+          "roughness": {"texture": "n.png", "scale": 0.5}}},
+  "shapes": [)" +
+      std::string(kQuad) +
+      R"(, {"type": "sphere", "center": [0, 0, -1], "radius": 0.4, "material": "g"}],
+  "lights": [{"type": "environment", "radiance": 1}]
+})";
+  const std::string file = (dir / "scene.json").string();
+  RenderOptions o;
+  o.representation = GetParam();
+  auto run = [&](size_t budget) {
+    TileCache& cache = TileCache::textures();
+    const size_t old = cache.budget();
+    cache.setBudget(budget);
+    SceneDescription s = parseScene(text, file);
+    EXPECT_EQ(s.materials[0].kdTexture->image->tiled(), budget < old) << budget;
+    EXPECT_EQ(s.materials[1].alphaXTexture->image->tiled(), budget < old) << budget;
+    RenderResult r = render(s, o);
+    cache.setBudget(old);
+    return r;
+  };
+  RenderResult resident = run(TileCache::textures().budget());
+  RenderResult tiled = run(32 << 10);  // under one colour tile, two scalar ones
+  int differ = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) differ += resident.film.xyz(x, y) != tiled.film.xyz(x, y);
+  EXPECT_EQ(differ, 0) << GetParam();
+  EXPECT_GT(resident.film.xyz(16, 16).y, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Representations, TextureRender,

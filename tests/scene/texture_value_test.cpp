@@ -8,6 +8,7 @@
 #include "../textures/texture_files.h"
 #include "core/error.h"
 #include "scene/scene_loader.h"
+#include "textures/tile_cache.h"
 
 namespace prisme {
 namespace {
@@ -83,6 +84,32 @@ TEST(TextureValue, NonFiniteTexelsAreCountedAndRefused) {
   std::string e = errorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
   EXPECT_NE(e.find("has 2 of 3 texels that are not finite"), std::string::npos) << e;
   EXPECT_NE(e.find("scene.json:3:60"), std::string::npos) << e;
+}
+
+TEST(TextureValue, ATiledTextureGivesTheResidentOnesLocatedErrors) {
+  auto dir = testing::textureTestDir();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  testing::writeImage(dir / "bad.exr", 3, 1, 3, {0.5f, 0.5f, 0.5f, nan, 0, 0, 0, inf, 0},
+                      OIIO::TypeDesc::FLOAT);
+  { std::ofstream(dir / "junk.png") << "not an image"; }
+  const std::string nonFinite =
+      errorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
+  const std::string junk = errorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir);
+  const std::string roughness =
+      errorOf(R"({"type": "ward", "kd": 0, "ks": 0.5, "roughness": {"texture": "bad.exr"}})", dir);
+  TileCache& cache = TileCache::textures();
+  const size_t old = cache.budget();
+  cache.setBudget(16);  // every texture tiled
+  EXPECT_EQ(errorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir), nonFinite);
+  EXPECT_EQ(errorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir), junk);
+  EXPECT_EQ(
+      errorOf(R"({"type": "ward", "kd": 0, "ks": 0.5, "roughness": {"texture": "bad.exr"}})", dir),
+      roughness);
+  cache.setBudget(old);
+  EXPECT_NE(nonFinite.find("scene.json:3:60: "), std::string::npos) << nonFinite;
+  EXPECT_NE(nonFinite.find("has 2 of 3 texels that are not finite"), std::string::npos);
+  EXPECT_NE(roughness.find("has 2 of 3 texels that are not finite"), std::string::npos);
 }
 
 TEST(TextureValue, TextureOnAParameterThatCannotTakeOneSaysWhichCan) {

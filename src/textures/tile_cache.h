@@ -1,0 +1,117 @@
+#pragma once
+// Texel tiles of the textures that are not held whole (TextureImage's tiled store), kept in
+// one cache bounded in bytes and shared by every texture of the process.
+//
+// Bound: bytes are reserved before a tile is inserted (evicting the least recently used
+// tiles of the shards in turn until the tile fits), so the cache's own count never exceeds
+// the budget, also under concurrent lookups. A tile larger than the whole budget is handed
+// out without being kept.
+//
+// Readers hold tiles by shared_ptr: an evicted tile lives until its last reader lets go, so a
+// lookup never reads freed texels. A tile's texels depend only on its key (the texture, the
+// level, the tile's place), never on what the cache holds, so results do not either.
+//
+// Concurrency: the map is cut into shards, each with its own mutex and LRU list, so threads
+// that read different tiles rarely wait for one another.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "core/math.h"
+#include "lights/environment_map.h"
+
+namespace prisme {
+
+// Texels of one tile, row by row from its bottom-left corner: colour (rgb and spectra) or
+// scalar (values).
+struct TexelTile {
+  int width = 0, height = 0;
+  std::vector<Vec3> rgb;
+  std::vector<TexelSpectrum> spectra;
+  std::vector<float> values;
+  size_t bytes() const {
+    return sizeof(TexelTile) + rgb.size() * sizeof(Vec3) + spectra.size() * sizeof(TexelSpectrum) +
+           values.size() * sizeof(float);
+  }
+};
+using TilePtr = std::shared_ptr<const TexelTile>;
+
+struct TileKey {
+  uint64_t image = 0;  // TileCache::newImageId() of the texture
+  int level = 0, x = 0, y = 0;
+  bool operator==(const TileKey& o) const {
+    return image == o.image && level == o.level && x == o.x && y == o.y;
+  }
+};
+
+struct TileCacheStats {
+  uint64_t made = 0;       // tiles computed (read from a file or filtered from finer ones)
+  uint64_t hits = 0;       // lookups the cache answered
+  uint64_t evictions = 0;  // tiles dropped to make room
+  size_t bytes = 0, peakBytes = 0, budget = 0;
+};
+
+class TileCache {
+ public:
+  explicit TileCache(size_t budgetBytes);
+  TileCache(const TileCache&) = delete;
+  TileCache& operator=(const TileCache&) = delete;
+
+  // The textures' cache. Its budget also decides which textures are tiled: one whose resident
+  // texels would take more than the budget (README, "Textures", Memory).
+  static TileCache& textures();
+  static constexpr size_t kDefaultBudgetBytes = size_t(4096) << 20;
+  // A key prefix no other texture has, for the life of the process.
+  static uint64_t newImageId();
+
+  size_t budget() const { return budget_.load(std::memory_order_relaxed); }
+  // Evicts down to the new budget.
+  void setBudget(size_t bytes);
+
+  // The tile of `key`, computed by make() (outside any lock) when the cache has none. Two
+  // threads may compute the same tile at once; the first inserted is kept.
+  template <class Make>
+  TilePtr get(const TileKey& key, Make&& make) {
+    if (TilePtr t = find(key)) return t;
+    return insert(key, make());
+  }
+  // Forgets the tiles of a texture that is gone.
+  void drop(uint64_t image);
+  TileCacheStats stats() const;
+  void resetStats();
+
+ private:
+  struct KeyHash {
+    size_t operator()(const TileKey& k) const;
+  };
+  struct Entry {
+    TileKey key;
+    TilePtr tile;
+    size_t bytes;
+  };
+  struct Shard {
+    std::mutex mutex;
+    std::list<Entry> lru;  // most recently used first
+    std::unordered_map<TileKey, std::list<Entry>::iterator, KeyHash> map;
+  };
+  static constexpr size_t kShards = 64;
+
+  TilePtr find(const TileKey& key);
+  TilePtr insert(const TileKey& key, TilePtr tile);
+  // Room for `n` more bytes, evicting as needed; false if it cannot be made.
+  bool reserve(size_t n);
+  bool evictOne();
+  Shard& shardOf(const TileKey& key) { return shards_[KeyHash()(key) % kShards]; }
+
+  std::vector<Shard> shards_;
+  std::atomic<size_t> budget_, bytes_{0}, peak_{0};
+  std::atomic<size_t> hand_{0};  // the shard evicted from next
+  std::atomic<uint64_t> made_{0}, hits_{0}, evictions_{0};
+};
+
+}  // namespace prisme

@@ -1,0 +1,61 @@
+#pragma once
+// The finer levels of a texture too large to hold whole, as tiles of kTile x kTile texels
+// made on demand and kept in TileCache::textures(): level 0's tiles are read from the file
+// (TexelFile) and decoded as the resident image decodes its texels; a coarser level's tile is
+// the box filter of the (up to) four finer tiles under it, with the same arithmetic as the
+// resident pyramid (odd last rows and columns averaged over the texels they have), so that a
+// tiled texel is bit-identical to the resident one.
+//
+// A tile's 2 x 2 blocks never straddle two finer tiles: kTile is even, so block (2x, 2x + 1)
+// lies in one finer tile.
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "textures/texel_file.h"
+#include "textures/texel_taps.h"
+#include "textures/tile_cache.h"
+
+namespace prisme {
+
+class TiledTexels {
+ public:
+  static constexpr int kTile = 64;
+  // Colour: each texel times `scale`, clamped to [0, 1], with its sigmoid (TextureImage's).
+  // Scalar: each texel's `scalar` value (a channel times a scale, ScalarImage's).
+  using ScalarOf = std::function<float(const Vec3&)>;
+  TiledTexels(std::shared_ptr<const TexelFile> file, std::vector<LevelSize> sizes, Vec3 scale);
+  TiledTexels(std::shared_ptr<const TexelFile> file, std::vector<LevelSize> sizes, ScalarOf scalar);
+  ~TiledTexels();
+  TiledTexels(const TiledTexels&) = delete;
+  TiledTexels& operator=(const TiledTexels&) = delete;
+
+  int levels() const { return static_cast<int>(sizes_.size()); }
+  LevelSize size(int level) const { return sizes_[static_cast<size_t>(level)]; }
+  bool colour() const { return !scalar_; }
+
+  // The tile holding texel `texel` (its index in the level) and the texel's index in it.
+  TilePtr tileOf(int level, int texel, int& offset) const {
+    const LevelSize s = sizes_[static_cast<size_t>(level)];
+    const int x = texel % s.width, y = texel / s.width;
+    const int tx = x / kTile, ty = y / kTile;
+    TilePtr t = tile(level, tx, ty);
+    offset = (y - ty * kTile) * t->width + (x - tx * kTile);
+    return t;
+  }
+  TilePtr tile(int level, int tx, int ty) const;
+
+ private:
+  TilePtr make(int level, int tx, int ty) const;
+  TilePtr read(int tx, int ty) const;
+  TilePtr halve(int level, int tx, int ty) const;
+
+  std::shared_ptr<const TexelFile> file_;
+  std::vector<LevelSize> sizes_;
+  Vec3 scale_{1.0f};
+  ScalarOf scalar_;
+  uint64_t id_;
+};
+
+}  // namespace prisme

@@ -1,0 +1,264 @@
+// Tiled images against resident ones from the same files, with a tile-cache budget far below
+// their size: every texel of every level bit-identical, lookups at random (u, v) with every
+// filter and wrap identical, the load-time statistics equal, the cache within its budget
+// under concurrent lookups, and a truncated file refused as the resident reader refuses it.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+#include "core/error.h"
+#include "spectral/hero_representation.h"
+#include "spectral/rgb_representation.h"
+#include "texture_files.h"
+#include "textures/float_texture.h"
+#include "textures/image_file.h"
+#include "textures/texel_file.h"
+#include "textures/texture_image.h"
+#include "textures/texture_param.h"
+
+namespace prisme {
+namespace {
+
+// The textures' cache at `bytes` for the scope of a test.
+struct BudgetScope {
+  size_t old;
+  explicit BudgetScope(size_t bytes) : old(TileCache::textures().budget()) {
+    TileCache::textures().setBudget(bytes);
+  }
+  ~BudgetScope() { TileCache::textures().setBudget(old); }
+};
+
+// Odd sizes (the pyramid's averaged last rows and columns), pseudo-random texels.
+std::vector<float> noise(int w, int h, int nc, float lo, float hi, uint32_t seed) {
+  std::vector<float> v(static_cast<size_t>(w) * h * nc);
+  for (float& x : v) {
+    seed = seed * 1664525u + 1013904223u;
+    x = lo + (hi - lo) * static_cast<float>(seed >> 8) / 16777216.0f;
+  }
+  return v;
+}
+
+constexpr int kW = 203, kH = 141;
+// 200 kB: under two 64 x 64 colour tiles; the levels down to 26 x 18 are tiled.
+constexpr size_t kBudget = 200 << 10;
+
+struct Pair {
+  std::shared_ptr<const TextureImage> resident, tiled;
+};
+
+Pair colourPair(const std::filesystem::path& file, Vec3 scale, bool pyramid) {
+  DecodedImage d = readTextureFile(file.string(), TextureEncoding::Auto);
+  for (Vec3& c : d.rgb) c *= scale;
+  Pair p;
+  p.resident = std::make_shared<TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);
+  size_t nonFinite = 1;
+  p.tiled = TextureImage::tiled(std::make_shared<TexelFile>(file.string(), TextureEncoding::Auto),
+                                scale, pyramid, nonFinite);
+  EXPECT_EQ(nonFinite, 0u);
+  return p;
+}
+
+void expectSameTexels(const TextureImage& a, const TextureImage& b) {
+  ASSERT_EQ(a.levels(), b.levels());
+  for (int l = 0; l < a.levels(); ++l) {
+    ASSERT_EQ(a.level(l).width, b.level(l).width);
+    ASSERT_EQ(a.level(l).height, b.level(l).height);
+    const int n = a.level(l).width * a.level(l).height;
+    int differ = 0;
+    for (int i = 0; i < n; ++i) {
+      Vec3 ca = a.rgb(l, i), cb = b.rgb(l, i);
+      TexelSpectrum sa = a.spectrum(l, i), sb = b.spectrum(l, i);
+      differ += std::memcmp(&ca, &cb, sizeof ca) != 0 || std::memcmp(&sa, &sb, sizeof sa) != 0;
+    }
+    EXPECT_EQ(differ, 0) << "level " << l;
+  }
+}
+
+TEST(TiledTexels, EveryTexelOfEveryLevelIsBitIdenticalToTheResidentImage) {
+  auto dir = testing::textureTestDir();
+  // An 8-bit RGBA file (sRGB decode, alpha associated by OIIO as for the resident reader) and
+  // a float file with texels beyond [0, 1] (clamped) and a scale.
+  testing::writeImage(dir / "n.png", kW, kH, 4, noise(kW, kH, 4, 0.0f, 255.0f, 1),
+                      OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "n.exr", kW, kH, 3, noise(kW, kH, 3, -0.2f, 1.4f, 2),
+                      OIIO::TypeDesc::FLOAT);
+  BudgetScope budget(kBudget);
+  for (const char* name : {"n.png", "n.exr"}) {
+    SCOPED_TRACE(name);
+    Pair p = colourPair(dir / name, Vec3(0.9f, 1.0f, 0.7f), true);
+    ASSERT_TRUE(p.tiled && p.tiled->tiled());
+    EXPECT_EQ(p.tiled->tiledLevels(), 4);  // 203 x 141 to 26 x 18; 13 x 9 and below held
+    EXPECT_LT(p.tiled->bytes(), p.resident->bytes() / 100);
+    expectSameTexels(*p.resident, *p.tiled);
+    // Load-time statistics from the pass over the file.
+    if (std::string(name) == "n.exr") {
+      EXPECT_GT(p.resident->clampedTexels(), 0u);
+    }
+    EXPECT_EQ(p.tiled->clampedTexels(), p.resident->clampedTexels());
+    EXPECT_EQ(p.tiled->maxReflectance(), p.resident->maxReflectance());
+    EXPECT_EQ(p.tiled->envelope(), p.resident->envelope());
+    EXPECT_EQ(p.tiled->envelopeNm(), p.resident->envelopeNm());
+    EXPECT_EQ(p.tiled->meanRgb(), p.resident->meanRgb());
+  }
+  EXPECT_LE(TileCache::textures().stats().peakBytes, kBudget);
+}
+
+TEST(TiledTexels, LookupsAtRandomUvWithEveryFilterAndWrapMatchTheResidentImage) {
+  auto dir = testing::textureTestDir();
+  testing::writeImage(dir / "n.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 3),
+                      OIIO::TypeDesc::UINT8);
+  BudgetScope budget(kBudget);
+  Pair p = colourPair(dir / "n.png", Vec3(1.0f), true);
+  ASSERT_TRUE(p.tiled->tiled());
+  auto bind = [](std::shared_ptr<const TextureImage> image, TextureWrap wrap, TextureFilter f) {
+    auto t = std::make_shared<SpectrumTexture>();
+    t->image = std::move(image);
+    t->wrap = wrap;
+    t->filter = f;
+    return t;
+  };
+  HeroRepresentation<4> hero;
+  RgbRepresentation rgb;
+  int compared = 0, differ = 0;
+  for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Black})
+    for (TextureFilter f :
+         {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear}) {
+      TextureParam<HeroRepresentation<4>> hr(hero, bind(p.resident, wrap, f)),
+          ht(hero, bind(p.tiled, wrap, f));
+      TextureParam<RgbRepresentation> rr(rgb, bind(p.resident, wrap, f)),
+          rt(rgb, bind(p.tiled, wrap, f));
+      uint32_t state = 99;
+      auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / 16777216.0f;
+      };
+      for (int i = 0; i < 2000; ++i) {
+        Vec2 uv(3.0f * next() - 1.0f, 3.0f * next() - 1.0f);
+        auto wl = hero.sampleWavelengths(next());
+        auto a = hr(hero, uv, wl), b = ht(hero, uv, wl);
+        auto c = rr(rgb, uv, rgb.sampleWavelengths(0.5f)),
+             d = rt(rgb, uv, rgb.sampleWavelengths(0.5f));
+        for (int j = 0; j < 4; ++j) differ += a[j] != b[j];
+        for (int j = 0; j < 3; ++j) differ += c[j] != d[j];
+        // Trilinear through a footprint, which reads the tiled coarse levels.
+        const float footprint = 1.0f + 40.0f * next();
+        TexelTaps ta = p.resident->lookup(uv, wrap, f, footprint),
+                  tb = p.tiled->lookup(uv, wrap, f, footprint);
+        ASSERT_EQ(ta.count, tb.count);
+        for (int k = 0; k < ta.count; ++k) {
+          Vec3 x = p.resident->rgb(ta.level[k], ta.texel[k]),
+               y = p.tiled->rgb(tb.level[k], tb.texel[k]);
+          differ += x != y || ta.weight[k] != tb.weight[k];
+        }
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 9 * 2000);
+  EXPECT_EQ(differ, 0);
+}
+
+TEST(TiledTexels, CacheStaysWithinItsBudgetUnderConcurrentLookups) {
+  auto dir = testing::textureTestDir();
+  testing::writeImage(dir / "n.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 4),
+                      OIIO::TypeDesc::UINT8);
+  BudgetScope budget(kBudget);
+  Pair p = colourPair(dir / "n.png", Vec3(1.0f), true);
+  TileCache::textures().resetStats();
+  std::atomic<size_t> worst{0};
+  std::atomic<int> differ{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      uint32_t state = 7u + static_cast<uint32_t>(t);
+      for (int i = 0; i < 5000; ++i) {
+        state = state * 1664525u + 1013904223u;
+        const int level = static_cast<int>(state >> 28) % p.resident->levels();
+        const TextureImage::Level& l = p.resident->level(level);
+        const int texel =
+            static_cast<int>((state >> 4) % static_cast<uint32_t>(l.width * l.height));
+        if (p.tiled->spectrum(level, texel).c != p.resident->spectrum(level, texel).c) ++differ;
+        size_t now = TileCache::textures().stats().bytes, seen = worst.load();
+        while (now > seen && !worst.compare_exchange_weak(seen, now)) {
+        }
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  const TileCacheStats s = TileCache::textures().stats();
+  EXPECT_EQ(differ.load(), 0);
+  EXPECT_LE(worst.load(), kBudget);
+  EXPECT_LE(s.peakBytes, kBudget);
+  EXPECT_GT(s.evictions, 0u);  // the budget holds fewer tiles than the lookups touch
+}
+
+TEST(TiledTexels, ScalarImageTexelsAndExtremesMatchTheResidentOne) {
+  auto dir = testing::textureTestDir();
+  testing::writeImage(dir / "r.exr", kW, kH, 1, noise(kW, kH, 1, -0.5f, 3.0f, 5),
+                      OIIO::TypeDesc::FLOAT);
+  BudgetScope budget(kBudget / 4);
+  const std::string path = (dir / "r.exr").string();
+  DecodedImage d = readTextureFile(path, TextureEncoding::Linear);
+  std::vector<float> values(d.rgb.size());
+  for (size_t i = 0; i < values.size(); ++i) values[i] = d.rgb[i].x * 0.5f;
+  ScalarImage resident(d.width, d.height, std::move(values), true);
+  size_t nonFinite = 1;
+  auto tiled = ScalarImage::tiled(
+      std::make_shared<TexelFile>(path, TextureEncoding::Linear),
+      [](const Vec3& c) { return c.x * 0.5f; }, true, nonFinite);
+  ASSERT_TRUE(tiled && tiled->tiled());
+  EXPECT_EQ(nonFinite, 0u);
+  ASSERT_EQ(tiled->levels(), resident.levels());
+  int differ = 0;
+  for (int l = 0; l < resident.levels(); ++l)
+    for (int i = 0; i < resident.level(l).width * resident.level(l).height; ++i)
+      differ += resident.value(l, i) != tiled->value(l, i);
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(tiled->minTexel(), resident.minTexel());
+  EXPECT_EQ(tiled->maxTexel(), resident.maxTexel());
+  EXPECT_EQ(tiled->mean(), resident.mean());
+}
+
+TEST(TiledTexels, NonFiniteTexelsAreCountedAndNoImageIsMade) {
+  auto dir = testing::textureTestDir();
+  std::vector<float> v = noise(kW, kH, 3, 0.0f, 1.0f, 6);
+  v[5] = std::numeric_limits<float>::quiet_NaN();
+  v[3 * 1000] = std::numeric_limits<float>::infinity();
+  testing::writeImage(dir / "bad.exr", kW, kH, 3, v, OIIO::TypeDesc::FLOAT);
+  BudgetScope budget(kBudget);
+  size_t nonFinite = 0;
+  auto image = TextureImage::tiled(
+      std::make_shared<TexelFile>((dir / "bad.exr").string(), TextureEncoding::Auto), Vec3(1.0f),
+      false, nonFinite);
+  EXPECT_FALSE(image);
+  EXPECT_EQ(nonFinite, 2u);
+  EXPECT_EQ(readTextureFile((dir / "bad.exr").string(), TextureEncoding::Auto).nonFinite, 2u);
+}
+
+TEST(TiledTexels, TruncatedFileIsRefusedWithTheWholeFileReadersMessage) {
+  auto dir = testing::textureTestDir();
+  testing::writeImage(dir / "t.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 7),
+                      OIIO::TypeDesc::UINT8);
+  const auto path = dir / "t.png";
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  std::string resident, tiled;
+  try {
+    readTextureFile(path.string(), TextureEncoding::Auto);
+  } catch (const Error& e) {
+    resident = e.what();
+  }
+  BudgetScope budget(kBudget);
+  try {
+    size_t nonFinite = 0;
+    TextureImage::tiled(std::make_shared<TexelFile>(path.string(), TextureEncoding::Auto),
+                        Vec3(1.0f), false, nonFinite);
+  } catch (const Error& e) {
+    tiled = e.what();
+  }
+  const std::string expected = "cannot read the pixels of texture '" + path.string() + "'";
+  EXPECT_EQ(resident.rfind(expected, 0), 0u) << resident;
+  EXPECT_EQ(tiled.rfind(expected, 0), 0u) << tiled;
+}
+
+}  // namespace
+}  // namespace prisme
