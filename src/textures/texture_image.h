@@ -44,7 +44,7 @@ class TextureImage {
   // A tiled image holds whole the levels that take at most this share of the budget.
   static constexpr size_t kResidentShare = 16;
   // Texels per strip of the tiled image's pass over its file.
-  static constexpr int kStripTexels = 1 << 20;
+  static constexpr int kStripTexels = 1 << 18;
 
   // `rgb`: width * height texels, bottom row first, finite (the reader refuses others; here
   // they are a logic error). Values outside [0, 1] are clamped, as an albedo must be; the
