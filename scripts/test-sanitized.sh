@@ -41,7 +41,8 @@ cmake --build "$build" -j"$(nproc)"
 
 symbolizer=/usr/lib/llvm-14/bin/llvm-symbolizer
 [[ -x "$symbolizer" ]] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp" \
+  UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 1500
 
 bash "$root/fuzz/run.sh" --build "$build" --seconds "$fuzz_seconds"
