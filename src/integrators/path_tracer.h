@@ -110,8 +110,8 @@ class PathTracer {
 
       using sample_dim::Use;
       const auto dim = [depth](Use use, int i = 0) { return sample_dim::bounce(depth, use, i); };
-      const Material<R>& material =
-          s_.materials[materialIndex].pick([&] { return sampler.get1D(dim(Use::MixLeaf)); });
+      const Material<R>& material = s_.materials[materialIndex].pick(
+          [&] { return sampler.get1D(dim(Use::MixLeaf)); }, si.uvFootprint());
       if (material.dispersive() && wl.keptChannel < 0) {
         // Each wavelength refracts its own way: continue with one of them (unbiased).
         float scale = repr.terminateSecondary(wl, sampler.get1D(dim(Use::Dispersion)));

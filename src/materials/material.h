@@ -30,7 +30,7 @@ class Material {
   Material(const R& repr, const std::vector<MaterialDescription>& all, int index,
            const std::vector<float>& excitationImportance = {}, bool reradiation = true)
       : excitationImportance_(&excitationImportance), simulateReradiation_(reradiation) {
-    flatten(repr, all, index, 1.0f, 0);
+    flatten(repr, all, index, 1.0f, {}, 0);
     if (reradiation && all[index].type == MaterialType::Mix && containsReradiation(all, index)) {
       // A fluorescent layer in a mix: reradiation acts on the whole throughput at a
       // vertex, so it cannot be one weighted lobe among others. Such a mix is resolved per
@@ -38,13 +38,16 @@ class Material {
       // (unbiased, the expectation is the weighted sum; pbrt-v4's MixMaterial also picks one
       // material per hit). The flattened lobes above, with fluorescent leaves as their
       // diagonal, remain for callers that shade without choosing.
-      std::vector<std::pair<int, float>> leaves;
-      collectLeaves(all, index, 1.0f, 0, leaves);
+      std::vector<Leaf> leaves;
+      collectLeaves(all, index, 1.0f, {}, 0, leaves);
       float run = 0.0f;
-      for (auto [leaf, weight] : leaves) {
-        leaves_.emplace_back(repr, all, leaf, excitationImportance);
-        run += weight;
+      for (const Leaf& leaf : leaves) {
+        leaves_.emplace_back(repr, all, leaf.index, excitationImportance);
+        run += leaf.weight;
         leafCdf_.push_back(run);
+        leafWeight_.push_back(leaf.weight);
+        leafFactors_.push_back(leaf.factors);
+        if (!leaf.factors.empty()) leafWeightTextured_ = true;
         if (droppedFluorescence_.empty())
           droppedFluorescence_ = leaves_.back().droppedFluorescence();
       }
@@ -56,16 +59,34 @@ class Material {
     if (d.ka) ka_ = SpectrumParam<R>(repr, d.ka, CurveRole::Reflectance);
     if (d.kaTexture) {
       kaTexture_ = TextureParam<R>(repr, d.kaTexture);
-      if (d.kaTexture->filtersByFootprint()) footprint_ = textured_ = true;
+      textured_ = true;
+      if (d.kaTexture->filtersByFootprint()) footprint_ = true;
     }
   }
 
   // The material that shades one hit: itself, or for a mix with a fluorescent layer one of
-  // its leaves, drawn by weight (`draw` gives a uniform number, asked for only then).
+  // its leaves, drawn by weight (`draw` gives a uniform number, asked for only then). `uv`:
+  // the hit's, read only when a mix weight is textured (the leaves' shares are then those at
+  // the hit).
   template <class Draw>
-  const Material& pick(Draw&& draw) const {
+  const Material& pick(Draw&& draw, const UvFootprint& uv = {}) const {
     if (leaves_.empty()) return *this;
     float u = draw();
+    if (leafWeightTextured_) {
+      float w[kMaxLeaves], total = 0.0f;
+      const size_t n = leaves_.size();
+      for (size_t i = 0; i < n; ++i) total += w[i] = weightAt(leafWeight_[i], leafFactors_[i], uv);
+      // The last leaf with a share here takes what rounding leaves of u * total.
+      const float target = u * total;
+      float run = 0.0f;
+      size_t last = 0;
+      for (size_t i = 0; i < n; ++i) {
+        if (!(w[i] > 0.0f)) continue;
+        if (target < (run += w[i])) return leaves_[i];
+        last = i;
+      }
+      return leaves_[last];
+    }
     size_t i = static_cast<size_t>(std::upper_bound(leafCdf_.begin(), leafCdf_.end(), u) -
                                    leafCdf_.begin());
     return leaves_[std::min(i, leaves_.size() - 1)];
@@ -89,7 +110,9 @@ class Material {
   // their change per pixel, for trilinear textures), read only by textured parameters.
   Bsdf<N> bsdf(const R& repr, const Wl& wl, int channel, const UvFootprint& uv = {}) const {
     Bsdf<N> b;
-    for (const Component& c : components_) addComponent(b, c, repr, wl, channel, uv);
+    for (const Component& c : components_)
+      addComponent(b, c, c.factors.empty() ? c.weight : weightAt(c.weight, c.factors, uv), repr, wl,
+                   channel, uv);
     b.updateLobes();
     return b;
   }
@@ -110,24 +133,73 @@ class Material {
   }
 
  private:
+  // A textured mix weight on the way from the material down to a component or leaf: its share
+  // is multiplied by the weight at the hit, or by 1 - weight below the mix's second material.
+  struct WeightFactor {
+    const FloatTexture* weight;
+    bool second;
+    float operator()(const UvFootprint& uv) const {
+      const float w = weight->eval(uv);
+      return second ? 1.0f - w : w;
+    }
+    // False when the factor is 0 at every (u, v): the component never contributes.
+    bool canBePositive() const {
+      return second ? weight->minValue() < 1.0f : weight->maxValue() > 0.0f;
+    }
+  };
+  using WeightFactors = std::vector<WeightFactor>;
+
+  static float weightAt(float weight, const WeightFactors& factors, const UvFootprint& uv) {
+    for (const WeightFactor& f : factors) weight *= f(uv);
+    return weight;
+  }
+
+  // A mix picks among at most this many leaves per hit (Bsdf's component limit, which the
+  // flattened mix has already enforced).
+  static constexpr int kMaxLeaves = Bsdf<N>::kMaxComponents;
+
   struct Component {
     const MaterialDescription* d;
-    float weight;
+    float weight;           // the product of the constant mix weights down to it
+    WeightFactors factors;  // and of the textured ones, evaluated per hit
     SpectrumParam<R> kd, ks, r, eta, k;
-    TextureParam<R> kdTex, ksTex, rTex;  // when valid, they replace kd, ks, r
+    TextureParam<R> kdTex, ksTex, rTex, etaTex, kTex;  // when valid, they replace kd, ks, ...
   };
 
+  // The two branches of a mix: (weight, factors) for the first material, then the second.
+  static std::pair<std::pair<float, WeightFactors>, std::pair<float, WeightFactors>> mixShares(
+      const MaterialDescription& d, float weight, const WeightFactors& factors) {
+    if (!d.mixWeightTexture)
+      return {{weight * d.mixWeight, factors}, {weight * (1.0f - d.mixWeight), factors}};
+    WeightFactors a = factors, b = factors;
+    a.push_back({d.mixWeightTexture.get(), false});
+    b.push_back({d.mixWeightTexture.get(), true});
+    return {{weight, std::move(a)}, {weight, std::move(b)}};
+  }
+
+  static bool contributes(float weight, const WeightFactors& factors) {
+    if (!(weight > 0.0f)) return false;
+    for (const WeightFactor& f : factors)
+      if (!f.canBePositive()) return false;
+    return true;
+  }
+
   void flatten(const R& repr, const std::vector<MaterialDescription>& all, int index, float weight,
-               int depth) {
+               const WeightFactors& factors, int depth) {
     const MaterialDescription& d = all[index];
     if (d.type == MaterialType::Mix) {
       if (depth > 16 || d.mixA < 0 || d.mixB < 0)
         throw Error("material '" + d.name + "': invalid or cyclic mix");
-      flatten(repr, all, d.mixA, weight * d.mixWeight, depth + 1);
-      flatten(repr, all, d.mixB, weight * (1.0f - d.mixWeight), depth + 1);
+      auto [a, b] = mixShares(d, weight, factors);
+      if (d.mixWeightTexture) {
+        textured_ = true;
+        if (d.mixWeightTexture->filtersByFootprint()) footprint_ = true;
+      }
+      flatten(repr, all, d.mixA, a.first, a.second, depth + 1);
+      flatten(repr, all, d.mixB, b.first, b.second, depth + 1);
       return;
     }
-    if (!(weight > 0.0f)) return;
+    if (!contributes(weight, factors)) return;
     // Inside a mix a fluorescent leaf is its diagonal here: its reradiation is that of the
     // leaf material pick() chooses.
     if (d.type == MaterialType::Fluorescent && depth == 0) {
@@ -147,7 +219,7 @@ class Material {
     }
     if (components_.size() == static_cast<size_t>(Bsdf<N>::kMaxComponents))
       throw Error("material '" + d.name + "': a mix may combine at most 4 models");
-    Component c{&d, weight, {}, {}, {}, {}, {}, {}, {}, {}};
+    Component c{&d, weight, factors, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
     auto bind = [&](SpectrumParam<R>& p, const CurvePtr& curve, CurveRole role) {
       if (curve) p = SpectrumParam<R>(repr, curve, role);
     };
@@ -156,15 +228,18 @@ class Material {
     bind(c.r, d.reflectance, CurveRole::Reflectance);
     bind(c.eta, d.eta, CurveRole::Unbounded);
     bind(c.k, d.k, CurveRole::Unbounded);
-    auto bindTexture = [&](TextureParam<R>& p, const TexturePtr& t) {
+    auto bindTexture = [&](TextureParam<R>& p, const TexturePtr& t,
+                           CurveRole role = CurveRole::Reflectance) {
       if (!t) return;
-      p = TextureParam<R>(repr, t);
+      p = TextureParam<R>(repr, t, role);
       textured_ = true;
       if (t->filtersByFootprint()) footprint_ = true;
     };
     bindTexture(c.kdTex, d.kdTexture);
     bindTexture(c.ksTex, d.ksTexture);
     bindTexture(c.rTex, d.reflectanceTexture);
+    bindTexture(c.etaTex, d.etaTexture, CurveRole::Unbounded);
+    bindTexture(c.kTex, d.kTexture, CurveRole::Unbounded);
     if (d.type == MaterialType::Dielectric && d.dispersive) dispersive_ = true;
     // A scalar texture needs the hit's uv; a roughness pair is anisotropic unless both are the
     // same constant or the same texture.
@@ -179,25 +254,32 @@ class Material {
   }
 
   static bool containsReradiation(const std::vector<MaterialDescription>& all, int index) {
-    std::vector<std::pair<int, float>> leaves;
-    collectLeaves(all, index, 1.0f, 0, leaves);
-    for (auto [leaf, weight] : leaves)
-      if (all[leaf].type == MaterialType::Fluorescent && !all[leaf].diagonalOnly) return true;
+    std::vector<Leaf> leaves;
+    collectLeaves(all, index, 1.0f, {}, 0, leaves);
+    for (const Leaf& leaf : leaves)
+      if (all[leaf.index].type == MaterialType::Fluorescent && !all[leaf.index].diagonalOnly)
+        return true;
     return false;
   }
 
-  // The non-mix materials of a mix tree with the product of the weights down to them.
+  // A non-mix material of a mix tree with the product of the weights down to it.
+  struct Leaf {
+    int index;
+    float weight;
+    WeightFactors factors;
+  };
   static void collectLeaves(const std::vector<MaterialDescription>& all, int index, float weight,
-                            int depth, std::vector<std::pair<int, float>>& out) {
+                            const WeightFactors& factors, int depth, std::vector<Leaf>& out) {
     const MaterialDescription& d = all[index];
     if (d.type != MaterialType::Mix) {
-      if (weight > 0.0f) out.emplace_back(index, weight);
+      if (contributes(weight, factors)) out.push_back({index, weight, factors});
       return;
     }
     if (depth > 16 || d.mixA < 0 || d.mixB < 0)
       throw Error("material '" + d.name + "': invalid or cyclic mix");
-    collectLeaves(all, d.mixA, weight * d.mixWeight, depth + 1, out);
-    collectLeaves(all, d.mixB, weight * (1.0f - d.mixWeight), depth + 1, out);
+    auto [a, b] = mixShares(d, weight, factors);
+    collectLeaves(all, d.mixA, a.first, a.second, depth + 1, out);
+    collectLeaves(all, d.mixB, b.first, b.second, depth + 1, out);
   }
 
   static Spectrum value(const SpectrumParam<R>& p, const R& repr, const Wl& wl, float fallback) {
@@ -225,47 +307,48 @@ class Material {
       assign(out, p, repr, wl, fallback);
   }
 
-  void addComponent(Bsdf<N>& b, const Component& c, const R& repr, const Wl& wl, int channel,
-                    const UvFootprint& uv) const {
+  // `weight`: the component's share at this hit.
+  void addComponent(Bsdf<N>& b, const Component& c, float weight, const R& repr, const Wl& wl,
+                    int channel, const UvFootprint& uv) const {
     const MaterialDescription& d = *c.d;
     switch (d.type) {
       case MaterialType::Lambert:
-        if (auto* m = b.template emplace<models::Lambert<N>>(c.weight))
+        if (auto* m = b.template emplace<models::Lambert<N>>(weight))
           assign(m->kd, c.kd, c.kdTex, repr, wl, uv, 0.0f);
         break;
       case MaterialType::Phong:
-        fillPhong(b.template emplace<models::PhongNormalised<N>>(c.weight), c, repr, wl, uv);
+        fillPhong(b.template emplace<models::PhongNormalised<N>>(weight), c, repr, wl, uv);
         break;
       case MaterialType::PhongClassic:
-        fillPhong(b.template emplace<models::PhongClassic<N>>(c.weight), c, repr, wl, uv);
+        fillPhong(b.template emplace<models::PhongClassic<N>>(weight), c, repr, wl, uv);
         break;
       case MaterialType::BlinnPhong:
-        fillPhong(b.template emplace<models::BlinnPhong<N>>(c.weight), c, repr, wl, uv);
+        fillPhong(b.template emplace<models::BlinnPhong<N>>(weight), c, repr, wl, uv);
         break;
       case MaterialType::Mirror:
-        if (auto* m = b.template emplace<models::Mirror<N>>(c.weight))
+        if (auto* m = b.template emplace<models::Mirror<N>>(weight))
           assign(m->r, c.r, c.rTex, repr, wl, uv, 1.0f);
         break;
       case MaterialType::Dielectric:
         if (d.rough) {
-          if (auto* m = b.template emplace<models::RoughDielectric<N>>(c.weight)) {
+          if (auto* m = b.template emplace<models::RoughDielectric<N>>(weight)) {
             m->eta = scalarAt(value(c.eta, repr, wl, 1.5f), channel);
             setAlpha(*m, d, uv);
             m->ndf = distribution(d);
           }
-        } else if (auto* m = b.template emplace<models::Dielectric<N>>(c.weight)) {
+        } else if (auto* m = b.template emplace<models::Dielectric<N>>(weight)) {
           m->eta = scalarAt(value(c.eta, repr, wl, 1.5f), channel);
         }
         break;
       case MaterialType::Conductor:
-        if (auto* m = b.template emplace<models::Conductor<N>>(c.weight)) {
-          assign(m->n, c.eta, repr, wl, 1.0f);
-          assign(m->k, c.k, repr, wl, 0.0f);
+        if (auto* m = b.template emplace<models::Conductor<N>>(weight)) {
+          assign(m->n, c.eta, c.etaTex, repr, wl, uv, 1.0f);
+          assign(m->k, c.k, c.kTex, repr, wl, uv, 0.0f);
           assign(m->tint, c.r, c.rTex, repr, wl, uv, 1.0f);
         }
         break;
       case MaterialType::CookTorrance:
-        if (auto* m = b.template emplace<models::CookTorrance<N>>(c.weight)) {
+        if (auto* m = b.template emplace<models::CookTorrance<N>>(weight)) {
           assign(m->kd, c.kd, c.kdTex, repr, wl, uv, 0.0f);
           assign(m->ks, c.ks, c.ksTex, repr, wl, uv, 1.0f);
           setAlpha(*m, d, uv);
@@ -285,14 +368,14 @@ class Material {
               break;
             case MaterialDescription::Fresnel::Conductor:
               m->fresnel.kind = models::FresnelTerm<N>::Kind::Conductor;
-              assign(m->fresnel.n, c.eta, repr, wl, 1.0f);
-              assign(m->fresnel.k, c.k, repr, wl, 0.0f);
+              assign(m->fresnel.n, c.eta, c.etaTex, repr, wl, uv, 1.0f);
+              assign(m->fresnel.k, c.k, c.kTex, repr, wl, uv, 0.0f);
               break;
           }
         }
         break;
       case MaterialType::Ward:
-        if (auto* m = b.template emplace<models::Ward<N>>(c.weight)) {
+        if (auto* m = b.template emplace<models::Ward<N>>(weight)) {
           assign(m->kd, c.kd, c.kdTex, repr, wl, uv, 0.0f);
           assign(m->ks, c.ks, c.ksTex, repr, wl, uv, 1.0f);
           setAlpha(*m, d, uv);
@@ -304,7 +387,7 @@ class Material {
       case MaterialType::Fluorescent:
         // Lambertian reflection and reradiation: with the matrix applied by the tracer the
         // lobe is white; without it, the diagonal is the reflectance.
-        if (auto* m = b.template emplace<models::Lambert<N>>(c.weight)) {
+        if (auto* m = b.template emplace<models::Lambert<N>>(weight)) {
           if (reradiation_ || heroReradiation_)
             m->kd = Spectrum(1.0f);
           else
@@ -344,6 +427,10 @@ class Material {
   std::vector<Component> components_;
   std::vector<Material> leaves_;  // a mix with a fluorescent layer: chosen per hit
   std::vector<float> leafCdf_;
+  // With a textured mix weight the leaves' shares are taken at the hit instead of leafCdf_.
+  std::vector<float> leafWeight_;
+  std::vector<WeightFactors> leafFactors_;
+  bool leafWeightTextured_ = false;
   std::shared_ptr<const BandedReradiation<N>> reradiation_;
   std::shared_ptr<const ReradiationSampler> heroReradiation_;
   const std::vector<float>* excitationImportance_ = nullptr;  // during construction only

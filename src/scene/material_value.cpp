@@ -15,8 +15,10 @@
 #include "core/format.h"
 #include "core/suggest.h"
 #include "scene/float_texture_value.h"
+#include "scene/index_value.h"
 #include "scene/json_choice.h"
 #include "scene/json_reader.h"
+#include "scene/material_spectrum.h"
 #include "scene/spectrum_value.h"
 #include "scene/texture_value.h"
 #include "spectral/curve_checks.h"
@@ -42,46 +44,8 @@ const char* const kTypes =
     "lambert, phong, phong_classic, blinn_phong, mirror, dielectric, conductor, cook_torrance, "
     "ward, mix, fluorescent";
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
 CurvePtr constant(double x) {
   return std::make_shared<ConstantCurve>(x);
-}
-
-// The embedded metal tables have two value columns (n and k), which a spectrum given by name
-// cannot pick from; without this check the library would throw an error with no location.
-void rejectMultiColumnName(const json::Value& v, const char* key) {
-  const json::Value* name = v.isString() ? &v : v.isObject() ? v.find("name") : nullptr;
-  if (!name || !name->isString() || !hasNamedSpectrum(name->asString())) return;
-  const SpectrumTable& t = embeddedTable(name->asString());
-  if (t.columns.size() <= 1) return;
-  std::string columns;
-  for (const std::string& c : t.columnNames) columns += (columns.empty() ? "" : ", ") + c;
-  throw name->error(std::string(key) + ": the compiled-in table '" + name->asString() + "' has " +
-                    std::to_string(t.columns.size()) + " value columns (" + columns +
-                    ") and a spectrum name cannot pick one; for a measured metal use "
-                    "\"metal\": \"gold\" (or silver, copper, aluminium)");
-}
-
-// The parameters a texture may stand for, quoted when one is given elsewhere.
-const char* const kTexturable =
-    "kd, ks (lambert, phong, phong_classic, blinn_phong, cook_torrance, ward), reflectance "
-    "(mirror, conductor), and as scalar textures n (phong, phong_classic, blinn_phong) and "
-    "roughness (cook_torrance, ward, a rough dielectric)";
-
-Error noTexture(const json::Value& v, const std::string& key) {
-  return v.error(key + " does not take a texture; textures apply to " + kTexturable);
-}
-
-CurvePtr spectrum(const json::Value& v, SpectrumRole role, const char* key) {
-  if (isTextureValue(v)) throw noTexture(v, key);
-  rejectMultiColumnName(v, key);
-  return parseSpectrum(v, role);
 }
 
 // parseSpectrum already rejects negative values; what is left for a reflectance is the
@@ -109,7 +73,7 @@ CurvePtr reflectance(json::ObjectReader& r, const char* key, bool required, doub
     };
     return rgbLike(t.a) ? t.b : t.a;
   }
-  CurvePtr curve = spectrum(*v, SpectrumRole::Reflectance, key);
+  CurvePtr curve = parameterSpectrum(*v, SpectrumRole::Reflectance, key);
   if (curve->maxValue() > 1.0)
     throw v->error(std::string(key) + " exceeds 1 at some wavelength (max " +
                    formatNumber(curve->maxValue()) +
@@ -188,186 +152,6 @@ float exponent(json::ObjectReader& r, const std::string& type, FloatTexturePtr& 
   return static_cast<float>(n);
 }
 
-// ---- indices of refraction ----
-
-enum class Sign { Positive, NonNegative };
-
-Error signError(const json::Value& at, const char* key, Sign sign, double x, double nm) {
-  std::string where = std::isnan(nm) ? "" : " at " + formatNumber(nm) + " nm";
-  return at.error(std::string(key) +
-                  (sign == Sign::Positive ? " must be positive" : " must be >= 0") + "; found " +
-                  formatNumber(x) + where);
-}
-
-bool signOk(double x, Sign sign) {
-  return std::isfinite(x) && (sign == Sign::Positive ? x > 0.0 : x >= 0.0);
-}
-
-// The renderer computes with the index as a float, and the Fresnel and Snell formulas use
-// η², 1/η² (seen from inside) and k²: each must be finite and 1/η² must not underflow, or a
-// valid-looking index (1e20) turns into NaN directions that reach Embree.
-bool fitsFloatArithmetic(double x) {
-  float f = static_cast<float>(x);
-  if (f == 0.0f) return true;  // k = 0; a zero eta is refused as non-positive
-  float inverse = 1.0f / f;
-  return std::isfinite(f * f) && inverse * inverse >= FLT_MIN;
-}
-
-void checkSign(const SpectralCurve& curve, const json::Value& at, const char* key, Sign sign,
-               double extraNm = -1.0) {
-  std::vector<double> where = checkWavelengths(curve);
-  if (extraNm >= kLambdaMinUv && extraNm <= kLambdaMax) where.push_back(extraNm);
-  for (double nm : where) {
-    double x = curve.eval(nm);
-    if (!signOk(x, sign)) throw signError(at, key, sign, x, nm);
-    if (!fitsFloatArithmetic(x))
-      throw at.error(std::string(key) + " " + formatNumber(x) + " at " + formatNumber(nm) +
-                     " nm is out of range: its square or inverse square does not fit a float "
-                     "(indices of real materials are below 100)");
-  }
-}
-
-// Inline tables entry by entry, so that the caret lands on the offending number rather than
-// on the table (parseSpectrum would also reject a negative entry, as a spectrum, not an index).
-void checkTableEntries(const json::Value& v, const char* key, Sign sign) {
-  const json::Value* table = v.isArray() ? &v : v.isObject() ? v.find("table") : nullptr;
-  if (!table || !table->isArray()) return;
-  for (const json::Value& pair : table->items()) {
-    if (!pair.isArray() || pair.size() != 2 || !pair[0].isNumber() || !pair[1].isNumber()) continue;
-    double x = pair[1].asNumber();
-    if (!signOk(x, sign)) throw signError(pair[1], key, sign, x, pair[0].asNumber());
-  }
-}
-
-// eta or k given as a SPECTRUM (unbounded: indices are not reflectances).
-CurvePtr indexSpectrum(const json::Value& v, const char* key, Sign sign) {
-  if (v.isNumber() && !signOk(v.asNumber(), sign))
-    throw signError(v, key, sign, v.asNumber(), std::nan(""));
-  checkTableEntries(v, key, sign);
-  CurvePtr curve = spectrum(v, SpectrumRole::Unbounded, key);
-  checkSign(*curve, v, key, sign);
-  return curve;
-}
-
-std::vector<double> finiteNumbers(const json::Value& v, size_t minCount, size_t maxCount,
-                                  const std::string& expected) {
-  if (!v.isArray() || v.size() < minCount || v.size() > maxCount)
-    throw v.error("expected " + expected + ", found " +
-                  (v.isArray() ? "an array of " + std::to_string(v.size()) + " elements"
-                               : std::string(json::describe(v.type()))));
-  std::vector<double> out;
-  for (const json::Value& x : v.items()) {
-    if (!x.isNumber() || !std::isfinite(x.asNumber()))
-      throw x.error("expected a finite number in " + expected);
-    out.push_back(x.asNumber());
-  }
-  return out;
-}
-
-CurvePtr cauchy(const json::Value& object) {
-  json::ObjectReader r(object, "Cauchy index");
-  const json::Value& c = r.required("cauchy");
-  r.finish();
-  std::vector<double> a =
-      finiteNumbers(c, 2, 3, "[A, B] or [A, B, C] (n = A + B/λ² + C/λ⁴, λ in µm)");
-  CurvePtr curve = std::make_shared<CauchyCurve>(a[0], a[1], a.size() > 2 ? a[2] : 0.0);
-  // A Cauchy curve with B and C of opposite signs turns once, possibly between grid points.
-  checkSign(*curve, c, "eta", Sign::Positive, cauchyExtremumNm(a[1], a.size() > 2 ? a[2] : 0.0));
-  return curve;
-}
-
-CurvePtr sellmeier(const json::Value& object) {
-  json::ObjectReader r(object, "Sellmeier index");
-  const json::Value& s = r.required("sellmeier");
-  r.finish();
-  json::ObjectReader coefficients(s, "Sellmeier coefficients");
-  const json::Value& bv = coefficients.required("b");
-  const json::Value& cv = coefficients.required("c");
-  coefficients.finish();
-  const std::string three = "3 numbers (n² = 1 + Σ Bᵢ λ² / (λ² - Cᵢ), λ in µm, Cᵢ in µm²)";
-  std::vector<double> b = finiteNumbers(bv, 3, 3, three), c = finiteNumbers(cv, 3, 3, three);
-  for (size_t i = 0; i < 3; ++i)
-    if (c[i] < 0.0)
-      throw cv[i].error("Sellmeier C" + std::to_string(i + 1) + " = " + formatNumber(c[i]) +
-                        " must be >= 0: it is the square of a resonance wavelength in µm");
-  // SellmeierCurve clamps n² to keep its square root real; a resonance inside the band would
-  // thus pass as a tiny index instead of an error, so n² is checked here unclamped.
-  // A 0.1 nm grid: n² changes sign only across a resonance, where it runs off to +-Inf within
-  // a few tenths of a nm of √Cᵢ.
-  for (int step = 0; step <= 5300; ++step) {
-    double nm = kLambdaMinUv + 0.1 * step;
-    double l2 = sqr(nm * 1e-3), n2 = 1.0;
-    for (size_t i = 0; i < 3; ++i) n2 += b[i] * l2 / (l2 - c[i]);
-    if (!(n2 > 0.0) || !std::isfinite(n2))
-      throw s.error("eta must be positive; the Sellmeier n² is " + formatNumber(n2) + " at " +
-                    formatNumber(nm) +
-                    " nm (a resonance, some √Cᵢ, lies in or next to 300-830 nm)");
-  }
-  CurvePtr curve = std::make_shared<SellmeierCurve>(std::array<double, 3>{b[0], b[1], b[2]},
-                                                    std::array<double, 3>{c[0], c[1], c[2]});
-  checkSign(*curve, s, "eta", Sign::Positive);
-  return curve;
-}
-
-// A dielectric's eta: a glass preset, a dispersion law, or any SPECTRUM.
-CurvePtr eta(const json::Value& v) {
-  if (v.isString()) {
-    std::string s = lower(v.asString());
-    // Before the spectrum lookup, so that a stray "bk7.spd" cannot shadow the preset.
-    if (s == "bk7") return glassBk7();
-    if (s == "fused_silica") return glassFusedSilica();
-    std::error_code ec;
-    if (!hasNamedSpectrum(s) && !std::filesystem::exists(resolveScenePath(v, v.asString()), ec))
-      throw v.error("eta '" + v.asString() +
-                    "' is neither a glass preset (bk7, fused_silica), a compiled-in spectrum "
-                    "nor a spectrum file (resolved to " +
-                    displayPath(resolveScenePath(v, v.asString())) + ")");
-  }
-  if (v.isObject() && v.find("cauchy")) return cauchy(v);
-  if (v.isObject() && v.find("sellmeier")) return sellmeier(v);
-  return indexSpectrum(v, "eta", Sign::Positive);
-}
-
-struct Metal {
-  std::array<const char*, 3> names;  // unused slots are nullptr
-  const char* table;
-};
-constexpr std::array<Metal, 4> kMetals = {{{{"gold", "au", nullptr}, "metal_au"},
-                                           {{"silver", "ag", nullptr}, "metal_ag"},
-                                           {{"copper", "cu", nullptr}, "metal_cu"},
-                                           {{"aluminium", "aluminum", "al"}, "metal_al"}}};
-
-// The complex index of a conductor or of a cook_torrance conductor Fresnel: "metal" or
-// "eta" with "k" (the keys must already be declared).
-void conductorIndex(json::ObjectReader& r, MaterialDescription& m) {
-  const json::Value* metal = r.optional("metal");
-  const json::Value* e = r.optional("eta");
-  const json::Value* k = r.optional("k");
-  const json::Value& object = r.object();
-  if (metal && (e || k))
-    throw object.keyError(e ? "eta" : "k",
-                          "give either 'metal' or 'eta' and 'k' for " + r.what() + ", not both");
-  if (metal) {
-    std::optional<MetalIndex> found = metalIndex(r.string("metal", ""));
-    if (!found)
-      throw metal->error("unknown metal '" + metal->asString() +
-                         "'; known metals: gold (au), silver (ag), copper (cu), aluminium (al)");
-    m.eta = found->eta;
-    m.k = found->k;
-    return;
-  }
-  if (!e && !k)
-    throw object.error(r.what() +
-                       " needs 'metal' (gold, silver, copper, aluminium) or 'eta' and 'k' (the "
-                       "complex index n + ik)");
-  if (!e || !k)
-    throw object.keyError(e ? "eta" : "k", std::string("'") + (e ? "eta" : "k") + "' needs '" +
-                                               (e ? "k" : "eta") +
-                                               "' too: a conductor's index is complex, n + ik");
-  m.eta = indexSpectrum(*e, "eta", Sign::Positive);
-  m.k = indexSpectrum(*k, "k", Sign::NonNegative);
-}
-
 // ---- roughness ----
 
 void checkRoughness(double a, const json::Value& at, const std::string& note) {
@@ -433,8 +217,12 @@ void diffuseSpecular(json::ObjectReader& r, MaterialDescription& m, const std::s
   m.kd = reflectance(r, "kd", true, -1.0, &m.kdTexture);
   m.ks = reflectance(r, "ks", true, -1.0, &m.ksTexture);
   m.exponent = exponent(r, type, m.exponentTexture);
-  if (const json::Value* ka = r.optional("ka"))
-    m.ka = spectrum(*ka, SpectrumRole::Reflectance, "ka");
+  if (const json::Value* ka = r.optional("ka")) {
+    if (isTextureValue(*ka))
+      m.ka = reflectance(r, "ka", false, -1.0, &m.kaTexture);
+    else
+      m.ka = parameterSpectrum(*ka, SpectrumRole::Reflectance, "ka");
+  }
   if (energyCheck) checkEnergy(type, m, energyLocation(r.object()));
 }
 
@@ -452,14 +240,14 @@ void cookTorrance(json::ObjectReader& r, MaterialDescription& m) {
       F::Dielectric);
   const json::Value& object = r.object();
   if (m.fresnel == F::Conductor) {
-    conductorIndex(r, m);
+    parseConductorIndex(r, m);
   } else {
     rejectKeys(object, {"metal", "k"},
                "applies only to \"fresnel\": \"conductor\" (a dielectric Fresnel takes 'eta')");
     if (m.fresnel == F::One)
       rejectKeys(object, {"eta"}, "applies only to \"fresnel\": \"dielectric\" or \"conductor\"");
     const json::Value* e = r.optional("eta");
-    if (m.fresnel == F::Dielectric) m.eta = e ? eta(*e) : constant(1.5);
+    if (m.fresnel == F::Dielectric) m.eta = e ? parseDielectricEta(*e) : constant(1.5);
   }
   using S = MaterialDescription::Shadowing;
   m.shadowing = namedChoice<S, 2>(
@@ -493,13 +281,18 @@ void mix(json::ObjectReader& r, MaterialDescription& m) {
   for (const json::Value& n : names.items())
     if (!n.isString())
       throw n.error("expected a material name, found " + std::string(json::describe(n.type())));
-  if (const json::Value* wv = r.optional("weight"); wv && isTextureValue(*wv))
-    throw noTexture(*wv, "weight");
-  double w = r.number("weight", 0.5);
-  if (const json::Value* wv = r.optional("weight"); wv && !(w >= 0.0 && w <= 1.0))
-    throw wv->error("weight must be in [0, 1] (the share of the first material); found " +
-                    formatNumber(w));
-  m.mixWeight = static_cast<float>(w);
+  auto checkWeight = [](double w, const json::Value& at, const std::string& note) {
+    if (!(w >= 0.0 && w <= 1.0))
+      throw at.error("weight must be in [0, 1] (the share of the first material); found " +
+                     formatNumber(w) + note);
+  };
+  if (const json::Value* wv = r.optional("weight"); wv && isTextureValue(*wv)) {
+    m.mixWeightTexture = checkedFloatTexture(*wv, "weight", checkWeight);
+  } else {
+    double w = r.number("weight", 0.5);
+    if (wv) checkWeight(w, *wv, "");
+    m.mixWeight = static_cast<float>(w);
+  }
   m.mixA = m.mixB = -1;
 }
 
@@ -533,9 +326,10 @@ void parametricFluorescent(json::ObjectReader& r, MaterialDescription& m, const 
       throw at.error(
           "a fluorescent material needs 'matrix', 'preset', or 'excitation' and "
           "'emission' (with 'reflectance' and 'quantum_yield')");
-    CurvePtr refl = rv ? spectrum(*rv, SpectrumRole::Reflectance, "reflectance") : constant(0.0);
-    CurvePtr exc = spectrum(*av, SpectrumRole::Reflectance, "excitation");
-    CurvePtr emi = spectrum(*ev, SpectrumRole::Unbounded, "emission");
+    CurvePtr refl =
+        rv ? parameterSpectrum(*rv, SpectrumRole::Reflectance, "reflectance") : constant(0.0);
+    CurvePtr exc = parameterSpectrum(*av, SpectrumRole::Reflectance, "excitation");
+    CurvePtr emi = parameterSpectrum(*ev, SpectrumRole::Unbounded, "emission");
     double phi = r.number("quantum_yield", 1.0);
     p = std::make_shared<ParametricReradiation>(refl, exc, emi, phi);
     if (std::optional<std::string> why = p->problem()) {
@@ -596,18 +390,6 @@ void fluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Valu
 
 }  // namespace
 
-std::optional<MetalIndex> metalIndex(std::string_view name) {
-  std::string s = lower(name);
-  for (const Metal& metal : kMetals)
-    for (const char* n : metal.names)
-      if (n && s == n) {
-        const SpectrumTable& t = embeddedTable(metal.table);
-        return MetalIndex{metal.table, curveFromTable(t, "n", std::string(metal.table) + " n"),
-                          curveFromTable(t, "k", std::string(metal.table) + " k")};
-      }
-  return std::nullopt;
-}
-
 MaterialDescription parseMaterial(const std::string& name, const json::Value& value) {
   std::string what = "material '" + name + "'";
   json::ObjectReader r(value, what);
@@ -639,7 +421,7 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
     declareKeys(r, {"eta", "roughness", "distribution"});
     m.type = MaterialType::Dielectric;
     const json::Value* e = r.optional("eta");
-    m.eta = e ? eta(*e) : constant(1.5);
+    m.eta = e ? parseDielectricEta(*e) : constant(1.5);
     m.dispersive = isDispersive(*m.eta);
     if (r.optional("roughness")) {
       roughness(r, m);
@@ -654,7 +436,7 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
   } else if (type == "conductor") {
     declareKeys(r, {"metal", "eta", "k", "reflectance"});
     m.type = MaterialType::Conductor;
-    conductorIndex(r, m);
+    parseConductorIndex(r, m);
     m.reflectance = reflectance(r, "reflectance", false, 1.0, &m.reflectanceTexture);
   } else if (type == "cook_torrance") {
     m.type = MaterialType::CookTorrance;

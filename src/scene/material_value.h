@@ -28,13 +28,4 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
 // contains itself, directly or through other mixes, are located errors.
 std::vector<MaterialDescription> parseMaterials(const json::Value& materials);
 
-// The measured complex index n + ik of a metal named in a scene ("gold" or "au", "silver" or
-// "ag", "copper" or "cu", "aluminium", "aluminum" or "al"; case-insensitive), from the
-// embedded tables spectra/metal_*.spd; nullopt for any other name.
-struct MetalIndex {
-  std::string table;  // embedded table name, e.g. "metal_au"
-  CurvePtr eta, k;
-};
-std::optional<MetalIndex> metalIndex(std::string_view name);
-
 }  // namespace prisme

@@ -34,6 +34,10 @@ struct SpectrumTexture {
   TextureFilter filter = TextureFilter::Bilinear;
   // Checkerboard (pbrt-v4's): `a` where floor(s) + floor(t) is even, `b` where it is odd.
   CurvePtr a, b;
+  // An index of refraction (a conductor's eta or k) is not bounded by 1: its image holds
+  // the texels divided by valueScale (twice the largest channel, so each is at most 1/2 and
+  // none is clamped) and a lookup is multiplied by it. 1 for reflectances.
+  float valueScale = 1.0f;
 
   // The lookup's width in level-0 texels of `image` (a TextureImage or a SpectralImage):
   // only trilinear filtering reads one, the others cost nothing.

@@ -25,10 +25,12 @@ class TextureParam {
   using Spectrum = typename R::Spectrum;
 
   TextureParam() = default;
-  TextureParam(const R& repr, TexturePtr texture) : texture_(std::move(texture)) {
+  // `role`: what the checkerboard's spectra are (an index of refraction is Unbounded).
+  TextureParam(const R& repr, TexturePtr texture, CurveRole role = CurveRole::Reflectance)
+      : texture_(std::move(texture)) {
     if (texture_ && texture_->kind == SpectrumTexture::Kind::Checkerboard) {
-      a_ = SpectrumParam<R>(repr, texture_->a, CurveRole::Reflectance);
-      b_ = SpectrumParam<R>(repr, texture_->b, CurveRole::Reflectance);
+      a_ = SpectrumParam<R>(repr, texture_->a, role);
+      b_ = SpectrumParam<R>(repr, texture_->b, role);
     }
     if (texture_ && texture_->kind == SpectrumTexture::Kind::SpectralImage)
       spectral_ = SpectralTexelParam<R>(repr, *texture_->spectral);
@@ -61,6 +63,7 @@ class TextureParam {
         for (int j = 0; j < R::kCapacity; ++j) out[j] += w * s.eval(wl.nm[j]);
       }
     }
+    if (t.valueScale != 1.0f) out *= t.valueScale;
     return out;
   }
 

@@ -297,6 +297,50 @@ TEST(Fluorescence, AMixWithAFluorescentLayerIsTheWeightedMeanOfItsMaterials) {
   EXPECT_NE(rgb.droppedEffects.find("fluorescence"), std::string::npos);
 }
 
+// A textured weight: the material drawn at each hit follows the weight there. With 1 and 0
+// the squares of the checkerboard are each one material alone (full is noise-free on a
+// plane under a directional light), and between them the expectation is the weighted mean.
+TEST(Fluorescence, AMixWithATexturedWeightDrawsEachHitsMaterialByTheWeightThere) {
+  auto scene = [](const std::string& weight) {
+    return parseScene(R"({
+      "camera": {"position": [0, 3, 0], "look_at": [0, 0, 0], "up": [0, 0, 1], "fov": 20,
+                 "resolution": [32, 32]},
+      "render": {"spp": 16, "max_depth": 1},
+      "materials": {"paper": {"type": "fluorescent", "matrix": "ciba12"},
+                    "paint": {"type": "lambert", "kd": 0.2},
+                    "m": {"type": "mix", "materials": ["paper", "paint"], "weight": )" +
+                          weight + R"(}},
+      "shapes": [{"type": "quad", "material": "m",
+                  "vertices": [[-5, 0, -5], [-5, 0, 5], [5, 0, 5], [5, 0, -5]]}],
+      "lights": [{"type": "directional", "direction": [0, -1, 0], "irradiance": "d65"}]
+    })",
+                      "<textured mix>");
+  };
+  const double paper = meanY(
+      renderIn(litPlane(R"({"type": "fluorescent", "matrix": "ciba12"})", R"("d65")"), "full:5"));
+  const double paint =
+      meanY(renderIn(litPlane(R"({"type": "lambert", "kd": 0.2})", R"("d65")"), "full:5"));
+  ASSERT_GT(std::abs(paper - paint), 0.1 * paint);
+  // uv_scale 2 puts the corner of four squares at the image centre (pixel 16).
+  RenderResult r = renderIn(scene(R"({"checkerboard": [1, 0], "uv_scale": [2, 2]})"), "full:5");
+  EXPECT_TRUE(r.droppedEffects.empty());
+  int onPaper = 0, onPaint = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      if (x == 15 || x == 16 || y == 15 || y == 16) continue;  // samples on both sides
+      const double v = r.film.xyz(x, y).y;
+      const bool isPaper = std::abs(v - paper) < 1e-4 * paper;
+      EXPECT_TRUE(isPaper || std::abs(v - paint) < 1e-4 * paint) << x << " " << y << " " << v;
+      // Diagonal squares hold the same material.
+      EXPECT_EQ(isPaper, (x < 16) == (y < 16)) << x << " " << y;
+      (isPaper ? onPaper : onPaint) += 1;
+    }
+  EXPECT_EQ(onPaper, onPaint);
+  // A textured weight of 0.3 everywhere: the weighted mean, as the constant weight gives.
+  RenderResult third = renderIn(scene(R"({"checkerboard": [0.3, 0.3]})"), "full:5");
+  expectHeroMean(third, 0.3 * paper + 0.7 * paint);
+}
+
 // The lecture's integrators stop at reflection: they render a fluorescent material as its
 // diagonal, in every representation, and say so.
 TEST(Fluorescence, LocalAndWhittedRenderTheDiagonalAndSaySo) {

@@ -36,6 +36,8 @@ constexpr Row kScenes[] = {
      "full:5"},
     {"fluorescence/cornell_fluorescent.json", "shadows, indirect, fluorescence, spectral", "path",
      "full:5"},
+    {"fluorescence/hidden_pattern.json", "shadows, indirect, fluorescence, spectral, uv", "path",
+     "full:5"},
     {"fluorescence/under_a.json", "shadows, indirect, fluorescence, spectral, uv", "path",
      "full:5"},
     {"fluorescence/under_blacklight.json", "shadows, indirect, fluorescence, spectral, uv", "path",

@@ -1,4 +1,5 @@
-// Scalar textures through the whole render path. A glossy plane lit only by a point light:
+// Scalar textures (and a textured mix weight or ambient coefficient) through the whole render
+// path. A glossy plane lit only by a point light:
 // each pixel is the sum over its camera samples of f(wo, wi) I cos / r² (the bounce rays
 // escape to black), which for an isotropic lobe does not depend on the tangent frame or on
 // any further random number. So a render with a scalar texture equals, pixel for pixel, the
@@ -7,6 +8,7 @@
 
 #include <cmath>
 
+#include "../textures/texture_files.h"
 #include "integrators/render.h"
 #include "scene/scene_loader.h"
 
@@ -15,12 +17,16 @@ namespace {
 
 constexpr int kSize = 64;
 
-std::string scene(const std::string& material) {
+// `more`: further materials (`"name": {...}, `), for a mix to name.
+std::string scene(const std::string& material, const std::string& more = "",
+                  const std::string& integrator = "path") {
   return R"({
   "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [64, 64]},
-  "render": {"spp": 4, "max_depth": 3, "seed": 11},
-  "materials": {"m": )" +
-         material + R"(},
+  "render": {"spp": 4, "max_depth": 3, "seed": 11, "integrator": ")" +
+         integrator + R"("},
+  "ambient": 0.5,
+  "materials": {)" +
+         more + R"("m": )" + material + R"(},
   "shapes": [{"type": "quad", "material": "m",
               "vertices": [[1, -1, 0], [-1, -1, 0], [-1, 1, 0], [1, 1, 0]]}],
   "lights": [{"type": "point", "position": [0.3, 0.2, -3], "intensity": 10}]
@@ -32,10 +38,13 @@ std::string cookTorrance(const std::string& roughness) {
          roughness + "}";
 }
 
-RenderResult run(const std::string& material, const char* representation) {
+// `file`: where the scene is taken to be (texture files are relative to it).
+RenderResult run(const std::string& material, const char* representation,
+                 const std::string& more = "", const std::string& integrator = "path",
+                 const std::string& file = "scalar_texture.json") {
   RenderOptions o;
   o.representation = representation;
-  RenderResult r = render(parseScene(scene(material), "scalar_texture.json"), o);
+  RenderResult r = render(parseScene(scene(material, more, integrator), file), o);
   EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
   return r;
 }
@@ -106,6 +115,115 @@ TEST_P(ScalarTextureRender, ConstantScalarTextureRendersExactlyAsTheConstant) {
     EXPECT_LT(worst, 1e-4) << GetParam() << " " << c.textured;
     EXPECT_GT(peak, 0.01) << c.constant;  // the light reaches the camera
   }
+}
+
+// The mix's two materials, far apart in look: a glossy lobe and a diffuse one.
+const char* const kMixed =
+    R"("glossy": {"type": "cook_torrance", "kd": 0, "ks": 1, "fresnel": "none", "roughness": 0.1},
+       "matte": {"type": "lambert", "kd": [0.7, 0.4, 0.2]}, )";
+std::string mixWith(const std::string& weight) {
+  return R"({"type": "mix", "materials": ["glossy", "matte"], "weight": )" + weight + "}";
+}
+
+// Each pixel inside a square against the render of `a` (square a) or `b`: the worst relative
+// difference, and the least difference to the other material (how far apart the two are).
+struct SquareMatch {
+  double worst = 0.0, contrast = 0.0;
+  int pixels = 0;
+};
+SquareMatch matchSquares(const RenderResult& textured, const RenderResult& a,
+                         const RenderResult& b) {
+  SquareMatch m;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      if (!insideOneSquare(x, y)) continue;
+      const bool onA = onSquareA(x, y);
+      m.worst = std::max(m.worst, relativeDifference(textured, onA ? a : b, x, y));
+      m.contrast = std::max(m.contrast, relativeDifference(textured, onA ? b : a, x, y));
+      ++m.pixels;
+    }
+  return m;
+}
+
+// A weight of 1 on square a and 0 on square b: each square is one material alone.
+TEST_P(ScalarTextureRender, MixWeightCheckerboardRendersEachSquareAsOneOfItsMaterials) {
+  RenderResult textured =
+      run(mixWith(R"({"checkerboard": [1, 0], "uv_scale": [2, 2]})"), GetParam(), kMixed);
+  RenderResult glossy = run(mixWith("1"), GetParam(), kMixed);
+  RenderResult matte = run(mixWith("0"), GetParam(), kMixed);
+  SquareMatch m = matchSquares(textured, glossy, matte);
+  EXPECT_GT(m.pixels, 1000);
+  EXPECT_LT(m.worst, 1e-4) << GetParam();
+  EXPECT_GT(m.contrast, 0.5) << GetParam();
+}
+
+// Between 0 and 1 the shares at each hit are those of the constant weight the square holds.
+TEST_P(ScalarTextureRender, MixWeightBetweenTheExtremesMixesAsTheConstantWeight) {
+  RenderResult textured =
+      run(mixWith(R"({"checkerboard": [0.25, 0.8], "uv_scale": [2, 2]})"), GetParam(), kMixed);
+  RenderResult quarter = run(mixWith("0.25"), GetParam(), kMixed);
+  RenderResult most = run(mixWith("0.8"), GetParam(), kMixed);
+  SquareMatch m = matchSquares(textured, quarter, most);
+  EXPECT_GT(m.pixels, 1000);
+  EXPECT_LT(m.worst, 1e-4) << GetParam();
+  EXPECT_GT(m.contrast, 0.2) << GetParam();
+}
+
+// The lecture's local model adds Ia ka; with kd = ks = 0 that is all a pixel holds, so a
+// textured ka shows each square's Ia ka.
+TEST_P(ScalarTextureRender, AmbientCoefficientCheckerboardGivesEachSquareIaKa) {
+  auto phong = [](const std::string& ka) {
+    return R"({"type": "phong", "kd": 0, "ks": 0, "ka": )" + ka + "}";
+  };
+  RenderResult textured =
+      run(phong(R"({"checkerboard": [0.2, [0.9, 0.6, 0.1]], "uv_scale": [2, 2]})"), GetParam(), "",
+          "local");
+  RenderResult a = run(phong("0.2"), GetParam(), "", "local");
+  RenderResult b = run(phong("[0.9, 0.6, 0.1]"), GetParam(), "", "local");
+  SquareMatch m = matchSquares(textured, a, b);
+  EXPECT_GT(m.pixels, 1000);
+  EXPECT_LT(m.worst, 1e-4) << GetParam();
+  EXPECT_GT(m.contrast, 0.5) << GetParam();
+  // Ia ka, with Ia = 0.5 (Y of a flat spectrum is its value): square a's Y is 0.1 (hero's
+  // few random wavelengths per pixel estimate it).
+  EXPECT_NEAR(a.film.xyz(20, 40).y, 0.1, std::string(GetParam()) == "rgb" ? 1e-3 : 0.03);
+}
+
+// A glossy conductor: the Fresnel factor of its complex index scales the lobe.
+std::string conductor(const std::string& eta, const std::string& k) {
+  return R"({"type": "cook_torrance", "kd": 0, "ks": 1, "roughness": 0.2, "fresnel": "conductor",
+             "eta": )" +
+         eta + R"(, "k": )" + k + "}";
+}
+
+TEST_P(ScalarTextureRender, ConductorIndexCheckerboardRendersEachSquareAsItsConstantIndex) {
+  RenderResult textured = run(conductor(R"({"checkerboard": [0.2, 1.2], "uv_scale": [2, 2]})",
+                                        R"({"checkerboard": [3.5, 0.3], "uv_scale": [2, 2]})"),
+                              GetParam());
+  RenderResult metal = run(conductor("0.2", "3.5"), GetParam());
+  RenderResult dull = run(conductor("1.2", "0.3"), GetParam());
+  SquareMatch m = matchSquares(textured, metal, dull);
+  EXPECT_GT(m.pixels, 1000);
+  EXPECT_LT(m.worst, 1e-4) << GetParam();
+  EXPECT_GT(m.contrast, 0.5) << GetParam();
+}
+
+TEST_P(ScalarTextureRender, GreyIndexImageRendersAsTheConstantIndex) {
+  auto dir = testing::textureTestDir();
+  testing::writeImage(dir / "eta.exr", 1, 1, 3, {1.5f, 1.5f, 1.5f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "k.exr", 1, 1, 3, {2.0f, 2.0f, 2.0f}, OIIO::TypeDesc::FLOAT);
+  const std::string file = (dir / "scene.json").string();
+  RenderResult textured = run(conductor(R"({"texture": "eta.exr"})", R"({"texture": "k.exr"})"),
+                              GetParam(), "", "path", file);
+  RenderResult constant = run(conductor("1.5", "2"), GetParam(), "", "path", file);
+  double worst = 0.0, peak = 0.0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      worst = std::max(worst, relativeDifference(textured, constant, x, y));
+      peak = std::max(peak, constant.film.xyz(x, y).y);
+    }
+  EXPECT_LT(worst, 1e-4) << GetParam();
+  EXPECT_GT(peak, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Representations, ScalarTextureRender, ::testing::Values("rgb", "hero:4"),

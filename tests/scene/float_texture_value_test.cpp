@@ -151,10 +151,50 @@ TEST(FloatTextureValue, MistakesAreLocated) {
   EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
   e = errorOf(R"({"type": "ward", "roughness": {"texture": "x.png", "channel": "a"}})", dir);
   EXPECT_NE(e.find("unknown channel 'a'"), std::string::npos) << e;
-  // Mix weights are not texturable: refused as such, saying what is.
-  e = errorOf(R"({"type": "mix", "materials": ["m", "m"], "weight": {"checkerboard": [0, 1]}})",
-              dir);
-  EXPECT_NE(e.find("weight does not take a texture"), std::string::npos) << e;
+  // Indices of refraction are not texturable: refused as such, saying what is.
+  e = errorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.4, 1.5]}})", dir);
+  EXPECT_NE(e.find("eta does not take a texture"), std::string::npos) << e;
+  EXPECT_NE(e.find("a mix's weight"), std::string::npos) << e;
+}
+
+// A mix of two materials named beside it, with `weight`.
+std::string mixScene(const std::string& weight) {
+  return R"({
+  "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [8, 8]},
+  "materials": {"a": {"type": "lambert", "kd": 0.2}, "b": {"type": "lambert", "kd": 0.8},
+    "m": {"type": "mix", "materials": ["a", "b"], "weight": )" +
+         weight + R"(}},
+  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}],
+  "lights": [{"type": "environment", "radiance": 1}]
+})";
+}
+
+TEST(FloatTextureValue, MixWeightTakesAScalarTexture) {
+  auto dir = testing::textureTestDir();
+  SceneDescription s = parseScene(mixScene(R"({"checkerboard": [0.2, 0.9], "uv_scale": [4, 4]})"),
+                                  (dir / "scene.json").string());
+  const MaterialDescription& m = s.materials[2];
+  ASSERT_EQ(m.type, MaterialType::Mix);
+  ASSERT_TRUE(m.mixWeightTexture);
+  EXPECT_EQ(m.mixWeightTexture->kind, FloatTexture::Kind::Checkerboard);
+  EXPECT_FLOAT_EQ(m.mixWeightTexture->minValue(), 0.2f);
+  EXPECT_FLOAT_EQ(m.mixWeightTexture->maxValue(), 0.9f);
+  EXPECT_EQ(m.mixWeightTexture->mapping.scale, Vec2(4.0f));
+}
+
+TEST(FloatTextureValue, MixWeightTextureOutsideZeroToOneIsRefusedAtTheSquare) {
+  auto dir = testing::textureTestDir();
+  std::string e;
+  try {
+    parseScene(mixScene(R"({"checkerboard": [0.2, 1.5]})"), (dir / "scene.json").string());
+  } catch (const Error& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("weight must be in [0, 1] (the share of the first material); found 1.5"),
+            std::string::npos)
+      << e;
+  // Line 4, at the second square's number.
+  EXPECT_NE(e.find("scene.json:4:84: "), std::string::npos) << e;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "scene/material_value.h"
+#include "scene/index_value.h"
 
 #include <gtest/gtest.h>
 

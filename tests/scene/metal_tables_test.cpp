@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "scene/index_value.h"
 #include "scene/material_value.h"
 #include "spectral/spectrum_library.h"
 

@@ -120,8 +120,21 @@ TEST(TextureValue, TextureOnAParameterThatCannotTakeOneSaysWhichCan) {
       << e;
   e = errorOf(R"({"type": "conductor", "metal": "gold", "k": {"checkerboard": [1, 2]}})", dir);
   EXPECT_NE(e.find("give either 'metal' or 'eta' and 'k'"), std::string::npos) << e;
-  e = errorOf(R"({"type": "phong", "kd": 0.2, "ks": 0.2, "ka": {"checkerboard": [0, 1]}})", dir);
-  EXPECT_NE(e.find("ka does not take a texture"), std::string::npos) << e;
+}
+
+TEST(TextureValue, AmbientCoefficientTakesItsOwnTextureAndIsCheckedAsAReflectance) {
+  auto dir = testing::textureTestDir();
+  MaterialDescription m =
+      parseScene(sceneWith(R"({"type": "phong", "kd": {"checkerboard": [0.1, 0.2]}, "ks": 0.2,
+                               "ka": {"checkerboard": [0.3, 0.6]}})"),
+                 (dir / "scene.json").string())
+          .materials[0];
+  ASSERT_TRUE(m.kaTexture);
+  EXPECT_NE(m.kaTexture, m.kdTexture);
+  EXPECT_DOUBLE_EQ(m.kaTexture->maxReflectance(), 0.6);
+  std::string e = errorOf(
+      R"({"type": "phong", "kd": 0.2, "ks": 0.2, "ka": {"checkerboard": [0.3, 1.6]}})", dir);
+  EXPECT_NE(e.find("1.6"), std::string::npos) << e;
 }
 
 TEST(TextureValue, UnknownKeysAndNamesGetSuggestions) {

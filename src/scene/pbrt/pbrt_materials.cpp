@@ -142,8 +142,14 @@ std::optional<JsonOut> Converter::material(const std::string& type, const ParamL
     if (metal) {
       m.set("metal", metal);
     } else {
-      std::optional<JsonOut> je = eta && se.empty() ? spectrum(*eta, what) : std::nullopt;
-      std::optional<JsonOut> jk = k && sk.empty() ? spectrum(*k, what) : std::nullopt;
+      // A spectrum texture becomes prisme's index texture (pbrt-v4 evaluates eta and k as
+      // unbounded spectrum textures).
+      auto index = [&](const Param* p, const char* key,
+                       const std::string& symbol) -> std::optional<JsonOut> {
+        if (!p || !symbol.empty()) return std::nullopt;
+        return p->type == "texture" ? textured(params, key, what, false) : spectrum(*p, what);
+      };
+      std::optional<JsonOut> je = index(eta, "eta", se), jk = index(k, "k", sk);
       if (je && jk) {
         m.set("eta", *je);
         m.set("k", *jk);
@@ -220,18 +226,29 @@ std::optional<JsonOut> Converter::material(const std::string& type, const ParamL
         throw names->loc.error(what + ": '" + n +
                                "' is not a named material defined before (interface materials "
                                "cannot be mixed)");
-    double amount = 0.5;
-    if (const Param* p = params.find("amount"); p && p->type == "texture")
-      unsupported(p->loc, what + "/amount",
-                  what + ": a textured amount is not supported; 0.5 used");
-    else
-      amount = params.getFloat("amount", 0.5);
-    if (!(amount >= 0.0 && amount <= 1.0)) throw at.error(what + ": amount must be in [0, 1]");
     m.set("type", "mix");
-    m.set("materials",
-          JsonOut(JsonOut::Array{JsonOut(names->strings[0]), JsonOut(names->strings[1])}));
-    // pbrt-v4 picks the second material with probability amount; prisme's weight is the first's.
-    m.set("weight", 1.0 - amount);
+    auto pair = [&](int first) {
+      return JsonOut(JsonOut::Array{JsonOut(names->strings[static_cast<size_t>(first)]),
+                                    JsonOut(names->strings[static_cast<size_t>(1 - first)])});
+    };
+    // pbrt-v4 picks the second material with probability amount; prisme's weight is the
+    // share of the first. A constant becomes 1 - amount; a texture cannot be inverted, so the
+    // two materials swap places and the texture is the weight as it stands.
+    std::optional<JsonOut> texture;
+    if (const Param* p = params.find("amount"); p && p->type == "texture") {
+      texture = textured(params, "amount", what, true);
+      if (!texture)
+        unsupported(p->loc, what + "/amount", what + ": its amount texture was skipped; 0.5 used");
+    }
+    if (texture && !texture->isNumber()) {
+      m.set("materials", pair(1));
+      m.set("weight", *texture);
+    } else {
+      double amount = texture ? texture->number() : params.getFloat("amount", 0.5);
+      if (!(amount >= 0.0 && amount <= 1.0)) throw at.error(what + ": amount must be in [0, 1]");
+      m.set("materials", pair(0));
+      m.set("weight", 1.0 - amount);
+    }
   } else {
     unsupported(at, "Material/" + type,
                 "material \"" + type + "\" is not supported; pbrt's default diffuse 0.5 used");

@@ -78,15 +78,71 @@ TEST(PbrtMaterials, ImportedRoughnessTextureLoadsAsTheSquareRootOfTheFilteredTex
   EXPECT_FLOAT_EQ(m.alphaX, 0.6f);
 }
 
-TEST(PbrtMaterials, TexturedMixAmountIsStillReported) {
-  Converted c = convert(
-      world("Texture \"t\" \"float\" \"checkerboard\"\n"
-            "MakeNamedMaterial \"x\" \"string type\" \"diffuse\"\n"
+// pbrt-v4 draws the second material with probability amount: with a texture the two swap
+// places, so that the texture is prisme's weight (the first material's share) as it stands.
+TEST(PbrtMaterials, TexturedMixAmountBecomesTheWeightOfTheSecondMaterial) {
+  auto dir = prisme::testing::textureTestDir();
+  Conversion conv = convertText(
+      world(
+          "Texture \"t\" \"float\" \"checkerboard\" \"float tex1\" 0.1 \"float tex2\" 0.7\n"
+          "MakeNamedMaterial \"x\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.2 0.2 0.2]\n"
+          "MakeNamedMaterial \"y\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.8 0.8 0.8]\n"
+          "MakeNamedMaterial \"m\" \"string type\" \"mix\" \"string materials\" [\"x\" \"y\"] "
+          "\"texture amount\" \"t\"\n"
+          "NamedMaterial \"m\"\n"
+          "Shape \"sphere\" \"float radius\" 1\n"),
+      (dir / "test.pbrt").string(), (dir / "test.json").string());
+  EXPECT_TRUE(conv.warnings.empty());
+  SceneDescription s = parseScene(conv.json, (dir / "test.json").string());
+  const MaterialDescription* mix = nullptr;
+  for (const MaterialDescription& m : s.materials)
+    if (m.type == MaterialType::Mix) mix = &m;
+  ASSERT_TRUE(mix);
+  ASSERT_TRUE(mix->mixWeightTexture);
+  EXPECT_FLOAT_EQ(mix->mixWeightTexture->minValue(), 0.1f);
+  EXPECT_FLOAT_EQ(mix->mixWeightTexture->maxValue(), 0.7f);
+  EXPECT_EQ(s.materials[static_cast<size_t>(mix->mixA)].name, "y");
+  EXPECT_EQ(s.materials[static_cast<size_t>(mix->mixB)].name, "x");
+}
+
+// pbrt-v4's conductor takes eta and k as (unbounded) spectrum textures: an imagemap becomes
+// prisme's index texture.
+TEST(PbrtMaterials, ConductorEtaImagemapBecomesAnIndexTexture) {
+  auto dir = prisme::testing::textureTestDir();
+  prisme::testing::writeImage(dir / "eta.exr", 1, 1, 3, {0.2f, 0.9f, 1.1f}, OIIO::TypeDesc::FLOAT);
+  Conversion conv = convertText(
+      world("Texture \"e\" \"spectrum\" \"imagemap\" \"string filename\" \"eta.exr\"\n"
+            "Material \"conductor\" \"texture eta\" \"e\" \"spectrum k\" [300 3 800 3]\n"
+            "Shape \"sphere\" \"float radius\" 1\n"),
+      (dir / "test.pbrt").string(), (dir / "test.json").string());
+  EXPECT_TRUE(conv.warnings.empty());
+  SceneDescription s = parseScene(conv.json, (dir / "test.json").string());
+  ASSERT_EQ(s.materials.size(), 1u);
+  const MaterialDescription& m = s.materials[0];
+  ASSERT_TRUE(m.etaTexture);
+  EXPECT_FLOAT_EQ(m.etaTexture->valueScale, 2.2f);
+  EXPECT_FALSE(m.kTexture);
+  EXPECT_NEAR(m.k->eval(550.0), 3.0, 1e-9);
+}
+
+TEST(PbrtMaterials, ConstantMixAmountIsTheSecondMaterialsShare) {
+  auto dir = prisme::testing::textureTestDir();
+  Conversion conv = convertText(
+      world("MakeNamedMaterial \"x\" \"string type\" \"diffuse\"\n"
             "MakeNamedMaterial \"y\" \"string type\" \"diffuse\"\n"
             "MakeNamedMaterial \"m\" \"string type\" \"mix\" \"string materials\" [\"x\" \"y\"] "
-            "\"texture amount\" \"t\"\n"));
-  ASSERT_EQ(c.conversion.warnings.size(), 1u) << c.warnings();
-  EXPECT_NE(c.conversion.warnings[0].find("a textured amount is not supported"), std::string::npos);
+            "\"float amount\" 0.25\n"
+            "NamedMaterial \"m\"\n"
+            "Shape \"sphere\" \"float radius\" 1\n"),
+      (dir / "test.pbrt").string(), (dir / "test.json").string());
+  SceneDescription s = parseScene(conv.json, (dir / "test.json").string());
+  const MaterialDescription* mix = nullptr;
+  for (const MaterialDescription& m : s.materials)
+    if (m.type == MaterialType::Mix) mix = &m;
+  ASSERT_TRUE(mix);
+  EXPECT_FALSE(mix->mixWeightTexture);
+  EXPECT_FLOAT_EQ(mix->mixWeight, 0.75f);
+  EXPECT_EQ(s.materials[static_cast<size_t>(mix->mixA)].name, "x");
 }
 
 }  // namespace
