@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "scene/spectrum_value.h"
+#include "scene/texture_options.h"
 #include "spectral/rgb_upsampling.h"
 #include "textures/image_file.h"
+#include "textures/texel_file.h"
 
 namespace prisme {
 namespace {
@@ -35,25 +37,62 @@ CurvePtr reflectance(const Vec3& rgb, const std::string& what, const std::string
   return std::make_shared<RgbAlbedoCurve>(Vec3d(rgb));
 }
 
-// A texture a mesh file names, relative to the file (`where`): read, or an error naming the
-// material, the texture as the file writes it and where that resolved to.
-DecodedImage readFileTexture(const std::string& file, TextureEncoding encoding,
-                             const std::string& what, const std::string& name,
-                             const SourceLocation& where) {
-  const std::filesystem::path path = std::filesystem::path(where.file).parent_path() / file;
-  auto fail = [&](const std::string& why) {
+// A texture a mesh file names, relative to the file (`where`), held whole or tiled by the rule
+// a scene's textures follow (README, "Textures", Memory), each texel `scalarOf` its decoded
+// RGB for a scalar image; errors name the material, the texture as the file writes it and
+// where that resolved to.
+struct FileTexture {
+  std::filesystem::path path;
+  std::string file, what, name;
+  SourceLocation where;
+
+  Error fail(const std::string& why) const {
     return Error(where, "material '" + name + "': " + what + " '" + file + "' (resolved to " +
                             displayPath(path) + "): " + why);
-  };
-  DecodedImage d;
-  try {
-    d = readTextureFile(path.string(), encoding);
-  } catch (const Error& e) {
-    throw fail(e.what());
   }
-  if (d.nonFinite > 0)
-    throw fail(std::to_string(d.nonFinite) + " texels are not finite (NaN or Inf)");
-  return d;
+  Error nonFinite(size_t count) const {
+    return fail(std::to_string(count) + " texels are not finite (NaN or Inf)");
+  }
+
+  template <class Image>
+  bool tiled(TextureEncoding encoding) const {
+    TextureFileInfo info;
+    try {
+      info = probeTextureFile(path.string(), encoding);
+    } catch (const Error& e) {
+      throw fail(e.what());
+    }
+    return holdsTiled(info.width, info.height,
+                      Image::residentBytes(info.width, info.height, false));
+  }
+  // make(file, nonFinite): the tiled image, or null with nonFinite set.
+  template <class Image, class Make>
+  std::shared_ptr<const Image> readTiled(TextureEncoding encoding, Make&& make) const {
+    std::shared_ptr<const Image> image;
+    size_t bad = 0;
+    try {
+      image = make(std::make_shared<const TexelFile>(path.string(), encoding), bad);
+    } catch (const Error& e) {
+      throw fail(e.what());
+    }
+    if (!image) throw nonFinite(bad);
+    return image;
+  }
+  DecodedImage read(TextureEncoding encoding) const {
+    DecodedImage d;
+    try {
+      d = readTextureFile(path.string(), encoding);
+    } catch (const Error& e) {
+      throw fail(e.what());
+    }
+    if (d.nonFinite > 0) throw nonFinite(d.nonFinite);
+    return d;
+  }
+};
+
+FileTexture fileTexture(const std::string& file, const std::string& what, const std::string& name,
+                        const SourceLocation& where) {
+  return {std::filesystem::path(where.file).parent_path() / file, file, what, name, where};
 }
 
 // A colour texture times `factor` (in [0, 1]), and the curve that stands for it where one is
@@ -61,12 +100,20 @@ DecodedImage readFileTexture(const std::string& file, TextureEncoding encoding,
 TexturePtr colourTexture(const std::string& file, TextureEncoding encoding, const Vec3& factor,
                          TextureMapping mapping, const std::string& what, const std::string& name,
                          const SourceLocation& where, CurvePtr& mean) {
-  DecodedImage d = readFileTexture(file, encoding, what, name, where);
-  for (Vec3& c : d.rgb) c *= factor;
+  const FileTexture f = fileTexture(file, what, name, where);
   auto t = std::make_shared<SpectrumTexture>();
   t->kind = SpectrumTexture::Kind::Image;
   t->mapping = mapping;
-  t->image = std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), false);
+  if (f.tiled<TextureImage>(encoding)) {
+    t->image = f.readTiled<TextureImage>(
+        encoding, [&](std::shared_ptr<const TexelFile> texels, size_t& nonFinite) {
+          return TextureImage::tiled(std::move(texels), factor, false, nonFinite);
+        });
+  } else {
+    DecodedImage d = f.read(encoding);
+    for (Vec3& c : d.rgb) c *= factor;
+    t->image = std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), false);
+  }
   Vec3 m = t->image->meanRgb();
   mean = m.x == m.y && m.y == m.z ? CurvePtr(std::make_shared<ConstantCurve>(m.x))
                                   : CurvePtr(std::make_shared<RgbAlbedoCurve>(Vec3d(m)));
@@ -76,21 +123,28 @@ TexturePtr colourTexture(const std::string& file, TextureEncoding encoding, cons
 FloatTexturePtr scalarTexture(const std::string& file, int channel, float factor, FloatRemap remap,
                               TextureMapping mapping, const std::string& what,
                               const std::string& name, const SourceLocation& where) {
-  DecodedImage d = readFileTexture(file, TextureEncoding::Linear, what, name, where);
-  std::vector<float> values(d.rgb.size());
-  for (size_t i = 0; i < values.size(); ++i) {
-    const Vec3& c = d.rgb[i];
-    // Rec. 709 luminance for -imfchan l (MTL's default for scalar maps), else the channel.
-    values[i] =
-        factor *
-        (channel < 0
-             ? (c.x == c.y && c.y == c.z ? c.x : 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z)
-             : c[channel]);
-  }
+  // Rec. 709 luminance for -imfchan l (MTL's default for scalar maps), else the channel.
+  auto scalarOf = [channel, factor](const Vec3& c) {
+    return factor *
+           (channel < 0
+                ? (c.x == c.y && c.y == c.z ? c.x : 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z)
+                : c[channel]);
+  };
+  const FileTexture f = fileTexture(file, what, name, where);
   auto t = std::make_shared<FloatTexture>();
   t->kind = FloatTexture::Kind::Image;
   t->mapping = mapping;
   t->remap = remap;
+  if (f.tiled<ScalarImage>(TextureEncoding::Linear)) {
+    t->image = f.readTiled<ScalarImage>(
+        TextureEncoding::Linear, [&](std::shared_ptr<const TexelFile> texels, size_t& nonFinite) {
+          return ScalarImage::tiled(std::move(texels), scalarOf, false, nonFinite);
+        });
+    return t;
+  }
+  DecodedImage d = f.read(TextureEncoding::Linear);
+  std::vector<float> values(d.rgb.size());
+  for (size_t i = 0; i < values.size(); ++i) values[i] = scalarOf(d.rgb[i]);
   t->image = std::make_shared<const ScalarImage>(d.width, d.height, std::move(values), false);
   return t;
 }

@@ -89,9 +89,13 @@ bool tiledSceneTexture(const json::Value& file, const char* key, const std::stri
   } catch (const Error& e) {
     throw locatedTextureError(file, key, path, e);
   }
-  const size_t bytes = residentBytes(info.width, info.height, pyramid);
-  return static_cast<long long>(info.width) * info.height > (1ll << 28) ||
-         bytes > TileCache::textures().budget() || exceedsMemory(bytes, "", "").has_value();
+  return holdsTiled(info.width, info.height, residentBytes(info.width, info.height, pyramid));
+}
+
+bool holdsTiled(int width, int height, size_t residentBytes) {
+  return static_cast<long long>(width) * height > (1ll << 28) ||
+         residentBytes > TileCache::textures().budget() ||
+         exceedsMemory(residentBytes, "", "").has_value();
 }
 
 }  // namespace prisme

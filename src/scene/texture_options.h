@@ -44,6 +44,8 @@ Error nonFiniteTextureError(const json::Value& file, const char* key, size_t non
 bool tiledSceneTexture(const json::Value& file, const char* key, const std::string& path,
                        TextureEncoding encoding, size_t (*residentBytes)(int, int, bool),
                        bool pyramid);
+// The rule itself, for a width x height image whose resident texels take `residentBytes`.
+bool holdsTiled(int width, int height, size_t residentBytes);
 // The tiled image make() builds from the file of `path`, its errors located as
 // readSceneTexture's: an unreadable file or pixels, texels that are not finite (make() sets
 // its count and returns null).

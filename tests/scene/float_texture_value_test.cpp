@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "../support/material_scene.h"
 #include "../textures/texture_files.h"
 #include "core/error.h"
 #include "scene/float_texture_value.h"
@@ -14,32 +15,13 @@
 namespace prisme {
 namespace {
 
-std::string sceneWith(const std::string& material) {
-  return R"({
-  "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [8, 8]},
-  "materials": {"m": )" +
-         material + R"(},
-  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}],
-  "lights": [{"type": "environment", "radiance": 1}]
-})";
-}
-
-MaterialDescription parse(const std::string& material, const std::filesystem::path& dir) {
-  return parseScene(sceneWith(material), (dir / "scene.json").string()).materials[0];
-}
-
-std::string errorOf(const std::string& material, const std::filesystem::path& dir) {
-  try {
-    parseScene(sceneWith(material), (dir / "scene.json").string());
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::materialErrorOf;
+using testing::parseMaterialScene;
+using testing::sceneWithMaterial;
 
 TEST(FloatTextureValue, RoughnessCheckerboardSetsBothAxesToOneTexture) {
   auto dir = testing::textureTestDir();
-  MaterialDescription m = parse(
+  MaterialDescription m = parseMaterialScene(
       R"({"type": "cook_torrance", "roughness": {"checkerboard": [0.05, 0.4], "uv_scale": [8, 4],
           "uv_offset": [0.5, 0]}})",
       dir);
@@ -54,13 +36,13 @@ TEST(FloatTextureValue, RoughnessCheckerboardSetsBothAxesToOneTexture) {
 
 TEST(FloatTextureValue, AnisotropicPairTakesATextureOnEitherAxis) {
   auto dir = testing::textureTestDir();
-  MaterialDescription m =
-      parse(R"({"type": "ward", "roughness": [0.2, {"checkerboard": [0.1, 0.3]}]})", dir);
+  MaterialDescription m = parseMaterialScene(
+      R"({"type": "ward", "roughness": [0.2, {"checkerboard": [0.1, 0.3]}]})", dir);
   EXPECT_FALSE(m.alphaXTexture);
   EXPECT_FLOAT_EQ(m.alphaX, 0.2f);
   ASSERT_TRUE(m.alphaYTexture);
   EXPECT_FLOAT_EQ(m.alphaYTexture->b, 0.3f);
-  MaterialDescription d = parse(
+  MaterialDescription d = parseMaterialScene(
       R"({"type": "dielectric", "roughness": {"checkerboard": [0, 0.2]}, "distribution": "ggx"})",
       dir);
   EXPECT_TRUE(d.rough);
@@ -72,7 +54,7 @@ TEST(FloatTextureValue, ExponentImageReadsEachTexelTimesScaleLinearByDefault) {
   // An 8-bit grey image, top row first: 51 102 / 153 204, i.e. 0.2 0.4 / 0.6 0.8 stored.
   // Linear by default: n = 100 x the stored value, no sRGB decoding.
   testing::writeImage(dir / "n.png", 2, 2, 1, {51, 102, 153, 204}, OIIO::TypeDesc::UINT8);
-  MaterialDescription m = parse(
+  MaterialDescription m = parseMaterialScene(
       R"({"type": "phong", "kd": 0.3, "ks": 0.5,
           "n": {"texture": "n.png", "scale": 100, "filter": "nearest"}})",
       dir);
@@ -84,7 +66,7 @@ TEST(FloatTextureValue, ExponentImageReadsEachTexelTimesScaleLinearByDefault) {
   EXPECT_NEAR(t.eval(Vec2(0.75f, 0.25f)), 80.0f, 1e-4f);
   EXPECT_NEAR(m.exponent, 80.0f, 1e-4f);
 
-  MaterialDescription s = parse(
+  MaterialDescription s = parseMaterialScene(
       R"({"type": "phong", "kd": 0.3, "ks": 0.5,
           "n": {"texture": "n.png", "encoding": "srgb", "filter": "nearest"}})",
       dir);
@@ -95,8 +77,8 @@ TEST(FloatTextureValue, ColourImageIsItsLuminanceOrTheChosenChannel) {
   auto dir = testing::textureTestDir();
   testing::writeImage(dir / "c.exr", 1, 1, 3, {0.1f, 0.5f, 0.9f}, OIIO::TypeDesc::FLOAT);
   auto value = [&](const std::string& extra) {
-    return parse(R"({"type": "cook_torrance", "roughness": {"texture": "c.exr")" + extra + "}}",
-                 dir)
+    return parseMaterialScene(
+               R"({"type": "cook_torrance", "roughness": {"texture": "c.exr")" + extra + "}}", dir)
         .alphaXTexture->eval(Vec2(0.5f));
   };
   EXPECT_NEAR(value(""), 0.2126f * 0.1f + 0.7152f * 0.5f + 0.0722f * 0.9f, 1e-6f);
@@ -108,16 +90,17 @@ TEST(FloatTextureValue, ColourImageIsItsLuminanceOrTheChosenChannel) {
 
 TEST(FloatTextureValue, OutOfRangeCheckerboardSquareIsLocatedAtTheSquare) {
   auto dir = testing::textureTestDir();
-  std::string e =
-      errorOf(R"({"type": "cook_torrance", "roughness": {"checkerboard": [0.1, 12]}})", dir);
+  std::string e = materialErrorOf(
+      R"({"type": "cook_torrance", "roughness": {"checkerboard": [0.1, 12]}})", dir);
   EXPECT_NE(e.find("scene.json:3:84"), std::string::npos) << e;
   EXPECT_NE(e.find("roughness must be <= 10; found 12 (the checkerboard's larger square)"),
             std::string::npos)
       << e;
-  e = errorOf(R"({"type": "ward", "roughness": {"checkerboard": [-0.1, 0.2]}})", dir);
+  e = materialErrorOf(R"({"type": "ward", "roughness": {"checkerboard": [-0.1, 0.2]}})", dir);
   EXPECT_NE(e.find("scene.json:3:70"), std::string::npos) << e;
   EXPECT_NE(e.find("roughness must be >= 0; found -0.1"), std::string::npos) << e;
-  e = errorOf(R"({"type": "phong", "kd": 0.2, "ks": 0.2, "n": {"checkerboard": [10, -1]}})", dir);
+  e = materialErrorOf(R"({"type": "phong", "kd": 0.2, "ks": 0.2, "n": {"checkerboard": [10, -1]}})",
+                      dir);
   EXPECT_NE(e.find("scene.json:3:89"), std::string::npos) << e;
   EXPECT_NE(e.find("phong exponent n -1 must be >= 0"), std::string::npos) << e;
 }
@@ -126,7 +109,8 @@ TEST(FloatTextureValue, OutOfRangeTexelIsNamedWithItsPositionAndLocatedAtTheFile
   auto dir = testing::textureTestDir();
   // Top row first: the 20 is at column 1 of the top row.
   testing::writeImage(dir / "r.exr", 2, 2, 1, {0.1f, 20.0f, 0.3f, 0.4f}, OIIO::TypeDesc::FLOAT);
-  std::string e = errorOf(R"({"type": "cook_torrance", "roughness": {"texture": "r.exr"}})", dir);
+  std::string e =
+      materialErrorOf(R"({"type": "cook_torrance", "roughness": {"texture": "r.exr"}})", dir);
   EXPECT_NE(e.find("scene.json:3:73"), std::string::npos) << e;
   EXPECT_NE(e.find("roughness must be <= 10; found 20 (the largest texel of 'r.exr', 20 at "
                    "column 1, row 0 from the top)"),
@@ -134,25 +118,27 @@ TEST(FloatTextureValue, OutOfRangeTexelIsNamedWithItsPositionAndLocatedAtTheFile
       << e;
   // The same image scaled into range passes: the check sees the scaled texels.
   EXPECT_EQ(
-      errorOf(R"({"type": "cook_torrance", "roughness": {"texture": "r.exr", "scale": 0.25}})",
-              dir),
+      materialErrorOf(
+          R"({"type": "cook_torrance", "roughness": {"texture": "r.exr", "scale": 0.25}})", dir),
       "");
 }
 
 TEST(FloatTextureValue, MistakesAreLocated) {
   auto dir = testing::textureTestDir();
-  std::string e = errorOf(R"({"type": "ward", "roughness": {"checkerboard": [0.1, "x"]}})", dir);
+  std::string e =
+      materialErrorOf(R"({"type": "ward", "roughness": {"checkerboard": [0.1, "x"]}})", dir);
   EXPECT_NE(e.find("takes a finite number"), std::string::npos) << e;
-  e = errorOf(R"({"type": "ward", "roughness": {"checkerboard": [0.1, 0.2], "remap": "sqr"}})",
-              dir);
+  e = materialErrorOf(
+      R"({"type": "ward", "roughness": {"checkerboard": [0.1, 0.2], "remap": "sqr"}})", dir);
   EXPECT_NE(e.find("did you mean 'sqrt'"), std::string::npos) << e;
-  e = errorOf(R"({"type": "ward", "roughness": {"texture": "nothere.png"}})", dir);
+  e = materialErrorOf(R"({"type": "ward", "roughness": {"texture": "nothere.png"}})", dir);
   EXPECT_NE(e.find("nothere.png"), std::string::npos) << e;
   EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
-  e = errorOf(R"({"type": "ward", "roughness": {"texture": "x.png", "channel": "a"}})", dir);
+  e = materialErrorOf(R"({"type": "ward", "roughness": {"texture": "x.png", "channel": "a"}})",
+                      dir);
   EXPECT_NE(e.find("unknown channel 'a'"), std::string::npos) << e;
   // Indices of refraction are not texturable: refused as such, saying what is.
-  e = errorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.4, 1.5]}})", dir);
+  e = materialErrorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.4, 1.5]}})", dir);
   EXPECT_NE(e.find("eta does not take a texture"), std::string::npos) << e;
   EXPECT_NE(e.find("a mix's weight"), std::string::npos) << e;
 }

@@ -3,6 +3,7 @@
 // checkerboard of two indices, with located errors for the values a Fresnel term cannot take.
 #include <gtest/gtest.h>
 
+#include "../support/material_scene.h"
 #include "../textures/texture_files.h"
 #include "core/error.h"
 #include "scene/scene_loader.h"
@@ -13,32 +14,13 @@
 namespace prisme {
 namespace {
 
-std::string sceneWith(const std::string& material) {
-  return R"({
-  "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [8, 8]},
-  "materials": {"m": )" +
-         material + R"(},
-  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}],
-  "lights": [{"type": "environment", "radiance": 1}]
-})";
-}
-
-MaterialDescription parse(const std::string& material, const std::filesystem::path& dir) {
-  return parseScene(sceneWith(material), (dir / "scene.json").string()).materials[0];
-}
-
-std::string errorOf(const std::string& material, const std::filesystem::path& dir) {
-  try {
-    parseScene(sceneWith(material), (dir / "scene.json").string());
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::materialErrorOf;
+using testing::parseMaterialScene;
+using testing::sceneWithMaterial;
 
 TEST(IndexTextureValue, CheckerboardOfTwoIndicesSetsTheTextureAndAStandInCurve) {
   auto dir = testing::textureTestDir();
-  MaterialDescription m = parse(
+  MaterialDescription m = parseMaterialScene(
       R"({"type": "conductor", "eta": {"checkerboard": [0.2, 1.5], "uv_scale": [4, 4]},
           "k": {"checkerboard": [3.5, 0]}})",
       dir);
@@ -61,7 +43,7 @@ TEST(IndexTextureValue, ImageTexelsAreReadUnclampedAtEveryWavelength) {
   // Left: a coloured index above 1 in blue; right: a grey 2.5 (the largest channel).
   testing::writeImage(dir / "eta.exr", 2, 1, 3, {0.2f, 0.4f, 1.2f, 2.5f, 2.5f, 2.5f},
                       OIIO::TypeDesc::FLOAT);
-  MaterialDescription m = parse(
+  MaterialDescription m = parseMaterialScene(
       R"({"type": "cook_torrance", "fresnel": "conductor", "eta": {"texture": "eta.exr",
           "wrap": "clamp"}, "k": {"texture": "eta.exr", "scale": 2}})",
       dir);
@@ -93,7 +75,7 @@ TEST(IndexTextureValue, ValuesAFresnelTermCannotTakeAreRefusedWhereTheyAre) {
   testing::writeImage(dir / "zero.exr", 2, 1, 3, {0.2f, 0.0f, 1.2f, 1.0f, 1.0f, 1.0f},
                       OIIO::TypeDesc::FLOAT);
   testing::writeImage(dir / "huge.exr", 1, 1, 3, {1e20f, 1e20f, 1e20f}, OIIO::TypeDesc::FLOAT);
-  std::string e = errorOf(
+  std::string e = materialErrorOf(
       R"({"type": "conductor", "eta": {"texture": "zero.exr"}, "k": {"texture": "zero.exr"}})",
       dir);
   EXPECT_NE(e.find("scene.json:3:"), std::string::npos) << e;
@@ -102,15 +84,18 @@ TEST(IndexTextureValue, ValuesAFresnelTermCannotTakeAreRefusedWhereTheyAre) {
             std::string::npos)
       << e;
   // k may be 0.
-  EXPECT_EQ(errorOf(R"({"type": "conductor", "eta": 1.5, "k": {"texture": "zero.exr"}})", dir), "");
-  e = errorOf(R"({"type": "conductor", "eta": {"texture": "huge.exr"}, "k": 1})", dir);
+  EXPECT_EQ(
+      materialErrorOf(R"({"type": "conductor", "eta": 1.5, "k": {"texture": "zero.exr"}})", dir),
+      "");
+  e = materialErrorOf(R"({"type": "conductor", "eta": {"texture": "huge.exr"}, "k": 1})", dir);
   EXPECT_NE(e.find("out of range: its square does not fit a float"), std::string::npos) << e;
-  e = errorOf(R"({"type": "conductor", "eta": {"checkerboard": [1.5, -0.5]}, "k": 1})", dir);
+  e = materialErrorOf(R"({"type": "conductor", "eta": {"checkerboard": [1.5, -0.5]}, "k": 1})",
+                      dir);
   EXPECT_NE(e.find("eta must be positive; found -0.5"), std::string::npos) << e;
-  e = errorOf(R"({"type": "conductor", "eta": {"texture": "nothere.exr"}, "k": 1})", dir);
+  e = materialErrorOf(R"({"type": "conductor", "eta": {"texture": "nothere.exr"}, "k": 1})", dir);
   EXPECT_NE(e.find("nothere.exr"), std::string::npos) << e;
   // A dielectric's eta stays untextured, and says what is.
-  e = errorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.4, 1.5]}})", dir);
+  e = materialErrorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.4, 1.5]}})", dir);
   EXPECT_NE(e.find("eta does not take a texture; textures apply to"), std::string::npos) << e;
   EXPECT_NE(e.find("eta and k (conductor"), std::string::npos) << e;
 }

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "integrators/render.h"
 #include "scene/scene_loader.h"
+#include "textures/tile_cache.h"
 
 namespace prisme {
 namespace {
@@ -342,6 +343,48 @@ TEST(MeshShapeValue, MtlMapKdRendersEachTexelTimesKdAndMapNsScalesNs) {
       for (int x = region.cx - 3; x <= region.cx + 3; ++x) sum += r.film.xyz(x, y).y, ++n;
     EXPECT_NEAR(sum / n, region.kd, 0.02) << region.cx << ", " << region.cy;
   }
+}
+
+// A mesh file's textures follow the memory budget as a scene's do: tiled when they do not fit,
+// and then rendered bit for bit as when held whole.
+TEST(MeshShapeValue, MtlTexturesTiledUnderASmallBudgetRenderAsTheResidentOnes) {
+  fs::path dir = tempDir();
+  write(dir / "quad.obj",
+        "mtllib quad.mtl\nv 1 -1 0\nv -1 -1 0\nv -1 1 0\nv 1 1 0\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl shiny\nf 1/1 2/2 3/3 4/4\n");
+  write(dir / "quad.mtl",
+        "newmtl shiny\nKd 0.5 0.5 0.5\nKs 0.3 0.3 0.3\nNs 50\nmap_Kd c.exr\nmap_Ns c.exr\n"
+        "illum 2\n");
+  std::vector<float> texels;
+  for (int i = 0; i < 96 * 80; ++i)
+    texels.insert(texels.end(), {0.1f + 0.8f * static_cast<float>(i % 96) / 96.0f,
+                                 0.3f + 0.5f * static_cast<float>(i / 96) / 80.0f, 0.5f});
+  testing::writeImage(dir / "c.exr", 96, 80, 3, texels, OIIO::TypeDesc::FLOAT);
+  const std::string text = R"({
+    "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [32, 32]},
+    "render": {"spp": 4, "max_depth": 3, "seed": 3, "representation": "hero:4"},
+    "shapes": [{"type": "obj", "file": "quad.obj"}],
+    "lights": [{"type": "point", "position": [0.3, 0.2, -3], "intensity": 10}]})";
+  auto renderWith = [&](bool tiled) {
+    TileCache& cache = TileCache::textures();
+    const size_t old = cache.budget();
+    if (tiled) cache.setBudget(16 << 10);
+    SceneDescription s = parseScene(text, (dir / "s.json").string());
+    cache.setBudget(old);
+    const MaterialDescription& m = s.materials[0];
+    EXPECT_TRUE(m.kdTexture && m.exponentTexture);
+    EXPECT_EQ(m.kdTexture->image->tiled(), tiled);
+    EXPECT_EQ(m.exponentTexture->image->tiled(), tiled);
+    return render(s, RenderOptions{});
+  };
+  RenderResult resident = renderWith(false), tiled = renderWith(true);
+  double peak = 0.0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      ASSERT_EQ(resident.film.xyz(x, y), tiled.film.xyz(x, y)) << x << ", " << y;
+      peak = std::max(peak, resident.film.xyz(x, y).y);
+    }
+  EXPECT_GT(peak, 0.01);
 }
 
 TEST(MeshShapeValue, AnMtlLambertRendersLikeTheSameLambertWrittenInTheScene) {

@@ -5,6 +5,7 @@
 
 #include <limits>
 
+#include "../support/material_scene.h"
 #include "../textures/spectral_texture_files.h"
 #include "../textures/texture_files.h"
 #include "core/error.h"
@@ -13,24 +14,9 @@
 namespace prisme {
 namespace {
 
-std::string sceneWith(const std::string& material) {
-  return R"({
-  "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [8, 8]},
-  "materials": {"m": )" +
-         material + R"(},
-  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}],
-  "lights": [{"type": "environment", "radiance": 1}]
-})";
-}
-
-std::string errorOf(const std::string& material, const std::filesystem::path& dir) {
-  try {
-    parseScene(sceneWith(material), (dir / "scene.json").string());
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::materialErrorOf;
+using testing::parseMaterialScene;
+using testing::sceneWithMaterial;
 
 const char* const kLambert = R"({"type": "lambert", "kd": {"texture": "s.exr"}})";
 
@@ -47,9 +33,9 @@ TEST(SpectralTextureValue, ReflectiveChannelsParseSortedByWavelengthWithRowsFlip
   testing::writeSpectralExr(dir / "s.exr", 1, 2,
                             {"T.0,7um", "T.400nm", "T.550,000000nm", "R", "S0.500nm"},
                             {{0.6f, 0.2f, 0.4f, 9.0f, 9.0f}, {0.4f, 0.8f, 0.6f, 9.0f, 9.0f}});
-  SceneDescription s =
-      parseScene(sceneWith(R"({"type": "lambert", "kd": {"texture": "s.exr", "scale": 0.5}})"),
-                 (dir / "scene.json").string());
+  SceneDescription s = parseScene(
+      sceneWithMaterial(R"({"type": "lambert", "kd": {"texture": "s.exr", "scale": 0.5}})"),
+      (dir / "scene.json").string());
   const MaterialDescription& m = s.materials[0];
   ASSERT_TRUE(m.kdTexture);
   ASSERT_EQ(m.kdTexture->kind, SpectrumTexture::Kind::SpectralImage);
@@ -68,7 +54,7 @@ TEST(SpectralTextureValue, ReflectiveChannelsParseSortedByWavelengthWithRowsFlip
 TEST(SpectralTextureValue, AnImageWithEmissiveChannelsOnlyIsRefusedAsNoReflectance) {
   auto dir = testing::textureTestDir();
   testing::writeSpectralExr(dir / "s.exr", 1, 1, {"S0.400nm", "S0.500nm"}, {{0.1f, 0.2f}});
-  expectMessage(errorOf(kLambert, dir),
+  expectMessage(materialErrorOf(kLambert, dir),
                 {"scene.json:3:60", "s.exr", "no reflective channel T.<wavelength>", "'S0.400nm'",
                  "emissive"});
 }
@@ -76,7 +62,7 @@ TEST(SpectralTextureValue, AnImageWithEmissiveChannelsOnlyIsRefusedAsNoReflectan
 TEST(SpectralTextureValue, OneWavelengthIsRefusedNamingTheChannel) {
   auto dir = testing::textureTestDir();
   testing::writeSpectralExr(dir / "s.exr", 1, 1, {"T.500nm", "S0.600nm"}, {{0.1f, 0.2f}});
-  expectMessage(errorOf(kLambert, dir),
+  expectMessage(materialErrorOf(kLambert, dir),
                 {"scene.json:3:60", "s.exr", "one reflective channel, 'T.500nm'", "two"});
 }
 
@@ -85,35 +71,38 @@ TEST(SpectralTextureValue, NanAndNegativeSamplesAreRefusedWithChannelAndPixel) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   testing::writeSpectralExr(dir / "s.exr", 2, 1, {"T.400nm", "T.500nm"},
                             {{0.1f, 0.2f}, {0.3f, nan}});
-  expectMessage(errorOf(kLambert, dir), {"scene.json:3:60", "s.exr", "channel 'T.500nm'",
-                                         "pixel (1, 0)", "nan", "must be a number"});
+  expectMessage(materialErrorOf(kLambert, dir), {"scene.json:3:60", "s.exr", "channel 'T.500nm'",
+                                                 "pixel (1, 0)", "nan", "must be a number"});
   testing::writeSpectralExr(dir / "n.exr", 1, 1, {"T.400nm", "T.500nm"}, {{-0.1f, 0.2f}});
-  expectMessage(errorOf(R"({"type": "lambert", "kd": {"texture": "n.exr"}})", dir),
+  expectMessage(materialErrorOf(R"({"type": "lambert", "kd": {"texture": "n.exr"}})", dir),
                 {"scene.json:3:60", "n.exr", "channel 'T.400nm'", "cannot be negative"});
 }
 
 TEST(SpectralTextureValue, ASampleAboveOneIsRefusedAlsoWhenTheScaleTakesItThere) {
   auto dir = testing::textureTestDir();
   testing::writeSpectralExr(dir / "s.exr", 1, 1, {"T.400nm", "T.500nm"}, {{1.25f, 0.2f}});
-  expectMessage(errorOf(kLambert, dir),
+  expectMessage(materialErrorOf(kLambert, dir),
                 {"scene.json:3:60", "s.exr", "channel 'T.400nm'", "is 1.25", "above 1"});
   testing::writeSpectralExr(dir / "k.exr", 1, 1, {"T.400nm", "T.500nm"}, {{0.5f, 0.8f}});
-  expectMessage(errorOf(R"({"type": "lambert", "kd": {"texture": "k.exr", "scale": 1.5}})", dir),
-                {"scene.json:3:60", "channel 'T.500nm'", "1.2 with the scale 1.5", "above 1"});
-  EXPECT_EQ(errorOf(R"({"type": "lambert", "kd": {"texture": "k.exr", "scale": 1.25}})", dir), "");
+  expectMessage(
+      materialErrorOf(R"({"type": "lambert", "kd": {"texture": "k.exr", "scale": 1.5}})", dir),
+      {"scene.json:3:60", "channel 'T.500nm'", "1.2 with the scale 1.5", "above 1"});
+  EXPECT_EQ(
+      materialErrorOf(R"({"type": "lambert", "kd": {"texture": "k.exr", "scale": 1.25}})", dir),
+      "");
 }
 
 TEST(SpectralTextureValue, UndefinedReflectiveChannelsAndRepeatedWavelengthsAreRefused) {
   auto dir = testing::textureTestDir();
   testing::writeSpectralExr(dir / "s.exr", 1, 1, {"T.400nm", "T.500nm", "T.500nm.600nm"},
                             {{0.1f, 0.2f, 0.3f}});
-  expectMessage(errorOf(kLambert, dir),
+  expectMessage(materialErrorOf(kLambert, dir),
                 {"scene.json:3:60", "'T.500nm.600nm'", "not a reflective channel", "bispectral"});
   testing::writeSpectralExr(dir / "d.exr", 1, 1, {"T.500nm", "T.0,5um"}, {{0.1f, 0.2f}});
-  expectMessage(errorOf(R"({"type": "lambert", "kd": {"texture": "d.exr"}})", dir),
+  expectMessage(materialErrorOf(R"({"type": "lambert", "kd": {"texture": "d.exr"}})", dir),
                 {"'T.0,5um'", "'T.500nm'", "both 500 nm"});
   testing::writeSpectralExr(dir / "ir.exr", 1, 1, {"T.1000nm", "T.2000nm"}, {{0.1f, 0.2f}});
-  expectMessage(errorOf(R"({"type": "lambert", "kd": {"texture": "ir.exr"}})", dir),
+  expectMessage(materialErrorOf(R"({"type": "lambert", "kd": {"texture": "ir.exr"}})", dir),
                 {"1000 to 2000 nm", "outside"});
 }
 
@@ -121,11 +110,12 @@ TEST(SpectralTextureValue, ColourScaleAndSrgbEncodingAreRefusedAtTheirMembers) {
   auto dir = testing::textureTestDir();
   testing::writeSpectralExr(dir / "s.exr", 1, 1, {"T.400nm", "T.500nm"}, {{0.1f, 0.2f}});
   expectMessage(
-      errorOf(R"({"type": "lambert", "kd": {"texture": "s.exr", "scale": [1, 1, 0.5]}})", dir),
+      materialErrorOf(R"({"type": "lambert", "kd": {"texture": "s.exr", "scale": [1, 1, 0.5]}})",
+                      dir),
       {"scene.json:3:78", "scale must be a number"});
-  expectMessage(
-      errorOf(R"({"type": "lambert", "kd": {"texture": "s.exr", "encoding": "srgb"}})", dir),
-      {"scene.json:3:81", "linear reflectances"});
+  expectMessage(materialErrorOf(
+                    R"({"type": "lambert", "kd": {"texture": "s.exr", "encoding": "srgb"}})", dir),
+                {"scene.json:3:81", "linear reflectances"});
 }
 
 TEST(SpectralTextureValue, KdPlusKsIsBoundedByTheLargestTexelPerWavelength) {
@@ -135,10 +125,11 @@ TEST(SpectralTextureValue, KdPlusKsIsBoundedByTheLargestTexelPerWavelength) {
   // beyond their first wavelength).
   testing::writeSpectralExr(dir / "s.exr", 2, 1, {"T.400nm", "T.700nm"},
                             {{0.7f, 0.2f}, {0.2f, 0.6f}});
-  EXPECT_EQ(errorOf(R"({"type": "phong", "kd": {"texture": "s.exr"}, "ks": 0.3, "n": 10})", dir),
-            "");
+  EXPECT_EQ(
+      materialErrorOf(R"({"type": "phong", "kd": {"texture": "s.exr"}, "ks": 0.3, "n": 10})", dir),
+      "");
   expectMessage(
-      errorOf(R"({"type": "phong", "kd": {"texture": "s.exr"}, "ks": 0.35, "n": 10})", dir),
+      materialErrorOf(R"({"type": "phong", "kd": {"texture": "s.exr"}, "ks": 0.35, "n": 10})", dir),
       {"kd + ks exceeds 1", "kd 0.7 + ks 0.35"});
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 
+#include "../support/material_scene.h"
 #include "../textures/texture_files.h"
 #include "core/error.h"
 #include "scene/scene_loader.h"
@@ -13,32 +14,17 @@
 namespace prisme {
 namespace {
 
-std::string sceneWith(const std::string& material) {
-  return R"({
-  "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [8, 8]},
-  "materials": {"m": )" +
-         material + R"(},
-  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}],
-  "lights": [{"type": "environment", "radiance": 1}]
-})";
-}
-
-std::string errorOf(const std::string& material, const std::filesystem::path& dir) {
-  try {
-    parseScene(sceneWith(material), (dir / "scene.json").string());
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::materialErrorOf;
+using testing::parseMaterialScene;
+using testing::sceneWithMaterial;
 
 TEST(TextureValue, ImageAndCheckerboardParseWithTheirKeys) {
   auto dir = testing::textureTestDir();
   testing::writeImage(dir / "c.png", 2, 1, 3, {255, 0, 0, 0, 0, 255}, OIIO::TypeDesc::UINT8);
-  SceneDescription s =
-      parseScene(sceneWith(R"({"type": "lambert", "kd": {"texture": "c.png", "uv_scale": [4, 2],
+  SceneDescription s = parseScene(
+      sceneWithMaterial(R"({"type": "lambert", "kd": {"texture": "c.png", "uv_scale": [4, 2],
                  "uv_offset": [0.5, 0], "wrap": "clamp", "filter": "trilinear", "scale": 0.5}})"),
-                 (dir / "scene.json").string());
+      (dir / "scene.json").string());
   const MaterialDescription& m = s.materials[0];
   ASSERT_TRUE(m.kdTexture);
   EXPECT_EQ(m.kdTexture->wrap, TextureWrap::Clamp);
@@ -52,7 +38,8 @@ TEST(TextureValue, ImageAndCheckerboardParseWithTheirKeys) {
   EXPECT_EQ(m.kaTexture, m.kdTexture);  // ambient follows a textured kd
 
   SceneDescription c = parseScene(
-      sceneWith(R"({"type": "mirror", "reflectance": {"checkerboard": [0.2, [0.1, 0.5, 0.9]]}})"),
+      sceneWithMaterial(
+          R"({"type": "mirror", "reflectance": {"checkerboard": [0.2, [0.1, 0.5, 0.9]]}})"),
       (dir / "scene.json").string());
   ASSERT_TRUE(c.materials[0].reflectanceTexture);
   EXPECT_EQ(c.materials[0].reflectanceTexture->kind, SpectrumTexture::Kind::Checkerboard);
@@ -60,7 +47,7 @@ TEST(TextureValue, ImageAndCheckerboardParseWithTheirKeys) {
 
 TEST(TextureValue, MissingFileIsNamedAndLocatedAtTheValue) {
   auto dir = testing::textureTestDir();
-  std::string e = errorOf(R"({"type": "lambert", "kd": {"texture": "nothere.png"}})", dir);
+  std::string e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "nothere.png"}})", dir);
   EXPECT_NE(e.find("scene.json:3:60"), std::string::npos) << e;
   EXPECT_NE(e.find("nothere.png"), std::string::npos) << e;
   EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
@@ -70,7 +57,7 @@ TEST(TextureValue, MissingFileIsNamedAndLocatedAtTheValue) {
 TEST(TextureValue, UnreadableFileIsNamed) {
   auto dir = testing::textureTestDir();
   { std::ofstream(dir / "junk.png") << "not an image"; }
-  std::string e = errorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir);
+  std::string e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir);
   EXPECT_NE(e.find("cannot read texture"), std::string::npos) << e;
   EXPECT_NE(e.find("junk.png"), std::string::npos) << e;
 }
@@ -81,7 +68,7 @@ TEST(TextureValue, NonFiniteTexelsAreCountedAndRefused) {
   const float inf = std::numeric_limits<float>::infinity();
   testing::writeImage(dir / "bad.exr", 3, 1, 3, {0.5f, 0.5f, 0.5f, nan, 0, 0, 0, inf, 0},
                       OIIO::TypeDesc::FLOAT);
-  std::string e = errorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
+  std::string e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
   EXPECT_NE(e.find("has 2 of 3 texels that are not finite"), std::string::npos) << e;
   EXPECT_NE(e.find("scene.json:3:60"), std::string::npos) << e;
 }
@@ -94,17 +81,20 @@ TEST(TextureValue, ATiledTextureGivesTheResidentOnesLocatedErrors) {
                       OIIO::TypeDesc::FLOAT);
   { std::ofstream(dir / "junk.png") << "not an image"; }
   const std::string nonFinite =
-      errorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
-  const std::string junk = errorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir);
-  const std::string roughness =
-      errorOf(R"({"type": "ward", "kd": 0, "ks": 0.5, "roughness": {"texture": "bad.exr"}})", dir);
+      materialErrorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
+  const std::string junk =
+      materialErrorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir);
+  const std::string roughness = materialErrorOf(
+      R"({"type": "ward", "kd": 0, "ks": 0.5, "roughness": {"texture": "bad.exr"}})", dir);
   TileCache& cache = TileCache::textures();
   const size_t old = cache.budget();
   cache.setBudget(16);  // every texture tiled
-  EXPECT_EQ(errorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir), nonFinite);
-  EXPECT_EQ(errorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir), junk);
+  EXPECT_EQ(materialErrorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir),
+            nonFinite);
+  EXPECT_EQ(materialErrorOf(R"({"type": "lambert", "kd": {"texture": "junk.png"}})", dir), junk);
   EXPECT_EQ(
-      errorOf(R"({"type": "ward", "kd": 0, "ks": 0.5, "roughness": {"texture": "bad.exr"}})", dir),
+      materialErrorOf(
+          R"({"type": "ward", "kd": 0, "ks": 0.5, "roughness": {"texture": "bad.exr"}})", dir),
       roughness);
   cache.setBudget(old);
   EXPECT_NE(nonFinite.find("scene.json:3:60: "), std::string::npos) << nonFinite;
@@ -114,25 +104,28 @@ TEST(TextureValue, ATiledTextureGivesTheResidentOnesLocatedErrors) {
 
 TEST(TextureValue, TextureOnAParameterThatCannotTakeOneSaysWhichCan) {
   auto dir = testing::textureTestDir();
-  std::string e = errorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.5, 1.6]}})", dir);
+  std::string e =
+      materialErrorOf(R"({"type": "dielectric", "eta": {"checkerboard": [1.5, 1.6]}})", dir);
   EXPECT_NE(e.find("scene.json:3:52"), std::string::npos) << e;
   EXPECT_NE(e.find("eta does not take a texture; textures apply to kd, ks"), std::string::npos)
       << e;
-  e = errorOf(R"({"type": "conductor", "metal": "gold", "k": {"checkerboard": [1, 2]}})", dir);
+  e = materialErrorOf(R"({"type": "conductor", "metal": "gold", "k": {"checkerboard": [1, 2]}})",
+                      dir);
   EXPECT_NE(e.find("give either 'metal' or 'eta' and 'k'"), std::string::npos) << e;
 }
 
 TEST(TextureValue, AmbientCoefficientTakesItsOwnTextureAndIsCheckedAsAReflectance) {
   auto dir = testing::textureTestDir();
   MaterialDescription m =
-      parseScene(sceneWith(R"({"type": "phong", "kd": {"checkerboard": [0.1, 0.2]}, "ks": 0.2,
+      parseScene(
+          sceneWithMaterial(R"({"type": "phong", "kd": {"checkerboard": [0.1, 0.2]}, "ks": 0.2,
                                "ka": {"checkerboard": [0.3, 0.6]}})"),
-                 (dir / "scene.json").string())
+          (dir / "scene.json").string())
           .materials[0];
   ASSERT_TRUE(m.kaTexture);
   EXPECT_NE(m.kaTexture, m.kdTexture);
   EXPECT_DOUBLE_EQ(m.kaTexture->maxReflectance(), 0.6);
-  std::string e = errorOf(
+  std::string e = materialErrorOf(
       R"({"type": "phong", "kd": 0.2, "ks": 0.2, "ka": {"checkerboard": [0.3, 1.6]}})", dir);
   EXPECT_NE(e.find("1.6"), std::string::npos) << e;
 }
@@ -141,32 +134,35 @@ TEST(TextureValue, UnknownKeysAndNamesGetSuggestions) {
   auto dir = testing::textureTestDir();
   testing::writeImage(dir / "c.png", 1, 1, 3, {10, 20, 30}, OIIO::TypeDesc::UINT8);
   std::string e =
-      errorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "wrapp": "clamp"}})", dir);
+      materialErrorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "wrapp": "clamp"}})", dir);
   EXPECT_NE(e.find("did you mean 'wrap'"), std::string::npos) << e;
-  e = errorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "wrap": "repaet"}})", dir);
+  e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "wrap": "repaet"}})", dir);
   EXPECT_NE(e.find("did you mean 'repeat'"), std::string::npos) << e;
-  e = errorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "filter": "bilinaer"}})", dir);
+  e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "filter": "bilinaer"}})",
+                      dir);
   EXPECT_NE(e.find("did you mean 'bilinear'"), std::string::npos) << e;
-  e = errorOf(R"({"type": "lambert", "kd": {"checkerboard": [0.1, 0.2], "uv_scal": [2, 2]}})", dir);
+  e = materialErrorOf(
+      R"({"type": "lambert", "kd": {"checkerboard": [0.1, 0.2], "uv_scal": [2, 2]}})", dir);
   EXPECT_NE(e.find("did you mean 'uv_scale'"), std::string::npos) << e;
 }
 
 TEST(TextureValue, CheckerboardSquaresAreReflectances) {
   auto dir = testing::textureTestDir();
-  std::string e = errorOf(R"({"type": "lambert", "kd": {"checkerboard": [0.1, 1.5]}})", dir);
+  std::string e =
+      materialErrorOf(R"({"type": "lambert", "kd": {"checkerboard": [0.1, 1.5]}})", dir);
   EXPECT_NE(e.find("scene.json:3:71"), std::string::npos) << e;
-  e = errorOf(R"({"type": "lambert", "kd": {"checkerboard": [0.1]}})", dir);
+  e = materialErrorOf(R"({"type": "lambert", "kd": {"checkerboard": [0.1]}})", dir);
   EXPECT_NE(e.find("expected [A, B]"), std::string::npos) << e;
 }
 
 TEST(TextureValue, KdPlusKsIsBoundedByTheTexturesLargestValuePerWavelength) {
   auto dir = testing::textureTestDir();
   // Greys 0.3 and 0.7: kd + ks = 0.7 + 0.3 passes, 0.7 + 0.4 does not.
-  std::string ok =
-      errorOf(R"({"type": "phong", "kd": {"checkerboard": [0.3, 0.7]}, "ks": 0.3, "n": 10})", dir);
+  std::string ok = materialErrorOf(
+      R"({"type": "phong", "kd": {"checkerboard": [0.3, 0.7]}, "ks": 0.3, "n": 10})", dir);
   EXPECT_EQ(ok, "");
-  std::string e =
-      errorOf(R"({"type": "phong", "kd": {"checkerboard": [0.3, 0.7]}, "ks": 0.4, "n": 10})", dir);
+  std::string e = materialErrorOf(
+      R"({"type": "phong", "kd": {"checkerboard": [0.3, 0.7]}, "ks": 0.4, "n": 10})", dir);
   EXPECT_NE(e.find("kd + ks exceeds 1"), std::string::npos) << e;
 }
 
