@@ -76,12 +76,7 @@ FloatTexturePtr imageTexture(const json::Value& v, const char* key,
 
 FloatTexturePtr checkerboard(const json::Value& v, const char* key) {
   json::ObjectReader r(v, std::string(key) + " checkerboard");
-  const json::Value& squares = r.required("checkerboard");
-  if (!squares.isArray() || squares.size() != 2)
-    throw squares.error("expected [a, b]: the two numbers of the checkerboard, found " +
-                        (squares.isArray()
-                             ? "an array of " + std::to_string(squares.size()) + " elements"
-                             : std::string(json::describe(squares.type()))));
+  const json::Value& squares = checkerboardSquares(r, "numbers");
   auto t = std::make_shared<FloatTexture>();
   t->kind = FloatTexture::Kind::Checkerboard;
   t->mapping = textureMapping(r);

@@ -118,12 +118,7 @@ TexturePtr indexImage(const json::Value& v, const char* key, IndexSign sign, Cur
 TexturePtr indexCheckerboard(const json::Value& v, const char* key, IndexSign sign,
                              CurvePtr& standIn) {
   json::ObjectReader r(v, std::string(key) + " checkerboard");
-  const json::Value& squares = r.required("checkerboard");
-  if (!squares.isArray() || squares.size() != 2)
-    throw squares.error("expected [A, B]: the two indices of the checkerboard, found " +
-                        (squares.isArray()
-                             ? "an array of " + std::to_string(squares.size()) + " elements"
-                             : std::string(json::describe(squares.type()))));
+  const json::Value& squares = checkerboardSquares(r, "indices");
   auto t = std::make_shared<SpectrumTexture>();
   t->kind = SpectrumTexture::Kind::Checkerboard;
   t->mapping = textureMapping(r);

@@ -54,6 +54,16 @@ TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback)
       fallback);
 }
 
+const json::Value& checkerboardSquares(json::ObjectReader& r, const std::string& what) {
+  const json::Value& squares = r.required("checkerboard");
+  if (!squares.isArray() || squares.size() != 2)
+    throw squares.error("expected [A, B]: the two " + what + " of the checkerboard, found " +
+                        (squares.isArray()
+                             ? "an array of " + std::to_string(squares.size()) + " elements"
+                             : std::string(json::describe(squares.type()))));
+  return squares;
+}
+
 Error locatedTextureError(const json::Value& file, const char* key, const std::string& path,
                           const Error& e) {
   return file.error(std::string(key) + ": " + e.what() + " (resolved to " + displayPath(path) +

@@ -24,6 +24,10 @@ TextureWrap textureWrap(json::ObjectReader& r);
 TextureFilter textureFilter(json::ObjectReader& r);
 TextureEncoding textureEncoding(json::ObjectReader& r, TextureEncoding fallback);
 
+// The [A, B] of a checkerboard object ({"checkerboard": [A, B], "uv_scale", ...}) read
+// through `r`: an array of two (`what`: what they are, "spectra", for the message).
+const json::Value& checkerboardSquares(json::ObjectReader& r, const std::string& what);
+
 // The file `path` (the scene value `file` resolved) decoded, with errors located at `file`:
 // an unreadable file, and texels that are not finite (`what`: what a texel must be, "a
 // reflectance").

@@ -73,12 +73,7 @@ TexturePtr imageTexture(const json::Value& v, const char* key) {
 
 TexturePtr checkerboard(const json::Value& v, const char* key) {
   json::ObjectReader r(v, std::string(key) + " checkerboard");
-  const json::Value& squares = r.required("checkerboard");
-  if (!squares.isArray() || squares.size() != 2)
-    throw squares.error("expected [A, B]: the two spectra of the checkerboard, found " +
-                        (squares.isArray()
-                             ? "an array of " + std::to_string(squares.size()) + " elements"
-                             : std::string(json::describe(squares.type()))));
+  const json::Value& squares = checkerboardSquares(r, "spectra");
   auto t = std::make_shared<SpectrumTexture>();
   t->kind = SpectrumTexture::Kind::Checkerboard;
   t->mapping = textureMapping(r);

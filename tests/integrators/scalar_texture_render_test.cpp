@@ -56,6 +56,21 @@ double relativeDifference(const RenderResult& a, const RenderResult& b, int x, i
   return worst;
 }
 
+// The worst relative difference of `a` to `b` over the image, and b's brightest Y (that the
+// light reaches the camera at all).
+struct ImageMatch {
+  double worst = 0.0, peak = 0.0;
+};
+ImageMatch matchImages(const RenderResult& a, const RenderResult& b) {
+  ImageMatch m;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      m.worst = std::max(m.worst, relativeDifference(a, b, x, y));
+      m.peak = std::max(m.peak, b.film.xyz(x, y).y);
+    }
+  return m;
+}
+
 // The quad covers pixels 10 to 53; its uv (0, 0) corner is the image's bottom left. With
 // uv_scale [2, 2] the checkerboard's squares are the quadrants, split at pixel 32; pixels
 // within 2 of a split or the edge see samples (and the filter) of both sides.
@@ -106,14 +121,9 @@ TEST_P(ScalarTextureRender, ConstantScalarTextureRendersExactlyAsTheConstant) {
   };
   for (const Case& c : cases) {
     RenderResult a = run(c.textured, GetParam()), b = run(c.constant, GetParam());
-    double worst = 0.0, peak = 0.0;
-    for (int y = 0; y < kSize; ++y)
-      for (int x = 0; x < kSize; ++x) {
-        worst = std::max(worst, relativeDifference(a, b, x, y));
-        peak = std::max(peak, b.film.xyz(x, y).y);
-      }
-    EXPECT_LT(worst, 1e-4) << GetParam() << " " << c.textured;
-    EXPECT_GT(peak, 0.01) << c.constant;  // the light reaches the camera
+    ImageMatch m = matchImages(a, b);
+    EXPECT_LT(m.worst, 1e-4) << GetParam() << " " << c.textured;
+    EXPECT_GT(m.peak, 0.01) << c.constant;  // the light reaches the camera
   }
 }
 
@@ -216,14 +226,9 @@ TEST_P(ScalarTextureRender, GreyIndexImageRendersAsTheConstantIndex) {
   RenderResult textured = run(conductor(R"({"texture": "eta.exr"})", R"({"texture": "k.exr"})"),
                               GetParam(), "", "path", file);
   RenderResult constant = run(conductor("1.5", "2"), GetParam(), "", "path", file);
-  double worst = 0.0, peak = 0.0;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      worst = std::max(worst, relativeDifference(textured, constant, x, y));
-      peak = std::max(peak, constant.film.xyz(x, y).y);
-    }
-  EXPECT_LT(worst, 1e-4) << GetParam();
-  EXPECT_GT(peak, 0.01);
+  ImageMatch m = matchImages(textured, constant);
+  EXPECT_LT(m.worst, 1e-4) << GetParam();
+  EXPECT_GT(m.peak, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Representations, ScalarTextureRender, ::testing::Values("rgb", "hero:4"),
