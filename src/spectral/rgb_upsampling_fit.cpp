@@ -36,15 +36,6 @@ bool isFiniteVec(const Vec3d& v) {
 
 }  // namespace
 
-double sigmoid(double x) {
-  // For x <= 0, 1/2 - |x| / (2 q) with q = sqrt(1 + x²) equals 1 / (2 q (q + |x|)): no
-  // cancellation for very negative x (dark colours) and an overflowing q just gives 0.
-  const double ax = std::abs(x);
-  const double q = std::sqrt(1.0 + ax * ax);
-  const double lower = 1.0 / (2.0 * q * (q + ax));
-  return x < 0.0 ? lower : 1.0 - lower;
-}
-
 double inverseSigmoid(double y) {
   // From x / sqrt(1 + x²) = 2y - 1; the division by zero at y = 0 or 1 is the wanted ±inf.
   if (y <= 0.0) return -std::numeric_limits<double>::infinity();

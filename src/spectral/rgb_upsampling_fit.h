@@ -4,6 +4,7 @@
 // This header holds the curve form and the fit of one RGB value; the table of fits and the
 // curve classes built on it are in rgb_upsampling.h. It depends on nothing but the CIE data,
 // so the build-time table generator can use it without linking the whole library.
+#include <cmath>
 #include <vector>
 
 #include "core/math.h"
@@ -14,8 +15,15 @@ namespace prisme {
 
 // S(x). Written without cancellation or overflow: S(-inf) is exactly 0, S(+inf) exactly 1,
 // and huge finite x (coefficients grow without bound towards the gamut boundary) saturate
-// instead of giving inf / inf.
-double sigmoid(double x);
+// instead of giving inf / inf. Inline: hero evaluates it per channel at every hit.
+inline double sigmoid(double x) {
+  // For x <= 0, 1/2 - |x| / (2 q) with q = sqrt(1 + x²) equals 1 / (2 q (q + |x|)): no
+  // cancellation for very negative x (dark colours) and an overflowing q just gives 0.
+  const double ax = std::abs(x);
+  const double q = std::sqrt(1.0 + ax * ax);
+  const double lower = 1.0 / (2.0 * q * (q + ax));
+  return x < 0.0 ? lower : 1.0 - lower;
+}
 // S^-1(y) for y in [0, 1]; gives -inf for 0 and +inf for 1 so that S(S^-1(y)) == y there.
 double inverseSigmoid(double y);
 

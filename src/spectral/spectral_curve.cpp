@@ -22,14 +22,18 @@ PiecewiseLinearCurve::PiecewiseLinearCurve(std::vector<double> nm, std::vector<d
   for (size_t i = 1; i < nm_.size(); ++i)
     if (!(nm_[i] > nm_[i - 1]))
       throw Error("spectrum '" + name_ + "': wavelengths must increase strictly");
-}
-
-double PiecewiseLinearCurve::eval(double nm) const {
-  if (nm <= nm_.front()) return values_.front();
-  if (nm >= nm_.back()) return values_.back();
-  size_t i = static_cast<size_t>(std::upper_bound(nm_.begin(), nm_.end(), nm) - nm_.begin());
-  double t = (nm - nm_[i - 1]) / (nm_[i] - nm_[i - 1]);
-  return values_[i - 1] + t * (values_[i] - values_[i - 1]);
+  // Two cells per knot: uniform tables take no step of the walks, tables denser in places
+  // (measured metals, converted from photon energies) a step or two.
+  if (nm_.size() < 2) return;
+  const size_t cells = 2 * nm_.size();
+  const double width = (nm_.back() - nm_.front()) / static_cast<double>(cells);
+  cellScale_ = 1.0 / width;
+  cellStart_.resize(cells);
+  for (size_t c = 0; c < cells; ++c) {
+    const double edge = nm_.front() + width * static_cast<double>(c);
+    size_t i = static_cast<size_t>(std::upper_bound(nm_.begin(), nm_.end(), edge) - nm_.begin());
+    cellStart_[c] = static_cast<uint32_t>(std::clamp<size_t>(i, 1, nm_.size() - 1));
+  }
 }
 
 std::string PiecewiseLinearCurve::describe() const {

@@ -2,6 +2,8 @@
 // A spectral *function* of wavelength, independent of any colour representation
 // (pbrt-v4's split): materials and lights keep curves, and each representation turns
 // them into its own channel values once per scene (fixed wavelengths) or per path (hero).
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,11 +50,20 @@ class ConstantCurve final : public SpectralCurve {
   double value_;
 };
 
-// Linear between samples, held constant at the end values outside them.
+// Linear between samples, held constant at the end values outside them; NaN for NaN.
 class PiecewiseLinearCurve final : public SpectralCurve {
  public:
   PiecewiseLinearCurve(std::vector<double> nm, std::vector<double> values, std::string name);
-  double eval(double nm) const override;
+  double eval(double nm) const override { return lookup(nm); }
+  // Non-virtual, inlined by callers that know they hold a table (hero's SpectrumParam looks
+  // up measured metal indices, whose knots are off any regular grid, at every hit).
+  double lookup(double nm) const {
+    if (!(nm > nm_.front())) return nm <= nm_.front() ? values_.front() : nm;
+    if (nm >= nm_.back()) return values_.back();
+    const size_t i = segment(nm);
+    double t = (nm - nm_[i - 1]) / (nm_[i] - nm_[i - 1]);
+    return values_[i - 1] + t * (values_[i] - values_[i - 1]);
+  }
   std::string describe() const override;
   double maxValue() const override;
   std::optional<std::vector<double>> linearKnots() const override { return nm_; }
@@ -60,7 +71,22 @@ class PiecewiseLinearCurve final : public SpectralCurve {
   const std::vector<double>& values() const { return values_; }
 
  private:
+  // The i with nm_[i - 1] <= nm < nm_[i] (std::upper_bound's) for nm strictly inside the
+  // table, found from a uniform grid of cells over the table's range instead of a binary
+  // search: cellStart_ holds upper_bound at each cell's lower edge, and the walks correct
+  // it over the knots inside the cell (two cells per knot: few where knots crowd) and over
+  // a cell index rounded either way. The same index, hence the same value, as the search.
+  size_t segment(double nm) const {
+    size_t c = static_cast<size_t>((nm - nm_.front()) * cellScale_);
+    size_t i = cellStart_[std::min(c, cellStart_.size() - 1)];
+    while (nm_[i] <= nm) ++i;     // stops at the last knot at the latest: nm < nm_.back()
+    while (nm_[i - 1] > nm) --i;  // stops at 1 at the latest: nm > nm_.front()
+    return i;
+  }
+
   std::vector<double> nm_, values_;
+  std::vector<uint32_t> cellStart_;
+  double cellScale_ = 0.0;  // cells per nm
   std::string name_;
 };
 

@@ -21,6 +21,7 @@ class SpectrumParam {
       if (curve_) curve_ = makeFastCurve(curve_);
       grid_ = dynamic_cast<const GridCurve*>(curve_.get());
       albedo_ = dynamic_cast<const RgbAlbedoCurve*>(curve_.get());
+      table_ = dynamic_cast<const PiecewiseLinearCurve*>(curve_.get());
       // A constant is the same at every wavelength: projected once, as for the fixed
       // representations (hero's project fills the first channelCount() channels, so any
       // path's wavelengths give these values).
@@ -42,11 +43,16 @@ class SpectrumParam {
       return static_cast<const Spectrum&>(cached_);
     } else {
       if (constant_) return Spectrum(cached_);
-      // Hero point-samples every role; the two common kinds of curve are evaluated here
+      // Hero point-samples every role; the common kinds of curve are evaluated here
       // without a virtual call per channel (the same arithmetic as their eval()).
       if (grid_) {
         Spectrum out;
         for (int j = 0; j < wl.count; ++j) out[j] = grid_->lookup(wl.nm[j]);
+        return out;
+      }
+      if (table_) {
+        Spectrum out;
+        for (int j = 0; j < wl.count; ++j) out[j] = static_cast<float>(table_->lookup(wl.nm[j]));
         return out;
       }
       if (albedo_) {
@@ -61,9 +67,10 @@ class SpectrumParam {
 
  private:
   CurvePtr curve_;
-  const GridCurve* grid_ = nullptr;         // curve_ itself when it is a grid (hero only)
-  const RgbAlbedoCurve* albedo_ = nullptr;  // ... when it is an upsampled rgb (hero only)
-  bool constant_ = false;                   // hero: a ConstantCurve, cached_ holds it
+  const GridCurve* grid_ = nullptr;              // curve_ itself when it is a grid (hero only)
+  const RgbAlbedoCurve* albedo_ = nullptr;       // ... when it is an upsampled rgb (hero only)
+  const PiecewiseLinearCurve* table_ = nullptr;  // ... a table off the grid (measured metals)
+  bool constant_ = false;                        // hero: a ConstantCurve, cached_ holds it
   CurveRole role_ = CurveRole::Reflectance;
   Spectrum cached_{};
 };
