@@ -19,15 +19,6 @@ Observer loadObserver(const char* name) {
 
 }  // namespace
 
-Vec3d Observer::eval(double lambda) const {
-  if (lambda < nm.front() || lambda > nm.back()) return Vec3d(0.0);
-  double f = (lambda - nm.front()) / (nm[1] - nm[0]);
-  size_t i = std::min(static_cast<size_t>(f), nm.size() - 2);
-  double t = f - static_cast<double>(i);
-  return Vec3d(x[i] + t * (x[i + 1] - x[i]), y[i] + t * (y[i + 1] - y[i]),
-               z[i] + t * (z[i + 1] - z[i]));
-}
-
 const Observer& cie1931() {
   static const Observer o = loadObserver("cie1931_2deg");
   return o;

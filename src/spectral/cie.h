@@ -2,6 +2,7 @@
 // The CIE standard observers as tables, and the reference integrals everything else is
 // tested against. XYZ here is radiometric: Y = ∫ S ȳ dλ / ∫ ȳ dλ, so a constant
 // spectrum of 1 has Y = 1 (the convention pbrt-v4 uses for radiance).
+#include <algorithm>
 #include <vector>
 
 #include "core/math.h"
@@ -14,7 +15,16 @@ struct Observer {
   std::vector<double> x, y, z;
   double yIntegral = 0.0;  // trapezoid rule on the table grid, nm
 
-  Vec3d eval(double lambda) const;  // linear interpolation, 0 outside the table
+  // Linear interpolation, 0 outside the table. Inline: hero's toXyz calls it per channel
+  // for every sample.
+  Vec3d eval(double lambda) const {
+    if (lambda < nm.front() || lambda > nm.back()) return Vec3d(0.0);
+    double f = (lambda - nm.front()) / (nm[1] - nm[0]);
+    size_t i = std::min(static_cast<size_t>(f), nm.size() - 2);
+    double t = f - static_cast<double>(i);
+    return Vec3d(x[i] + t * (x[i + 1] - x[i]), y[i] + t * (y[i + 1] - y[i]),
+                 z[i] + t * (z[i + 1] - z[i]));
+  }
 };
 
 const Observer& cie1931();

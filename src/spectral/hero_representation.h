@@ -13,6 +13,22 @@ namespace prisme {
 float sampleVisibleWavelength(float u);
 float visibleWavelengthPdf(float nm);
 
+// The warp's sample for u with e = exp(2 · 0.0072 (λ - 538)) at it, the quantity its pdf is
+// made of (pdf = c 4e / (e + 1)²), obtained without an exp: λ = 538 - atanh(x) / 0.0072
+// with x linear in u, and exp(-2 atanh(x)) = (1 - x) / (1 + x).
+struct WarpSample {
+  float nm;
+  double e;
+};
+WarpSample sampleVisibleWarp(float u);
+// c 4e / (e + 1)², the pdf at the wavelength whose e is given (0 outside [360, 830] is the
+// caller's to decide).
+inline double visibleWarpPdfFromExp(double e) {
+  return 0.0039398042 * 4.0 * e / ((e + 1.0) * (e + 1.0));
+}
+// exp(2 · 0.0072 · shiftNm): how e scales when the wavelength moves by shiftNm.
+double visibleWarpExpFactor(double shiftNm);
+
 template <int N>
 class HeroRepresentation {
  public:
@@ -20,7 +36,16 @@ class HeroRepresentation {
   static constexpr bool kFixedWavelengths = false;
   using Spectrum = SampledSpectrum<N>;
 
-  explicit HeroRepresentation(int count = N) : count_(count) {}
+  explicit HeroRepresentation(int count = N) : count_(count) {
+    // Channel j is the hero moved by j Λ/N, or by j Λ/N - Λ where that leaves the range:
+    // its e is the hero's times one of these two constants (no exp per channel).
+    const double range = kLambdaMax - kLambdaMin;
+    for (int j = 0; j < count_; ++j) {
+      const double shift = range * j / count_;
+      rotationExp_[j] = visibleWarpExpFactor(shift);
+      wrappedExp_[j] = visibleWarpExpFactor(shift - range);
+    }
+  }
 
   std::string name() const { return "hero:" + std::to_string(count_); }
   int channelCount() const { return count_; }
@@ -29,15 +54,17 @@ class HeroRepresentation {
     Wavelengths<N> wl;
     wl.count = count_;
     const float range = static_cast<float>(kLambdaMax - kLambdaMin);
-    float hero = sampleVisibleWavelength(u);
-    float pdfSum = 0.0f;
+    const WarpSample hero = sampleVisibleWarp(u);
+    double pdfSum = 0.0;
     for (int j = 0; j < count_; ++j) {
-      float nm = hero + range * static_cast<float>(j) / static_cast<float>(count_);
-      if (nm > static_cast<float>(kLambdaMax)) nm -= range;
+      float nm = hero.nm + range * static_cast<float>(j) / static_cast<float>(count_);
+      const bool wrapped = nm > static_cast<float>(kLambdaMax);
+      if (wrapped) nm -= range;
       wl.nm[j] = wl.observed[j] = nm;
-      pdfSum += visibleWavelengthPdf(nm);
+      pdfSum += visibleWarpPdfFromExp(hero.e * (wrapped ? wrappedExp_[j] : rotationExp_[j]));
     }
-    for (int j = 0; j < count_; ++j) wl.weight[j] = 1.0f / pdfSum;
+    const float weight = static_cast<float>(1.0 / pdfSum);
+    for (int j = 0; j < count_; ++j) wl.weight[j] = weight;
     return wl;
   }
 
@@ -75,6 +102,7 @@ class HeroRepresentation {
 
  private:
   int count_;
+  std::array<double, N> rotationExp_{}, wrappedExp_{};
 };
 
 }  // namespace prisme

@@ -1,6 +1,8 @@
 // hero:N is an unbiased estimator of XYZ, for smooth and for spiky spectra.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -124,6 +126,35 @@ TEST(Hero, RotatedWavelengthsStayInRangeAndAreEvenlySpaced) {
     }
     float d = std::fmod(wl.nm[1] - wl.nm[0] + 470.0f, 470.0f);
     EXPECT_NEAR(d, 117.5f, 1e-2f);
+  }
+}
+
+// sampleWavelengths takes the warp's pdf at the rotated wavelengths from the hero's
+// e = exp(2 · 0.0072 (λ - 538)) = (1 - x) / (1 + x) times a constant per channel, and atanh
+// from a double log: both must agree with the definitions (atanh, visibleWavelengthPdf) to
+// float rounding, at every u including the ends of [0, 1) and for other channel counts.
+TEST(Hero, WarpWavelengthIsTheAtanhFormToFloatRounding) {
+  for (int i = 0; i <= 100000; ++i) {
+    const float u = std::min(static_cast<float>(i) / 100000.0f, 0.99999994f);
+    const long double x = 0.85691062f - 1.82750197f * u;
+    const long double exact = 538.0L - static_cast<long double>(138.888889f) * atanhl(x);
+    // 3 float ulps of 830 nm: the float rounding of atanh, of the product and of the sum.
+    ASSERT_NEAR(sampleVisibleWavelength(u), static_cast<double>(exact), 2e-4) << "u = " << u;
+  }
+}
+
+TEST(Hero, WeightsAreOneOverTheSummedWarpPdfOfTheRotations) {
+  for (int count : {1, 3, 4}) {
+    HeroRepresentation<4> hero(count);
+    for (int i = 0; i <= 20000; ++i) {
+      const float u = std::min(static_cast<float>(i) / 20000.0f, 0.99999994f);
+      auto wl = hero.sampleWavelengths(u);
+      double pdfSum = 0.0;
+      for (int j = 0; j < count; ++j) pdfSum += visibleWavelengthPdf(wl.nm[j]);
+      for (int j = 0; j < count; ++j)
+        ASSERT_NEAR(wl.weight[j] * pdfSum, 1.0, 2e-6) << "hero:" << count << " u = " << u;
+      for (int j = count; j < 4; ++j) ASSERT_EQ(wl.weight[j], 0.0f);
+    }
   }
 }
 
