@@ -52,6 +52,35 @@ void param(benchmark::State& state, R repr) {
   }
 }
 
+// A measured metal's n: Johnson & Christy's knots are photon energies converted to nm,
+// off any regular grid, so hero looks the table up at each path's wavelengths (a conductor
+// hit pays this twice, for n and k).
+template <class R>
+void paramMetal(benchmark::State& state, R repr) {
+  const SpectrumTable& gold = embeddedTable("metal_au");
+  SpectrumParam<R> p(repr, curveFromTable(gold, "n", "metal_au n"), CurveRole::Unbounded);
+  auto wl = wavelengthSets(repr);
+  size_t i = 0;
+  for (auto _ : state) {
+    auto s = p(repr, wl[i++ % kInputs]);
+    benchmark::DoNotOptimize(s);
+  }
+}
+
+// What a camera sample pays to choose its wavelengths (hero: the warp and the estimator
+// weight; the fixed representations return their nominal set).
+template <class R>
+void sampleWavelengths(benchmark::State& state, R repr) {
+  std::vector<float> u;
+  Rng rng(5, 3);
+  for (int k = 0; k < kInputs; ++k) u.push_back(rng.nextFloat());
+  size_t i = 0;
+  for (auto _ : state) {
+    auto wl = repr.sampleWavelengths(u[i++ % kInputs]);
+    benchmark::DoNotOptimize(wl);
+  }
+}
+
 template <class R>
 void evalCos(benchmark::State& state, R repr) {
   using B = Bsdf<R::kCapacity>;
@@ -93,6 +122,8 @@ void registerAll(const std::string& name) {
     using R = std::decay_t<decltype(repr)>;
     benchmark::RegisterBenchmark(("Project/" + name).c_str(), project<R>, repr);
     benchmark::RegisterBenchmark(("Param/" + name).c_str(), param<R>, repr);
+    benchmark::RegisterBenchmark(("ParamMetal/" + name).c_str(), paramMetal<R>, repr);
+    benchmark::RegisterBenchmark(("Wavelengths/" + name).c_str(), sampleWavelengths<R>, repr);
     benchmark::RegisterBenchmark(("EvalCos/" + name).c_str(), evalCos<R>, repr);
     benchmark::RegisterBenchmark(("ToXyz/" + name).c_str(), toXyz<R>, repr);
     return 0;
