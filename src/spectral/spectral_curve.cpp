@@ -110,21 +110,23 @@ std::optional<Vec3d> ScaledCurve::sourceRgb() const {
   return std::nullopt;
 }
 
-GridCurve::GridCurve(CurvePtr base) : base_(std::move(base)) {
+GridCurve::GridCurve(CurvePtr base, const std::vector<double>& knots) : base_(std::move(base)) {
   int n = static_cast<int>(std::lround((kLambdaMax - kLambdaMinUv) / kStep));
   values_.resize(static_cast<size_t>(n) + 1);
+  knotInside_.assign(static_cast<size_t>(n), 0);
   for (int i = 0; i <= n; ++i)
     values_[i] = static_cast<float>(base_->eval(kLambdaMinUv + kStep * i));
+  for (double k : knots) {
+    double f = (k - kLambdaMinUv) / kStep;
+    if (std::abs(f - std::round(f)) <= 1e-9) continue;  // on the grid: a cell edge
+    if (f > 0.0 && f < static_cast<double>(n)) knotInside_[static_cast<size_t>(f)] = 1;
+  }
 }
 
 CurvePtr makeFastCurve(const CurvePtr& curve) {
   auto knots = curve->linearKnots();
   if (!knots || knots->size() < 4) return curve;  // constants and short tables are cheap
-  for (double k : *knots) {
-    double f = (k - kLambdaMinUv) / GridCurve::kStep;
-    if (std::abs(f - std::round(f)) > 1e-9) return curve;  // a knot off the grid
-  }
-  return std::make_shared<GridCurve>(curve);
+  return std::make_shared<GridCurve>(curve, *knots);
 }
 
 double integrateProduct(const SpectralCurve& a, const SpectralCurve& b, double lo, double hi,

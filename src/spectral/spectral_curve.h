@@ -131,13 +131,17 @@ class ScaledCurve final : public SpectralCurve {
 };
 
 // A curve resampled every 0.5 nm over 300-830 nm, for hero, which evaluates curves at
-// random wavelengths on every hit: one multiply and one lerp instead of a binary search.
-// Only built where it is exact: curves linear between knots that all lie on the grid
-// (every table in spectra/ does); see makeFastCurve.
+// random wavelengths on every hit: one multiply and one lerp in float instead of a search
+// and a division in double. Built for curves linear between knots (tables; see
+// makeFastCurve), where it is exact up to float rounding: a 0.5 nm cell holding no knot
+// inside it is one linear piece, which the lerp of its ends reproduces. The few cells that
+// hold a knot off the grid (measured metals, whose knots are photon energies converted to
+// nm) ask the curve itself.
 class GridCurve final : public SpectralCurve {
  public:
   static constexpr double kStep = 0.5;
-  explicit GridCurve(CurvePtr base);
+  // knots: the curve's linearKnots(); cells with one strictly inside are evaluated exactly.
+  GridCurve(CurvePtr base, const std::vector<double>& knots);
   double eval(double nm) const override { return lookup(static_cast<float>(nm)); }
   // Non-virtual, inlined by callers that know they hold a GridCurve (SpectrumParam).
   float lookup(float nm) const {
@@ -145,6 +149,7 @@ class GridCurve final : public SpectralCurve {
     if (!(f >= 0.0f) || f >= static_cast<float>(values_.size() - 1))
       return static_cast<float>(base_->eval(nm));
     size_t i = static_cast<size_t>(f);
+    if (knotInside_[i]) return static_cast<float>(base_->eval(nm));
     float t = f - static_cast<float>(i);
     return values_[i] + t * (values_[i + 1] - values_[i]);
   }
@@ -155,6 +160,7 @@ class GridCurve final : public SpectralCurve {
  private:
   CurvePtr base_;
   std::vector<float> values_;
+  std::vector<uint8_t> knotInside_;  // per cell [i, i + 1]: a knot strictly inside it
 };
 
 // The curve itself, or an exact GridCurve of it when that is faster to evaluate.

@@ -1,11 +1,13 @@
 // PiecewiseLinearCurve finds its segment from a uniform grid of cells instead of a binary
 // search: the value must be the search's, bit for bit, on every table and at every
-// wavelength, including knots, cell edges and the ends.
+// wavelength, including knots, cell edges and the ends. GridCurve, hero's resampling of a
+// table, must reproduce it to float rounding, and exactly in the cells holding a knot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "core/rng.h"
@@ -87,6 +89,39 @@ TEST(PiecewiseLinearCurve, SingleKnotIsConstantAndNanPropagates) {
   PiecewiseLinearCurve two({400.0, 700.0}, {0.0, 1.0}, "two");
   EXPECT_TRUE(std::isnan(two.eval(std::numeric_limits<double>::quiet_NaN())));
   EXPECT_TRUE(std::isnan(one.eval(std::numeric_limits<double>::quiet_NaN())));
+}
+
+TEST(GridCurve, EveryEmbeddedTableToFloatRoundingAndExactlyInCellsHoldingAKnot) {
+  Rng rng(17, 2);
+  int knotCells = 0;
+  for (const std::string& name : namedSpectrumList()) {
+    const SpectrumTable& table = embeddedTable(name);
+    for (size_t c = 0; c < table.columns.size(); ++c) {
+      auto curve =
+          std::make_shared<PiecewiseLinearCurve>(table.wavelengths, table.columns[c], name);
+      CurvePtr fast = makeFastCurve(curve);
+      const auto* grid = dynamic_cast<const GridCurve*>(fast.get());
+      ASSERT_NE(grid, nullptr) << name;
+      for (int i = 0; i < 20000; ++i) {
+        const float nm = 300.0f + 530.0f * rng.nextFloat();
+        const double want = curve->eval(nm);
+        // The cell around nm, and whether a knot lies strictly inside it.
+        const double lo = 300.0 + 0.5 * std::floor((nm - 300.0) / 0.5), hi = lo + 0.5;
+        const auto& k = table.wavelengths;
+        const bool knotInside = std::any_of(
+            k.begin(), k.end(), [&](double x) { return x > lo + 1e-9 && x < hi - 1e-9; });
+        if (knotInside) {
+          ++knotCells;
+          ASSERT_EQ(grid->lookup(nm), static_cast<float>(want)) << name << " at " << nm;
+        } else {
+          // A float lerp of the cell's ends: a few float roundings of their magnitude.
+          const double scale = std::max(std::abs(curve->eval(lo)), std::abs(curve->eval(hi)));
+          ASSERT_NEAR(grid->lookup(nm), want, 4e-7 * scale + 1e-30) << name << " at " << nm;
+        }
+      }
+    }
+  }
+  EXPECT_GT(knotCells, 0);  // the metals' knots are off the grid
 }
 
 }  // namespace
