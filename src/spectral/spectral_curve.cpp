@@ -22,14 +22,18 @@ PiecewiseLinearCurve::PiecewiseLinearCurve(std::vector<double> nm, std::vector<d
   for (size_t i = 1; i < nm_.size(); ++i)
     if (!(nm_[i] > nm_[i - 1]))
       throw Error("spectrum '" + name_ + "': wavelengths must increase strictly");
-}
-
-double PiecewiseLinearCurve::eval(double nm) const {
-  if (nm <= nm_.front()) return values_.front();
-  if (nm >= nm_.back()) return values_.back();
-  size_t i = static_cast<size_t>(std::upper_bound(nm_.begin(), nm_.end(), nm) - nm_.begin());
-  double t = (nm - nm_[i - 1]) / (nm_[i] - nm_[i - 1]);
-  return values_[i - 1] + t * (values_[i] - values_[i - 1]);
+  // Two cells per knot: uniform tables take no step of the walks, tables denser in places
+  // (measured metals, converted from photon energies) a step or two.
+  if (nm_.size() < 2) return;
+  const size_t cells = 2 * nm_.size();
+  const double width = (nm_.back() - nm_.front()) / static_cast<double>(cells);
+  cellScale_ = 1.0 / width;
+  cellStart_.resize(cells);
+  for (size_t c = 0; c < cells; ++c) {
+    const double edge = nm_.front() + width * static_cast<double>(c);
+    size_t i = static_cast<size_t>(std::upper_bound(nm_.begin(), nm_.end(), edge) - nm_.begin());
+    cellStart_[c] = static_cast<uint32_t>(std::clamp<size_t>(i, 1, nm_.size() - 1));
+  }
 }
 
 std::string PiecewiseLinearCurve::describe() const {
@@ -106,21 +110,23 @@ std::optional<Vec3d> ScaledCurve::sourceRgb() const {
   return std::nullopt;
 }
 
-GridCurve::GridCurve(CurvePtr base) : base_(std::move(base)) {
+GridCurve::GridCurve(CurvePtr base, const std::vector<double>& knots) : base_(std::move(base)) {
   int n = static_cast<int>(std::lround((kLambdaMax - kLambdaMinUv) / kStep));
   values_.resize(static_cast<size_t>(n) + 1);
+  knotInside_.assign(static_cast<size_t>(n), 0);
   for (int i = 0; i <= n; ++i)
     values_[i] = static_cast<float>(base_->eval(kLambdaMinUv + kStep * i));
+  for (double k : knots) {
+    double f = (k - kLambdaMinUv) / kStep;
+    if (std::abs(f - std::round(f)) <= 1e-9) continue;  // on the grid: a cell edge
+    if (f > 0.0 && f < static_cast<double>(n)) knotInside_[static_cast<size_t>(f)] = 1;
+  }
 }
 
 CurvePtr makeFastCurve(const CurvePtr& curve) {
   auto knots = curve->linearKnots();
   if (!knots || knots->size() < 4) return curve;  // constants and short tables are cheap
-  for (double k : *knots) {
-    double f = (k - kLambdaMinUv) / GridCurve::kStep;
-    if (std::abs(f - std::round(f)) > 1e-9) return curve;  // a knot off the grid
-  }
-  return std::make_shared<GridCurve>(curve);
+  return std::make_shared<GridCurve>(curve, *knots);
 }
 
 double integrateProduct(const SpectralCurve& a, const SpectralCurve& b, double lo, double hi,

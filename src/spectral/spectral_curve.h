@@ -2,6 +2,8 @@
 // A spectral *function* of wavelength, independent of any colour representation
 // (pbrt-v4's split): materials and lights keep curves, and each representation turns
 // them into its own channel values once per scene (fixed wavelengths) or per path (hero).
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,11 +50,20 @@ class ConstantCurve final : public SpectralCurve {
   double value_;
 };
 
-// Linear between samples, held constant at the end values outside them.
+// Linear between samples, held constant at the end values outside them; NaN for NaN.
 class PiecewiseLinearCurve final : public SpectralCurve {
  public:
   PiecewiseLinearCurve(std::vector<double> nm, std::vector<double> values, std::string name);
-  double eval(double nm) const override;
+  double eval(double nm) const override { return lookup(nm); }
+  // Non-virtual, inlined by callers that know they hold a table (hero's SpectrumParam looks
+  // up measured metal indices, whose knots are off any regular grid, at every hit).
+  double lookup(double nm) const {
+    if (!(nm > nm_.front())) return nm <= nm_.front() ? values_.front() : nm;
+    if (nm >= nm_.back()) return values_.back();
+    const size_t i = segment(nm);
+    double t = (nm - nm_[i - 1]) / (nm_[i] - nm_[i - 1]);
+    return values_[i - 1] + t * (values_[i] - values_[i - 1]);
+  }
   std::string describe() const override;
   double maxValue() const override;
   std::optional<std::vector<double>> linearKnots() const override { return nm_; }
@@ -60,7 +71,22 @@ class PiecewiseLinearCurve final : public SpectralCurve {
   const std::vector<double>& values() const { return values_; }
 
  private:
+  // The i with nm_[i - 1] <= nm < nm_[i] (std::upper_bound's) for nm strictly inside the
+  // table, found from a uniform grid of cells over the table's range instead of a binary
+  // search: cellStart_ holds upper_bound at each cell's lower edge, and the walks correct
+  // it over the knots inside the cell (two cells per knot: few where knots crowd) and over
+  // a cell index rounded either way. The same index, hence the same value, as the search.
+  size_t segment(double nm) const {
+    size_t c = static_cast<size_t>((nm - nm_.front()) * cellScale_);
+    size_t i = cellStart_[std::min(c, cellStart_.size() - 1)];
+    while (nm_[i] <= nm) ++i;     // stops at the last knot at the latest: nm < nm_.back()
+    while (nm_[i - 1] > nm) --i;  // stops at 1 at the latest: nm > nm_.front()
+    return i;
+  }
+
   std::vector<double> nm_, values_;
+  std::vector<uint32_t> cellStart_;
+  double cellScale_ = 0.0;  // cells per nm
   std::string name_;
 };
 
@@ -105,13 +131,17 @@ class ScaledCurve final : public SpectralCurve {
 };
 
 // A curve resampled every 0.5 nm over 300-830 nm, for hero, which evaluates curves at
-// random wavelengths on every hit: one multiply and one lerp instead of a binary search.
-// Only built where it is exact: curves linear between knots that all lie on the grid
-// (every table in spectra/ does); see makeFastCurve.
+// random wavelengths on every hit: one multiply and one lerp in float instead of a search
+// and a division in double. Built for curves linear between knots (tables; see
+// makeFastCurve), where it is exact up to float rounding: a 0.5 nm cell holding no knot
+// inside it is one linear piece, which the lerp of its ends reproduces. The few cells that
+// hold a knot off the grid (measured metals, whose knots are photon energies converted to
+// nm) ask the curve itself.
 class GridCurve final : public SpectralCurve {
  public:
   static constexpr double kStep = 0.5;
-  explicit GridCurve(CurvePtr base);
+  // knots: the curve's linearKnots(); cells with one strictly inside are evaluated exactly.
+  GridCurve(CurvePtr base, const std::vector<double>& knots);
   double eval(double nm) const override { return lookup(static_cast<float>(nm)); }
   // Non-virtual, inlined by callers that know they hold a GridCurve (SpectrumParam).
   float lookup(float nm) const {
@@ -119,6 +149,7 @@ class GridCurve final : public SpectralCurve {
     if (!(f >= 0.0f) || f >= static_cast<float>(values_.size() - 1))
       return static_cast<float>(base_->eval(nm));
     size_t i = static_cast<size_t>(f);
+    if (knotInside_[i]) return static_cast<float>(base_->eval(nm));
     float t = f - static_cast<float>(i);
     return values_[i] + t * (values_[i + 1] - values_[i]);
   }
@@ -129,6 +160,7 @@ class GridCurve final : public SpectralCurve {
  private:
   CurvePtr base_;
   std::vector<float> values_;
+  std::vector<uint8_t> knotInside_;  // per cell [i, i + 1]: a knot strictly inside it
 };
 
 // The curve itself, or an exact GridCurve of it when that is faster to evaluate.
