@@ -37,9 +37,18 @@ TilePtr TileCache::find(const TileKey& key) {
   std::lock_guard lock(s.mutex);
   auto it = s.map.find(key);
   if (it == s.map.end()) return nullptr;
-  s.lru.splice(s.lru.begin(), s.lru, it->second);
+  // A hit restores the tile's priority to L + cost / bytes.
+  auto node = s.order.extract(it->second);
+  node.key() = inflation_.load(std::memory_order_relaxed) + node.mapped().weight;
+  it->second = s.order.insert(std::move(node));
   hits_.fetch_add(1, std::memory_order_relaxed);
-  return it->second->tile;
+  return it->second->second.tile;
+}
+
+bool TileCache::holds(const TileKey& key) {
+  Shard& s = shardOf(key);
+  std::lock_guard lock(s.mutex);
+  return s.map.count(key) > 0;
 }
 
 TilePtr TileCache::insert(const TileKey& key, TilePtr tile) {
@@ -51,10 +60,12 @@ TilePtr TileCache::insert(const TileKey& key, TilePtr tile) {
   auto it = s.map.find(key);
   if (it != s.map.end()) {
     bytes_.fetch_sub(n);
-    return it->second->tile;
+    return it->second->second.tile;
   }
-  s.lru.push_front({key, tile, n});
-  s.map.emplace(key, s.lru.begin());
+  const double weight = tile->sourceTexels / static_cast<double>(n);
+  auto at = s.order.emplace(inflation_.load(std::memory_order_relaxed) + weight,
+                            Entry{key, tile, n, weight});
+  s.map.emplace(key, at);
   return tile;
 }
 
@@ -76,31 +87,46 @@ bool TileCache::reserve(size_t n) {
 }
 
 bool TileCache::evictOne() {
-  for (size_t tried = 0; tried < kShards; ++tried) {
-    Shard& s = shards_[hand_.fetch_add(1, std::memory_order_relaxed) % kShards];
+  for (;;) {
+    size_t best = kShards;
+    double lowest = 0.0;
+    for (size_t i = 0; i < kShards; ++i) {
+      Shard& s = shards_[i];
+      std::lock_guard lock(s.mutex);
+      if (!s.order.empty() && (best == kShards || s.order.begin()->first < lowest)) {
+        best = i;
+        lowest = s.order.begin()->first;
+      }
+    }
+    if (best == kShards) return false;
+    Shard& s = shards_[best];
     std::lock_guard lock(s.mutex);
-    if (s.lru.empty()) continue;
-    const Entry& victim = s.lru.back();
-    bytes_.fetch_sub(victim.bytes);
-    s.map.erase(victim.key);
-    s.lru.pop_back();
+    // Another thread may have emptied the shard since: look again. Its victim may also have
+    // changed, to one of at most the priority seen then or a hit one: either is fair.
+    if (s.order.empty()) continue;
+    auto victim = s.order.begin();
+    double l = inflation_.load();
+    while (victim->first > l && !inflation_.compare_exchange_weak(l, victim->first)) {
+    }
+    bytes_.fetch_sub(victim->second.bytes);
+    s.map.erase(victim->second.key);
+    s.order.erase(victim);
     evictions_.fetch_add(1, std::memory_order_relaxed);
     return true;
   }
-  return false;
 }
 
 void TileCache::drop(uint64_t image) {
   for (Shard& s : shards_) {
     std::lock_guard lock(s.mutex);
-    for (auto it = s.lru.begin(); it != s.lru.end();) {
-      if (it->key.image != image) {
+    for (auto it = s.order.begin(); it != s.order.end();) {
+      if (it->second.key.image != image) {
         ++it;
         continue;
       }
-      bytes_.fetch_sub(it->bytes);
-      s.map.erase(it->key);
-      it = s.lru.erase(it);
+      bytes_.fetch_sub(it->second.bytes);
+      s.map.erase(it->second.key);
+      it = s.order.erase(it);
     }
   }
 }
@@ -110,6 +136,7 @@ TileCacheStats TileCache::stats() const {
   out.made = made_.load();
   out.hits = hits_.load();
   out.evictions = evictions_.load();
+  out.streamed = streamed_.load();
   out.bytes = bytes_.load();
   out.peakBytes = peak_.load();
   out.budget = budget_.load();
@@ -120,6 +147,7 @@ void TileCache::resetStats() {
   made_.store(0);
   hits_.store(0);
   evictions_.store(0);
+  streamed_.store(0);
   peak_.store(bytes_.load());
 }
 

@@ -2,10 +2,20 @@
 // Texel tiles of the textures that are not held whole (TextureImage's tiled store), kept in
 // one cache bounded in bytes and shared by every texture of the process.
 //
-// Bound: bytes are reserved before a tile is inserted (evicting the least recently used
-// tiles of the shards in turn until the tile fits), so the cache's own count never exceeds
-// the budget, also under concurrent lookups. A tile larger than the whole budget is handed
-// out without being kept.
+// Bound: bytes are reserved before a tile is inserted (evicting until the tile fits), so the
+// cache's own count never exceeds the budget, also under concurrent lookups. A tile larger
+// than the whole budget is handed out without being kept.
+//
+// Eviction is GreedyDual-Size (Cao and Irani, "Cost-Aware WWW Proxy Caching Algorithms",
+// 1997; Young's GreedyDual, 1994): a tile's priority is L + cost / bytes, set when it is
+// inserted or hit, the lowest priority of the whole cache is evicted and L rises to it. The
+// cost is the level-0 texels its making reads (TexelTile::sourceTexels): a coarse pyramid
+// tile, whose making reads 4^level finer tiles' worth of texels, outlives 4^level
+// generations of level-0 tiles that nobody reads again, where plain LRU evicted it first
+// and then paid its whole subtree to make it again. Each eviction raises L by at most the
+// victim's cost / bytes, so a tile of cost c and b bytes survives at least c / b / (c' / b')
+// evictions of tiles of cost c' and b' bytes after its last use. With every cost 0 the
+// priorities are the order of last use: LRU.
 //
 // Readers hold tiles by shared_ptr: an evicted tile lives until its last reader lets go, so a
 // lookup never reads freed texels. A tile's texels depend only on its key (the texture, the
@@ -16,7 +26,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <list>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <unordered_map>
@@ -34,6 +44,8 @@ struct TexelTile {
   std::vector<Vec3> rgb;
   std::vector<TexelSpectrum> spectra;
   std::vector<float> values;
+  // The level-0 texels read to make it: what evicting it costs (GreedyDual-Size's cost).
+  double sourceTexels = 0.0;
   size_t bytes() const {
     return sizeof(TexelTile) + rgb.size() * sizeof(Vec3) + spectra.size() * sizeof(TexelSpectrum) +
            values.size() * sizeof(float);
@@ -53,6 +65,7 @@ struct TileCacheStats {
   uint64_t made = 0;       // tiles computed (read from a file or filtered from finer ones)
   uint64_t hits = 0;       // lookups the cache answered
   uint64_t evictions = 0;  // tiles dropped to make room
+  uint64_t streamed = 0;   // finer tiles computed to make a coarser one, not kept
   size_t bytes = 0, peakBytes = 0, budget = 0;
 };
 
@@ -80,6 +93,12 @@ class TileCache {
     if (TilePtr t = find(key)) return t;
     return insert(key, make());
   }
+  // The tile of `key` if the cache holds it (a hit), else null.
+  TilePtr peek(const TileKey& key) { return find(key); }
+  // Whether the cache holds `key`'s tile, without the hit that peek() is.
+  bool holds(const TileKey& key);
+  // Counts `n` tiles computed and not kept (TileCacheStats::streamed).
+  void countStreamed(uint64_t n) { streamed_.fetch_add(n, std::memory_order_relaxed); }
   // Forgets the tiles of a texture that is gone.
   void drop(uint64_t image);
   TileCacheStats stats() const;
@@ -93,11 +112,14 @@ class TileCache {
     TileKey key;
     TilePtr tile;
     size_t bytes;
+    double weight;  // cost / bytes
   };
+  // By priority, the next victim first; equal priorities in the order they were set.
+  using Order = std::multimap<double, Entry>;
   struct Shard {
     std::mutex mutex;
-    std::list<Entry> lru;  // most recently used first
-    std::unordered_map<TileKey, std::list<Entry>::iterator, KeyHash> map;
+    Order order;
+    std::unordered_map<TileKey, Order::iterator, KeyHash> map;
   };
   static constexpr size_t kShards = 64;
 
@@ -105,13 +127,15 @@ class TileCache {
   TilePtr insert(const TileKey& key, TilePtr tile);
   // Room for `n` more bytes, evicting as needed; false if it cannot be made.
   bool reserve(size_t n);
+  // Evicts the lowest priority of all shards (their mutexes taken one at a time: an
+  // eviction follows the making of a tile, which costs far more than 64 locks).
   bool evictOne();
   Shard& shardOf(const TileKey& key) { return shards_[KeyHash()(key) % kShards]; }
 
   std::vector<Shard> shards_;
   std::atomic<size_t> budget_, bytes_{0}, peak_{0};
-  std::atomic<size_t> hand_{0};  // the shard evicted from next
-  std::atomic<uint64_t> made_{0}, hits_{0}, evictions_{0};
+  std::atomic<double> inflation_{0.0};  // GreedyDual-Size's L
+  std::atomic<uint64_t> made_{0}, hits_{0}, evictions_{0}, streamed_{0};
 };
 
 }  // namespace prisme

@@ -1,6 +1,8 @@
 #include "textures/tiled_texels.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <type_traits>
 
 #include "textures/texture_image.h"
 
@@ -49,87 +51,114 @@ TilePtr TiledTexels::tile(int level, int tx, int ty) const {
 }
 
 TilePtr TiledTexels::make(int level, int tx, int ty) const {
-  return level == 0 ? read(tx, ty) : halve(level, tx, ty);
-}
-
-TilePtr TiledTexels::read(int tx, int ty) const {
-  const LevelSize s = sizes_[0];
-  const int x0 = tx * kTile, y0 = ty * kTile;
-  const int x1 = std::min(s.width, x0 + kTile), y1 = std::min(s.height, y0 + kTile);
-  std::vector<Vec3> texels;
-  file_->read(x0, x1, y0, y1, texels);
   auto t = std::make_shared<TexelTile>();
-  t->width = x1 - x0;
-  t->height = y1 - y0;
+  extent(level, tx, ty, t->width, t->height);
+  // Its texels [a, b) of its level lie over level 0's [a 2^level, min(width, b 2^level)).
+  const int64_t x0 = int64_t(tx) * kTile, y0 = int64_t(ty) * kTile;
+  const int64_t x1 = std::min<int64_t>(sizes_[0].width, (x0 + t->width) << level);
+  const int64_t y1 = std::min<int64_t>(sizes_[0].height, (y0 + t->height) << level);
+  t->sourceTexels =
+      static_cast<double>(x1 - (x0 << level)) * static_cast<double>(y1 - (y0 << level));
   if (scalar_) {
-    t->values.resize(texels.size());
-    for (size_t i = 0; i < texels.size(); ++i) t->values[i] = scalar_(texels[i]);
+    Scratch<float> scratch(static_cast<size_t>(level));
+    if (level == 0)
+      read(tx, ty, t->values);
+    else
+      halve(level, tx, ty, scratch, t->values);
     return t;
   }
-  // As the resident image: the scene's scale first, then the clamp to an albedo.
-  t->rgb.resize(texels.size());
-  t->spectra.resize(texels.size());
-  for (size_t i = 0; i < texels.size(); ++i) {
-    Vec3 c = texels[i];
-    c *= scale_;
-    t->rgb[i] = glm::clamp(c, Vec3(0.0f), Vec3(1.0f));
-    t->spectra[i] = albedoTexel(t->rgb[i]);
-  }
+  Scratch<Vec3> scratch(static_cast<size_t>(level));
+  if (level == 0)
+    read(tx, ty, t->rgb);
+  else
+    halve(level, tx, ty, scratch, t->rgb);
+  t->spectra.resize(t->rgb.size());
+  for (size_t i = 0; i < t->rgb.size(); ++i) t->spectra[i] = albedoTexel(t->rgb[i]);
   return t;
 }
 
-TilePtr TiledTexels::halve(int level, int tx, int ty) const {
-  const LevelSize fine = sizes_[static_cast<size_t>(level) - 1];
-  const LevelSize coarse = sizes_[static_cast<size_t>(level)];
-  const int x0 = tx * kTile, y0 = ty * kTile;
-  const int x1 = std::min(coarse.width, x0 + kTile), y1 = std::min(coarse.height, y0 + kTile);
-  // The finer tiles under this one: 2 x 2, fewer at the level's right and top edges.
-  TilePtr under[2][2];
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i)
-      if ((2 * tx + i) * kTile < fine.width && (2 * ty + j) * kTile < fine.height)
-        under[j][i] = tile(level - 1, 2 * tx + i, 2 * ty + j);
-  auto t = std::make_shared<TexelTile>();
-  t->width = x1 - x0;
-  t->height = y1 - y0;
-  const size_t n = static_cast<size_t>(t->width) * t->height;
-  if (scalar_)
-    t->values.resize(n);
-  else
-    t->rgb.resize(n);
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      // Block (2x.., 2y..) in level-local finer coordinates; its tile and its place there.
-      const int lx = 2 * (x - x0), ly = 2 * (y - y0);
-      const TexelTile& f = *under[ly / kTile][lx / kTile];
-      const int bx = lx % kTile, by = ly % kTile;
-      // The same sums in the same order as the resident pyramid (texture_image.cpp,
-      // float_texture.cpp).
-      Vec3 sum(0.0f);
-      double dsum = 0.0;
-      int count = 0;
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const int fx = 2 * x + dx, fy = 2 * y + dy;
-          if (fx >= fine.width || fy >= fine.height) continue;
-          const size_t k = static_cast<size_t>(by + dy) * f.width + (bx + dx);
-          if (scalar_)
-            dsum += f.values[k];
-          else
-            sum += f.rgb[k];
-          ++count;
-        }
-      const size_t i = static_cast<size_t>(y - y0) * t->width + (x - x0);
-      if (scalar_)
-        t->values[i] = static_cast<float>(dsum / count);
-      else
-        t->rgb[i] = sum / static_cast<float>(count);
-    }
-  if (!scalar_) {
-    t->spectra.resize(n);
-    for (size_t i = 0; i < n; ++i) t->spectra[i] = albedoTexel(t->rgb[i]);
+void TiledTexels::extent(int level, int tx, int ty, int& width, int& height) const {
+  const LevelSize s = sizes_[static_cast<size_t>(level)];
+  width = std::min(kTile, s.width - tx * kTile);
+  height = std::min(kTile, s.height - ty * kTile);
+}
+
+template <class T>
+void TiledTexels::texels(int level, int tx, int ty, Scratch<T>& scratch,
+                         std::vector<T>& out) const {
+  if (TilePtr t = TileCache::textures().peek({id_, level, tx, ty})) {
+    if constexpr (std::is_same_v<T, float>)
+      out = t->values;
+    else
+      out = t->rgb;
+    return;
   }
-  return t;
+  TileCache::textures().countStreamed(1);
+  if (level == 0)
+    read(tx, ty, out);
+  else
+    halve(level, tx, ty, scratch, out);
+}
+
+template <class T>
+void TiledTexels::read(int tx, int ty, std::vector<T>& out) const {
+  int w = 0, h = 0;
+  extent(0, tx, ty, w, h);
+  const int x0 = tx * kTile, y0 = ty * kTile;
+  if constexpr (std::is_same_v<T, float>) {
+    std::vector<Vec3> texels;
+    file_->read(x0, x0 + w, y0, y0 + h, texels);
+    out.resize(texels.size());
+    for (size_t i = 0; i < texels.size(); ++i) out[i] = scalar_(texels[i]);
+  } else {
+    file_->read(x0, x0 + w, y0, y0 + h, out);
+    // As the resident image: the scene's scale first, then the clamp to an albedo.
+    for (Vec3& c : out) {
+      c *= scale_;
+      c = glm::clamp(c, Vec3(0.0f), Vec3(1.0f));
+    }
+  }
+}
+
+template <class T>
+void TiledTexels::halve(int level, int tx, int ty, Scratch<T>& scratch, std::vector<T>& out) const {
+  constexpr int kHalf = kTile / 2;
+  constexpr bool scalar = std::is_same_v<T, float>;
+  // The resident pyramids' sums: a colour's in float, a scalar's in double.
+  using Sum = std::conditional_t<scalar, double, Vec3>;
+  const LevelSize fine = sizes_[static_cast<size_t>(level) - 1];
+  int w = 0, h = 0;
+  extent(level, tx, ty, w, h);
+  out.resize(static_cast<size_t>(w) * h);
+  std::vector<T>& under = scratch[static_cast<size_t>(level) - 1];
+  // The finer tiles under this one, 2 x 2 (fewer at the level's right and top edges), each
+  // filtered into its quadrant as soon as it is made.
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int fx0 = (2 * tx + i) * kTile, fy0 = (2 * ty + j) * kTile;
+      if (fx0 >= fine.width || fy0 >= fine.height) continue;
+      texels(level - 1, 2 * tx + i, 2 * ty + j, scratch, under);
+      const int fw = std::min(kTile, fine.width - fx0);
+      for (int y = j * kHalf; y < std::min(h, (j + 1) * kHalf); ++y)
+        for (int x = i * kHalf; x < std::min(w, (i + 1) * kHalf); ++x) {
+          // The same sums in the same order as the resident pyramid (texture_image.cpp,
+          // float_texture.cpp): block (2x.., 2y..) of the level, at (bx, by) in its tile.
+          const int bx = 2 * (x - i * kHalf), by = 2 * (y - j * kHalf);
+          Sum sum(0.0f);
+          int count = 0;
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+              if (fx0 + bx + dx >= fine.width || fy0 + by + dy >= fine.height) continue;
+              sum += under[static_cast<size_t>(by + dy) * fw + (bx + dx)];
+              ++count;
+            }
+          T& texel = out[static_cast<size_t>(y) * w + x];
+          if constexpr (scalar)
+            texel = static_cast<float>(sum / count);
+          else
+            texel = sum / static_cast<float>(count);
+        }
+    }
 }
 
 }  // namespace prisme

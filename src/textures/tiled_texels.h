@@ -8,6 +8,15 @@
 //
 // A tile's 2 x 2 blocks never straddle two finer tiles: kTile is even, so block (2x, 2x + 1)
 // lies in one finer tile.
+//
+// A coarser tile is made without caching the finer tiles under it: their texels (the RGB or
+// the scalar, not the sigmoids) are streamed through one scratch buffer per level, from the
+// cache when it holds them, else from level 0 read straight through the ImageCache (which
+// has its own bound). Caching them would evict, under a budget smaller than the subtree, the
+// coarse tiles just made, and the next lookup would make them again from level 0; streamed,
+// making a coarse tile costs the cache one tile, whatever the budget. The cache's cost-aware
+// eviction (tile_cache.h) then keeps coarse tiles in proportion to the level-0 texels their
+// making reads.
 #include <array>
 #include <functional>
 #include <memory>
@@ -47,9 +56,23 @@ class TiledTexels {
   TilePtr tile(int level, int tx, int ty) const;
 
  private:
+  // Texels per tile: a colour tile's RGB (Vec3) or a scalar tile's values (float); one
+  // finer tile's buffer per level below the one being made.
+  template <class T>
+  using Scratch = std::vector<std::vector<T>>;
+
   TilePtr make(int level, int tx, int ty) const;
-  TilePtr read(int tx, int ty) const;
-  TilePtr halve(int level, int tx, int ty) const;
+  // Tile (level, tx, ty)'s extent in texels of its level.
+  void extent(int level, int tx, int ty, int& width, int& height) const;
+  // Its texels into `out`: the cached tile's, else read (level 0) or halved.
+  template <class T>
+  void texels(int level, int tx, int ty, Scratch<T>& scratch, std::vector<T>& out) const;
+  // Level 0's texels of tile (tx, ty), scaled and clamped or turned to scalars.
+  template <class T>
+  void read(int tx, int ty, std::vector<T>& out) const;
+  // The box filter of the finer tiles under tile (level, tx, ty), level >= 1.
+  template <class T>
+  void halve(int level, int tx, int ty, Scratch<T>& scratch, std::vector<T>& out) const;
 
   std::shared_ptr<const TexelFile> file_;
   std::vector<LevelSize> sizes_;

@@ -1,5 +1,6 @@
 // The texel tile cache: its byte bound under concurrent lookups from several threads, tiles
-// larger than the budget, hits, and that a tile's texels are its key's whatever was evicted.
+// larger than the budget, hits, that a tile's texels are its key's whatever was evicted, and
+// its GreedyDual-Size eviction (LRU without costs, costly tiles kept in proportion).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -77,6 +78,52 @@ TEST(TileCache, ASecondLookupHitsAndDropForgetsATexturesTiles) {
   EXPECT_EQ(cache.stats().bytes, 0u);
   cache.get({2, 0, 3, 4}, make);
   EXPECT_EQ(made, 2);
+}
+
+TEST(TileCache, WithoutCostsTheLeastRecentlyUsedTileIsEvicted) {
+  const size_t tileBytes = tileFor({}, 64)->bytes();
+  TileCache cache(3 * tileBytes);
+  auto get = [&](int x) {
+    return cache.get({4, 0, x, 0}, [&] { return tileFor({4, 0, x, 0}, 64); });
+  };
+  get(0);
+  get(1);
+  get(2);
+  get(0);  // 1 is now the least recently used
+  get(3);
+  EXPECT_EQ(cache.stats().evictions, 1u);
+  EXPECT_FALSE(cache.holds({4, 0, 1, 0}));
+  for (int x : {0, 2, 3}) EXPECT_TRUE(cache.holds({4, 0, x, 0})) << x;
+}
+
+TEST(TileCache, ACostlyTileOutlivesCheapOnesInProportionToItsCost) {
+  // Ten tiles of b bytes: one of cost 1000 c, then cheap ones of cost c, never read again.
+  // Each eviction raises L by at most its victim's c / b, so the costly tile (priority
+  // 1000 c / b) outlives at least 1000 evictions; the 9 cheap slots are first in, first out,
+  // each cheap victim entered when L was that of 9 evictions before, so L rises by c / b
+  // every 9 evictions and the costly tile goes within 9 x 1001 of them.
+  auto make = [](int x, double cost) {
+    auto t = std::make_shared<TexelTile>();
+    t->width = 64;
+    t->height = 1;
+    t->values.assign(64, static_cast<float>(x));
+    t->sourceTexels = cost;
+    return TilePtr(t);
+  };
+  const size_t tileBytes = make(0, 0.0)->bytes();
+  TileCache cache(10 * tileBytes);
+  const TileKey costly{5, 3, 0, 0};
+  cache.get(costly, [&] { return make(-1, 64000.0); });
+  int x = 0;
+  auto cheap = [&] {
+    ++x;
+    cache.get({5, 0, x, 0}, [&] { return make(x, 64.0); });
+  };
+  while (cache.stats().evictions < 999) cheap();
+  EXPECT_TRUE(cache.holds(costly));
+  while (cache.stats().evictions < 9 * 1001 && cache.holds(costly)) cheap();
+  EXPECT_FALSE(cache.holds(costly));
+  EXPECT_GE(cache.stats().evictions, 1000u);
 }
 
 TEST(TileCache, LoweringTheBudgetEvictsDownToIt) {

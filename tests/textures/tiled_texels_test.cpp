@@ -192,6 +192,110 @@ TEST(TiledTexels, CacheStaysWithinItsBudgetUnderConcurrentLookups) {
   EXPECT_GT(s.evictions, 0u);  // the budget holds fewer tiles than the lookups touch
 }
 
+// A 512 x 512 colour texture (tiles: 8 x 8 at level 0, 4 x 4, 2 x 2, 1 at level 3) under a
+// budget of eight full tiles: 1/16 of it is half a tile, so levels 0-3 are tiled and 32 x 32
+// and below are held.
+constexpr int kSweepSize = 512;
+constexpr size_t kTileBytes = sizeof(TexelTile) + TiledTexels::kTile * TiledTexels::kTile *
+                                                      (sizeof(Vec3) + sizeof(TexelSpectrum));
+constexpr size_t kSweepBudget = 8 * kTileBytes;
+
+Pair sweepPair(const std::filesystem::path& dir) {
+  testing::writeImage(dir / "s.exr", kSweepSize, kSweepSize, 3,
+                      noise(kSweepSize, kSweepSize, 3, 0.0f, 1.0f, 8), OIIO::TypeDesc::FLOAT);
+  Pair p = colourPair(dir / "s.exr", Vec3(1.0f), true);
+  EXPECT_EQ(p.tiled->tiledLevels(), 4);
+  return p;
+}
+
+// Taps of `taps` that differ from the resident image's, texels and sigmoids bit for bit.
+int differingTaps(const Pair& p, const TexelTaps& taps) {
+  int differ = 0;
+  for (int k = 0; k < taps.count; ++k) {
+    const Vec3 a = p.resident->rgb(taps.level[k], taps.texel[k]),
+               b = p.tiled->rgb(taps.level[k], taps.texel[k]);
+    const TexelSpectrum sa = p.resident->spectrum(taps.level[k], taps.texel[k]),
+                        sb = p.tiled->spectrum(taps.level[k], taps.texel[k]);
+    differ += std::memcmp(&a, &b, sizeof a) != 0 || std::memcmp(&sa, &sb, sizeof sa) != 0;
+  }
+  return differ;
+}
+
+TEST(TiledTexels, TrilinearSweepAtACoarseLevelMakesEachOfItsTilesOncePerThread) {
+  auto dir = testing::textureTestDir();
+  BudgetScope budget(kSweepBudget);
+  Pair p = sweepPair(dir);
+  TileCache::textures().resetStats();
+  // A footprint of 6 texels reads levels 2 and 3: 4 + 1 tiles, which fit the budget. Made
+  // without caching the finer tiles under them, they are never evicted, so each thread
+  // makes each at most once (two threads may make one at the same time): at most 4 x 5
+  // tiles however long the sweep. Caching the 16 + 4 finer tiles under each made them evict
+  // one another and the sweep made tiles in proportion to its length.
+  constexpr int kThreads = 4, kLookups = 5000;
+  std::atomic<int> differ{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      uint32_t state = 11u + static_cast<uint32_t>(t);
+      auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / 16777216.0f;
+      };
+      // Past the bound the sweep has failed; stopping keeps a thrash from taking minutes.
+      for (int i = 0; i < kLookups && TileCache::textures().stats().made <= 5u * kThreads; ++i) {
+        const Vec2 uv(next(), next());
+        const TexelTaps taps =
+            p.tiled->lookup(uv, TextureWrap::Repeat, TextureFilter::Trilinear, 6.0f);
+        differ += differingTaps(p, taps);
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  const TileCacheStats s = TileCache::textures().stats();
+  EXPECT_EQ(differ.load(), 0);
+  EXPECT_GE(s.made, 4u);  // level 2's tiles; level 3's was made at load
+  EXPECT_LE(s.made, 5u * kThreads);
+  EXPECT_EQ(s.evictions, 0u);
+  // Each level-2 tile streams at most its 4 + 16 finer tiles.
+  EXPECT_LE(s.streamed, 20u * s.made);
+  EXPECT_LE(s.peakBytes, kSweepBudget);
+}
+
+TEST(TiledTexels, CoarseTilesOutliveTheLevelZeroTilesReadBetweenTheirLookups) {
+  auto dir = testing::textureTestDir();
+  BudgetScope budget(kSweepBudget);
+  Pair p = sweepPair(dir);
+  TileCache::textures().resetStats();
+  // Each round reads one level-0 tile (nearest, random uv) and, in turn, one of level 2's
+  // four tiles with level 3's (trilinear, footprint 6, at a quadrant's centre). All tiles are
+  // full, so a level-k tile's priority is 4^k level-0 tiles' (tile_cache.h): between two
+  // lookups of a level-2 tile at most 4 level-0 tiles are made, which raises L by at most 4
+  // of their weights, short of its 16, and the 3 level-0 tiles the full cache then holds are
+  // evicted first. So the coarse tiles are made once and every other tile made is a level-0
+  // one: at most rounds + 5. Under LRU each coarse lookup found its tile evicted by the
+  // 8 distinct tiles read since its last (3 level-2, level 3's, 4 level-0): a coarse tile
+  // made a round.
+  constexpr int kRounds = 400;
+  uint32_t state = 5u;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 16777216.0f;
+  };
+  int differ = 0;
+  for (int r = 0; r < kRounds && TileCache::textures().stats().made <= kRounds + 5u; ++r) {
+    differ += differingTaps(
+        p, p.tiled->lookup(Vec2(next(), next()), TextureWrap::Repeat, TextureFilter::Nearest));
+    const Vec2 centre((static_cast<float>(r % 2) + 0.5f) / 2.0f,
+                      (static_cast<float>(r / 2 % 2) + 0.5f) / 2.0f);
+    differ += differingTaps(
+        p, p.tiled->lookup(centre, TextureWrap::Repeat, TextureFilter::Trilinear, 6.0f));
+  }
+  const TileCacheStats s = TileCache::textures().stats();
+  EXPECT_EQ(differ, 0);
+  EXPECT_LE(s.made, kRounds + 5u);
+  EXPECT_GT(s.evictions, 0u);  // level 0's 64 tiles do not fit
+  EXPECT_LE(s.peakBytes, kSweepBudget);
+}
+
 TEST(TiledTexels, ScalarImageTexelsAndExtremesMatchTheResidentOne) {
   auto dir = testing::textureTestDir();
   testing::writeImage(dir / "r.exr", kW, kH, 1, noise(kW, kH, 1, -0.5f, 3.0f, 5),
