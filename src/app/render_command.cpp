@@ -311,7 +311,8 @@ void run(Options o) {
             << "\n";
   const TileCacheStats tiles = TileCache::textures().stats();
   if (tiles.made > 0)
-    std::cout << "texture tiles: " << tiles.made << " made, " << tiles.hits << " cache hits, "
+    std::cout << "texture tiles: " << tiles.made << " made (" << tiles.streamed
+              << " finer ones streamed through), " << tiles.hits << " cache hits, "
               << tiles.evictions << " evicted, peak " << formatNumber(tiles.peakBytes / 1048576.0)
               << " MB of the " << formatNumber(tiles.budget / 1048576.0)
               << " MB --texture-memory\n";
