@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <tbb/parallel_for.h>
-
 #include "textures/texture_image.h"
 
 namespace prisme {
@@ -108,31 +106,8 @@ std::shared_ptr<const ScalarImage> ScalarImage::tiled(std::shared_ptr<const Texe
   im.tiles_ = std::make_shared<TiledTexels>(
       file, std::vector<LevelSize>(sizes.begin(), sizes.begin() + t), std::move(scalarOf));
   if (t == static_cast<int>(sizes.size())) return image;
-  // The first resident level from the last tiled one, tile by tile (each finer tile is then
-  // made once, whatever the cache holds), with the arithmetic of halve().
-  constexpr int kTile = TiledTexels::kTile, kHalf = kTile / 2;
-  const LevelSize fine = sizes[static_cast<size_t>(t) - 1];
-  Level& first = im.levels_[static_cast<size_t>(t)];
-  first.values.resize(static_cast<size_t>(first.width) * first.height);
-  const int tilesX = (fine.width + kTile - 1) / kTile, tilesY = (fine.height + kTile - 1) / kTile;
-  tbb::parallel_for(0, tilesX * tilesY, [&](int k) {
-    const int tx = k % tilesX, ty = k / tilesX;
-    const TilePtr tile = im.tiles_->tile(t - 1, tx, ty);
-    for (int y = ty * kHalf; y < std::min(first.height, (ty + 1) * kHalf); ++y)
-      for (int x = tx * kHalf; x < std::min(first.width, (tx + 1) * kHalf); ++x) {
-        double s = 0.0;
-        int n = 0;
-        for (int dy = 0; dy < 2; ++dy)
-          for (int dx = 0; dx < 2; ++dx) {
-            int fx = 2 * x + dx, fy = 2 * y + dy;
-            if (fx >= fine.width || fy >= fine.height) continue;
-            s += tile->values[static_cast<size_t>(fy - ty * kTile) * tile->width +
-                              (fx - tx * kTile)];
-            ++n;
-          }
-        first.values[static_cast<size_t>(y) * first.width + x] = static_cast<float>(s / n);
-      }
-  });
+  // The first resident level from the last tiled one, then the others as resident.
+  im.levels_[static_cast<size_t>(t)].values = im.tiles_->nextLevel<float>();
   for (size_t l = static_cast<size_t>(t) + 1; l < sizes.size(); ++l)
     im.levels_[l] = halve(im.levels_[l - 1]);
   return image;

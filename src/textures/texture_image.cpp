@@ -196,30 +196,8 @@ std::shared_ptr<const TextureImage> TextureImage::tiled(std::shared_ptr<const Te
   im.tiles_ = std::make_shared<TiledTexels>(
       file, std::vector<LevelSize>(sizes.begin(), sizes.begin() + t), scale);
   if (t == static_cast<int>(sizes.size())) return image;
-  // The first resident level from the last tiled one, tile by tile (each finer tile is then
-  // made once, whatever the cache holds), with the arithmetic of halve().
-  constexpr int kTile = TiledTexels::kTile, kHalf = kTile / 2;
-  const LevelSize fine = sizes[static_cast<size_t>(t) - 1];
-  Level& first = im.levels_[static_cast<size_t>(t)];
-  first.rgb.resize(static_cast<size_t>(first.width) * first.height);
-  const int tilesX = (fine.width + kTile - 1) / kTile, tilesY = (fine.height + kTile - 1) / kTile;
-  tbb::parallel_for(0, tilesX * tilesY, [&](int k) {
-    const int tx = k % tilesX, ty = k / tilesX;
-    const TilePtr tile = im.tiles_->tile(t - 1, tx, ty);
-    for (int y = ty * kHalf; y < std::min(first.height, (ty + 1) * kHalf); ++y)
-      for (int x = tx * kHalf; x < std::min(first.width, (tx + 1) * kHalf); ++x) {
-        Vec3 s(0.0f);
-        int n = 0;
-        for (int dy = 0; dy < 2; ++dy)
-          for (int dx = 0; dx < 2; ++dx) {
-            int fx = 2 * x + dx, fy = 2 * y + dy;
-            if (fx >= fine.width || fy >= fine.height) continue;
-            s += tile->rgb[static_cast<size_t>(fy - ty * kTile) * tile->width + (fx - tx * kTile)];
-            ++n;
-          }
-        first.rgb[static_cast<size_t>(y) * first.width + x] = s / static_cast<float>(n);
-      }
-  });
+  // The first resident level from the last tiled one, then the others as resident.
+  im.levels_[static_cast<size_t>(t)].rgb = im.tiles_->nextLevel<Vec3>();
   for (size_t l = static_cast<size_t>(t) + 1; l < sizes.size(); ++l)
     im.levels_[l] = halve(im.levels_[l - 1]);
   for (size_t l = static_cast<size_t>(t); l < sizes.size(); ++l) fillSpectra(im.levels_[l]);

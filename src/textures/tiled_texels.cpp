@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <type_traits>
 
+#include <tbb/parallel_for.h>
+
 #include "textures/texture_image.h"
 
 namespace prisme {
@@ -20,6 +22,35 @@ struct Recent {
 constexpr int kRecent = 4;
 thread_local std::array<Recent, kRecent> recent;
 thread_local int recentNext = 0;
+
+// The mean of the (up to) 2 x 2 block at (bx, by) of a finer tile's texels `fine`, fw x fh
+// of them: the same sums in the same order as the resident pyramid (texture_image.cpp,
+// float_texture.cpp), a colour's in float, a scalar's in double; an odd last row or column
+// averaged over the texels it has.
+template <class T>
+T blockMean(const std::vector<T>& fine, int fw, int fh, int bx, int by) {
+  constexpr bool scalar = std::is_same_v<T, float>;
+  std::conditional_t<scalar, double, Vec3> sum(0.0f);
+  int count = 0;
+  for (int dy = 0; dy < 2; ++dy)
+    for (int dx = 0; dx < 2; ++dx) {
+      if (bx + dx >= fw || by + dy >= fh) continue;
+      sum += fine[static_cast<size_t>(by + dy) * fw + (bx + dx)];
+      ++count;
+    }
+  if constexpr (scalar)
+    return static_cast<float>(sum / count);
+  else
+    return sum / static_cast<float>(count);
+}
+
+template <class T>
+const std::vector<T>& texelsOf(const TexelTile& t) {
+  if constexpr (std::is_same_v<T, float>)
+    return t.values;
+  else
+    return t.rgb;
+}
 
 }  // namespace
 
@@ -87,10 +118,7 @@ template <class T>
 void TiledTexels::texels(int level, int tx, int ty, Scratch<T>& scratch,
                          std::vector<T>& out) const {
   if (TilePtr t = TileCache::textures().peek({id_, level, tx, ty})) {
-    if constexpr (std::is_same_v<T, float>)
-      out = t->values;
-    else
-      out = t->rgb;
+    out = texelsOf<T>(*t);
     return;
   }
   TileCache::textures().countStreamed(1);
@@ -123,9 +151,6 @@ void TiledTexels::read(int tx, int ty, std::vector<T>& out) const {
 template <class T>
 void TiledTexels::halve(int level, int tx, int ty, Scratch<T>& scratch, std::vector<T>& out) const {
   constexpr int kHalf = kTile / 2;
-  constexpr bool scalar = std::is_same_v<T, float>;
-  // The resident pyramids' sums: a colour's in float, a scalar's in double.
-  using Sum = std::conditional_t<scalar, double, Vec3>;
   const LevelSize fine = sizes_[static_cast<size_t>(level) - 1];
   int w = 0, h = 0;
   extent(level, tx, ty, w, h);
@@ -138,27 +163,34 @@ void TiledTexels::halve(int level, int tx, int ty, Scratch<T>& scratch, std::vec
       const int fx0 = (2 * tx + i) * kTile, fy0 = (2 * ty + j) * kTile;
       if (fx0 >= fine.width || fy0 >= fine.height) continue;
       texels(level - 1, 2 * tx + i, 2 * ty + j, scratch, under);
-      const int fw = std::min(kTile, fine.width - fx0);
+      const int fw = std::min(kTile, fine.width - fx0), fh = std::min(kTile, fine.height - fy0);
       for (int y = j * kHalf; y < std::min(h, (j + 1) * kHalf); ++y)
-        for (int x = i * kHalf; x < std::min(w, (i + 1) * kHalf); ++x) {
-          // The same sums in the same order as the resident pyramid (texture_image.cpp,
-          // float_texture.cpp): block (2x.., 2y..) of the level, at (bx, by) in its tile.
-          const int bx = 2 * (x - i * kHalf), by = 2 * (y - j * kHalf);
-          Sum sum(0.0f);
-          int count = 0;
-          for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx) {
-              if (fx0 + bx + dx >= fine.width || fy0 + by + dy >= fine.height) continue;
-              sum += under[static_cast<size_t>(by + dy) * fw + (bx + dx)];
-              ++count;
-            }
-          T& texel = out[static_cast<size_t>(y) * w + x];
-          if constexpr (scalar)
-            texel = static_cast<float>(sum / count);
-          else
-            texel = sum / static_cast<float>(count);
-        }
+        for (int x = i * kHalf; x < std::min(w, (i + 1) * kHalf); ++x)
+          out[static_cast<size_t>(y) * w + x] =
+              blockMean(under, fw, fh, 2 * (x - i * kHalf), 2 * (y - j * kHalf));
     }
 }
+
+template <class T>
+std::vector<T> TiledTexels::nextLevel() const {
+  constexpr int kHalf = kTile / 2;
+  const int last = levels() - 1;
+  const LevelSize fine = sizes_[static_cast<size_t>(last)];
+  const int width = std::max(1, (fine.width + 1) / 2), height = std::max(1, (fine.height + 1) / 2);
+  std::vector<T> out(static_cast<size_t>(width) * height);
+  const int tilesX = (fine.width + kTile - 1) / kTile, tilesY = (fine.height + kTile - 1) / kTile;
+  tbb::parallel_for(0, tilesX * tilesY, [&](int k) {
+    const int tx = k % tilesX, ty = k / tilesX;
+    const TilePtr t = tile(last, tx, ty);
+    for (int y = ty * kHalf; y < std::min(height, (ty + 1) * kHalf); ++y)
+      for (int x = tx * kHalf; x < std::min(width, (tx + 1) * kHalf); ++x)
+        out[static_cast<size_t>(y) * width + x] =
+            blockMean(texelsOf<T>(*t), t->width, t->height, 2 * x - tx * kTile, 2 * y - ty * kTile);
+  });
+  return out;
+}
+
+template std::vector<Vec3> TiledTexels::nextLevel<Vec3>() const;
+template std::vector<float> TiledTexels::nextLevel<float>() const;
 
 }  // namespace prisme

@@ -55,6 +55,13 @@ class TiledTexels {
   }
   TilePtr tile(int level, int tx, int ty) const;
 
+  // The level after the last tiled one, width * height texels (RGB for a colour image,
+  // values for a scalar one), from the last tiled level's tiles with the resident pyramid's
+  // arithmetic; tile by tile in parallel, so that each of those tiles is made once, whatever
+  // the cache holds. T: Vec3 or float.
+  template <class T>
+  std::vector<T> nextLevel() const;
+
  private:
   // Texels per tile: a colour tile's RGB (Vec3) or a scalar tile's values (float); one
   // finer tile's buffer per level below the one being made.
