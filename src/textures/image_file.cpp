@@ -21,12 +21,36 @@ bool decodesSrgb(TextureEncoding encoding, int basetype) {
   return encoding == TextureEncoding::Srgb || (encoding == TextureEncoding::Auto && integer);
 }
 
-DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding) {
+namespace {
+
+// The one opener of texture files: the same refusals, named alike, for both readers.
+OIIO::ImageInput::unique_ptr openTextureFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error("texture file '" + path + "' does not exist or is not a file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw Error("cannot read texture '" + path + "': " + OIIO::geterror());
+  return in;
+}
+
+}  // namespace
+
+TextureFileInfo probeTextureFile(const std::string& path, TextureEncoding encoding) {
+  const auto in = openTextureFile(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  // A texel's index in a level is an int (TexelTaps).
+  const long long texels = static_cast<long long>(spec.width) * spec.height;
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
+      texels > std::numeric_limits<int>::max())
+    throw Error("texture '" + path + "' has " + std::to_string(spec.width) + " x " +
+                std::to_string(spec.height) + " texels of " + std::to_string(spec.nchannels) +
+                " channels (at least 1 x 1 with a channel, at most 2^31 - 1 texels)");
+  return {spec.width, spec.height, spec.nchannels, decodesSrgb(encoding, spec.format.basetype),
+          spec.x,     spec.y};
+}
+
+DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding) {
+  const auto in = openTextureFile(path);
   const OIIO::ImageSpec& spec = in->spec();
   DecodedImage out;
   out.width = spec.width;

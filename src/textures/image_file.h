@@ -42,4 +42,14 @@ bool decodesSrgb(TextureEncoding encoding, int basetype);
 // Throws prisme::Error naming `path` when the file is missing, unreadable or has no pixels.
 DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding);
 
+// A file's size and encoding from its header alone, for the tiled reader (TexelFile), which
+// reads up to 2^31 - 1 texels. Throws prisme::Error as readTextureFile does for a missing
+// or unreadable file or one without pixels.
+struct TextureFileInfo {
+  int width = 0, height = 0, channels = 0;
+  bool srgbDecoded = false;
+  int originX = 0, originY = 0;  // the data window's
+};
+TextureFileInfo probeTextureFile(const std::string& path, TextureEncoding encoding);
+
 }  // namespace prisme

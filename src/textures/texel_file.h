@@ -14,19 +14,11 @@
 
 namespace prisme {
 
-// A file's size and encoding from its header alone (ImageInput). Throws prisme::Error as
-// readTextureFile does for a missing or unreadable file or one without pixels.
-struct TextureFileInfo {
-  int width = 0, height = 0, channels = 0;
-  bool srgbDecoded = false;
-};
-TextureFileInfo probeTextureFile(const std::string& path, TextureEncoding encoding);
-
 class TexelFile {
  public:
   static constexpr float kImageCacheMB = 32.0f;
 
-  // Throws prisme::Error naming `path` as readTextureFile does.
+  // The file's header read by probeTextureFile; throws prisme::Error as it does.
   TexelFile(std::string path, TextureEncoding encoding);
 
   const std::string& path() const { return path_; }
@@ -42,7 +34,6 @@ class TexelFile {
  private:
   std::string path_;
   TextureFileInfo info_;
-  int originX_ = 0, originY_ = 0;  // the file's data window
 };
 
 }  // namespace prisme
