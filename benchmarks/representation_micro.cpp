@@ -41,9 +41,9 @@ void project(benchmark::State& state, R repr) {
   }
 }
 
+// One SpectrumParam lookup at a path's wavelengths.
 template <class R>
-void param(benchmark::State& state, R repr) {
-  SpectrumParam<R> p(repr, namedSpectrum("tcs05"), CurveRole::Reflectance);
+void lookUp(benchmark::State& state, const SpectrumParam<R>& p, const R& repr) {
   auto wl = wavelengthSets(repr);
   size_t i = 0;
   for (auto _ : state) {
@@ -52,19 +52,20 @@ void param(benchmark::State& state, R repr) {
   }
 }
 
+template <class R>
+void param(benchmark::State& state, R repr) {
+  lookUp(state, SpectrumParam<R>(repr, namedSpectrum("tcs05"), CurveRole::Reflectance), repr);
+}
+
 // A measured metal's n: Johnson & Christy's knots are photon energies converted to nm,
 // off any regular grid, so hero looks the table up at each path's wavelengths (a conductor
 // hit pays this twice, for n and k).
 template <class R>
 void paramMetal(benchmark::State& state, R repr) {
   const SpectrumTable& gold = embeddedTable("metal_au");
-  SpectrumParam<R> p(repr, curveFromTable(gold, "n", "metal_au n"), CurveRole::Unbounded);
-  auto wl = wavelengthSets(repr);
-  size_t i = 0;
-  for (auto _ : state) {
-    auto s = p(repr, wl[i++ % kInputs]);
-    benchmark::DoNotOptimize(s);
-  }
+  lookUp(state,
+         SpectrumParam<R>(repr, curveFromTable(gold, "n", "metal_au n"), CurveRole::Unbounded),
+         repr);
 }
 
 // What a camera sample pays to choose its wavelengths (hero: the warp and the estimator
