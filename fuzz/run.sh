@@ -62,7 +62,14 @@ for t in "${targets[@]}"; do
   mkdir -p "$work/$t/artifacts"
   cp -r "$root/fuzz/corpus/$t" "$work/$t/corpus"
   status=0
-  "$build/${t}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  # OpenEXR 3.1 allocates a string attribute's declared size (an int32, up to 2 GiB) before
+  # reading it, and a corrupt header can declare that much; the read then fails and prisme
+  # reports the error (`prisme diff` on such a file: "Early end of file", exit 1, 1.8 GB
+  # peak). The exr target's RSS limit leaves room for that one transient block, while
+  # -malloc_limit_mb still flags any single allocation larger than an int32 size can claim.
+  rss=2048
+  [[ $t == exr ]] && rss=3072
+  "$build/${t}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb="$rss" \
     -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/$t/artifacts/" \
     "$work/$t/corpus" >"$work/$t/log" 2>&1 || status=$?
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log" | tail -n 1)"
