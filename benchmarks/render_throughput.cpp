@@ -237,16 +237,19 @@ Span timeRaw(RTCScene scene, const std::vector<RawRay>& rays, bool occlusion, in
   });
 }
 
-// The same for rtcIntersect8 over consecutive groups of 8 rays (the renderer's camera
-// packets; image widths here are multiples of 8, so no group spans two rows).
-Span timeRawPackets(RTCScene scene, const std::vector<RawRay>& rays, int repeat) {
+// The same for rtcIntersect8 (rtcOccluded8) over consecutive groups of 8 rays (the
+// renderer's camera packets; image widths here are multiples of 8, so no group spans two
+// rows).
+Span timeRawPackets(RTCScene scene, const std::vector<RawRay>& rays, int repeat,
+                    bool occlusion = false, bool coherent = true) {
   return timed([&] {
     for (int r = 0; r < repeat; ++r)
       tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size() / 8, 128),
                         [&](const tbb::blocked_range<size_t>& range) {
                           RTCIntersectContext context;
                           rtcInitIntersectContext(&context);
-                          context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                          context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+                                                   : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
                           uint64_t hits = 0;
                           for (size_t b = range.begin(); b < range.end(); ++b) {
                             alignas(32) RTCRayHit8 rh;
@@ -270,9 +273,14 @@ Span timeRawPackets(RTCScene scene, const std::vector<RawRay>& rays, int repeat)
                               rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
                               rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
                             }
-                            rtcIntersect8(valid, scene, &context, &rh);
-                            for (int i = 0; i < 8; ++i)
-                              hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+                            if (occlusion) {
+                              rtcOccluded8(valid, scene, &context, &rh.ray);
+                              for (int i = 0; i < 8; ++i) hits += rh.ray.tfar[i] < 0.0f;
+                            } else {
+                              rtcIntersect8(valid, scene, &context, &rh);
+                              for (int i = 0; i < 8; ++i)
+                                hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+                            }
                           }
                           g_sink.fetch_add(hits, std::memory_order_relaxed);
                         });
@@ -345,7 +353,7 @@ struct ThroughputResult {
   // needs for the render's own rays, each kind at its own rate, and the same mix priced as
   // in earlier reports (shadow rays at the rtcIntersect1 rate of cosine rays).
   std::vector<double> renderer, rendererSeconds, rawCamera, rawCameraPackets, rawSecondary,
-      rawShadow;
+      rawShadow, rawSecondaryPackets, rawShadowPackets;
   std::vector<double> rawSeconds, rawMix, ratio, ratioCpu, ratioIntersectOnly;
   double meanY = 0.0;
 };
@@ -374,6 +382,18 @@ ThroughputResult measureThroughput(const std::string& name, const SceneDescripti
       t.rawCameraPackets.push_back(double(rays.cameraPackets.size() / 8 * 8) * repCamera / tp.wall);
     }
     Rate rs = rawRate(handle, rays.secondary, false, repSecondary);
+    {
+      // What tracing side by side would buy: the same extension and shadow rays in packets of
+      // 8 consecutive rays (neighbouring pixels' paths), as a wavefront renderer would send
+      // them (context; the renderer traces them one at a time).
+      Span te = timeRawPackets(handle, rays.secondary, repSecondary, false, false);
+      t.rawSecondaryPackets.push_back(double(rays.secondary.size() / 8 * 8) * repSecondary /
+                                      te.wall);
+      if (!rays.shadow.empty()) {
+        Span ts = timeRawPackets(handle, rays.shadow, repShadow, true, false);
+        t.rawShadowPackets.push_back(double(rays.shadow.size() / 8 * 8) * repShadow / ts.wall);
+      }
+    }
     Rate rsh = rays.shadow.empty() ? rs : rawRate(handle, rays.shadow, true, repShadow);
     const PathStats& st = r.result.stats;
     double total = double(st.rays());
@@ -554,6 +574,13 @@ int run(const Config& c) {
       [](const ThroughputResult& t) { return mrays(median(t.rawSecondary)); });
   row("raw rtcOccluded1, shadow rays to the light",
       [](const ThroughputResult& t) { return mrays(median(t.rawShadow)); });
+  row("raw rtcIntersect8, the same extension rays in packets of 8 (context: what a wavefront "
+      "could gain)",
+      [](const ThroughputResult& t) { return mrays(median(t.rawSecondaryPackets)); });
+  row("raw rtcOccluded8, the same shadow rays in packets of 8 (context)",
+      [](const ThroughputResult& t) {
+        return t.rawShadowPackets.empty() ? std::string("-") : mrays(median(t.rawShadowPackets));
+      });
   row("renderer rays/s", [](const ThroughputResult& t) {
     return mrays(median(t.renderer)) + " " + spread(t.renderer, "%.1f", 1e-6);
   });

@@ -25,7 +25,7 @@
 //     LightChoice     (1D) which light next-event estimation samples
 //     LightPosition   (2D) the point on that light
 //     LightComponent  (1D) the triangle of a mesh light / the light's discrete choice
-//     Lobe            (1D) which BSDF lobe is sampled
+//     Lobe            (1D) which BSDF lobe is sampled (drawn only where there is a choice)
 //     Direction       (2D) the sampled direction within the lobe
 //     Roulette        (1D) Russian roulette
 //     Excitation      (2D, i = hero channel) the excitation wavelength of a fluorescent hit

@@ -174,8 +174,8 @@ class PathTracer {
         }
       }
 
-      auto bs =
-          bsdf.sample(woLocal, sampler.get1D(dim(Use::Lobe)), sampler.get2D(dim(Use::Direction)));
+      auto bs = bsdf.sample(woLocal, bsdf.readsLobeNumber() ? sampler.get1D(dim(Use::Lobe)) : 0.5f,
+                            sampler.get2D(dim(Use::Direction)));
       if (!bs) break;
       Vec3 wi = frame.toWorld(bs->wi);
       // The sampled side must agree with the geometry: reflection stays on the viewer's

@@ -158,8 +158,9 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                       const Sampler sampler(samplerKind, seed, pixel, static_cast<uint32_t>(s));
                       wl[i] = repr.sampleWavelengths(sampler.get1D(sample_dim::kWavelength));
                       film[i] = filter.sample(sampler.get2D(sample_dim::kFilm));
-                      rays[i] = camera.generateRay(x0 + i + film[i].p.x, y + film[i].p.y,
-                                                   sampler.get2D(sample_dim::kLens));
+                      rays[i] = camera.generateRay(
+                          x0 + i + film[i].p.x, y + film[i].p.y,
+                          camera.hasLens() ? sampler.get2D(sample_dim::kLens) : Vec2(0.5f));
                     }
                     std::array<std::optional<Hit>, kPacket> firstHits;
                     if constexpr (kTakesFirstHit) {

@@ -92,6 +92,20 @@ class Bsdf {
   // Transmissive BSDFs see both sides of the surface; the others are one-sided and the
   // integrator turns the shading frame towards the viewer.
   bool isTwoSided() const { return (lobes_ & kLobeTransmission) != 0; }
+  // Whether sample() reads its uLobe: a mix picks a component with it and some models a lobe;
+  // a lone Lambert, mirror or conductor does not, and the integrator then draws no number.
+  bool readsLobeNumber() const {
+    if (count_ != 1) return count_ > 1;
+    return std::visit(
+        [](const auto& m) {
+          using M = std::decay_t<decltype(m)>;
+          if constexpr (requires { M::kReadsLobeNumber; })
+            return M::kReadsLobeNumber;
+          else
+            return true;
+        },
+        components_[0].model);
+  }
 
   Spectrum evalCos(const Vec3& wo, const Vec3& wi) const {
     if (count_ == 1 && weights_[0] == 1.0f) {

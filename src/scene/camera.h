@@ -53,6 +53,7 @@ class Camera {
 
   // uLens in [0, 1)^2 picks the point on the lens (concentric disk map); a pinhole camera
   // ignores it and gives the ray above, bit for bit.
+  bool hasLens() const { return lensRadius_ > 0.0f; }  // else a pinhole: no lens sample
   Ray generateRay(float x, float y, Vec2 uLens) const {
     if (!(lensRadius_ > 0.0f)) return generateRay(x, y);
     const Vec2 lens = lensRadius_ * warp::squareToUniformDisk(uLens);

@@ -20,6 +20,7 @@ struct Conductor {
 
   Spectrum reflectance(float cosTheta) const { return fresnelConductor(cosTheta, n, k) * tint; }
 
+  static constexpr bool kReadsLobeNumber = false;  // one lobe: sample() ignores uLobe
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float /*uLobe*/, Vec2 /*u*/) const {
     if (wo.z <= 0.0f) return std::nullopt;
     return makeDeltaSample<N>(reflectZ(wo), reflectance(wo.z), 1.0f, kLobeReflection);

@@ -23,6 +23,7 @@ struct Lambert {
     return wi.z * kInvPi;
   }
 
+  static constexpr bool kReadsLobeNumber = false;  // one lobe: sample() ignores uLobe
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float /*uLobe*/, Vec2 u) const {
     if (wo.z <= 0.0f || kd.isZero()) return std::nullopt;
     Vec3 wi = warp::squareToCosineHemisphere(u);

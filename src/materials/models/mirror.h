@@ -15,6 +15,7 @@ struct Mirror {
   Spectrum evalCos(const Vec3&, const Vec3&) const { return Spectrum(0.0f); }
   float pdf(const Vec3&, const Vec3&) const { return 0.0f; }
 
+  static constexpr bool kReadsLobeNumber = false;  // one lobe: sample() ignores uLobe
   std::optional<BsdfSample<N>> sample(const Vec3& wo, float /*uLobe*/, Vec2 /*u*/) const {
     if (wo.z <= 0.0f || r.isZero()) return std::nullopt;
     return makeDeltaSample<N>(reflectZ(wo), r, 1.0f, kLobeReflection);
