@@ -54,6 +54,8 @@ class Material {
       for (float& c : leafCdf_) c /= run;
       leafCdf_.back() = 1.0f;
     }
+    for (Component& c : components_) assignWeightSlots(c.factors, all[index].name);
+    for (WeightFactors& f : leafFactors_) assignWeightSlots(f, all[index].name);
     excitationImportance_ = nullptr;
     const MaterialDescription& d = all[index];
     if (d.ka) ka_ = SpectrumParam<R>(repr, d.ka, CurveRole::Reflectance);
@@ -73,9 +75,10 @@ class Material {
     if (leaves_.empty()) return *this;
     float u = draw();
     if (leafWeightTextured_) {
-      float w[kMaxLeaves], total = 0.0f;
+      float w[kMaxLeaves], total = 0.0f, values[kMaxWeightTextures];
+      weightTexturesAt(uv, values);
       const size_t n = leaves_.size();
-      for (size_t i = 0; i < n; ++i) total += w[i] = weightAt(leafWeight_[i], leafFactors_[i], uv);
+      for (size_t i = 0; i < n; ++i) total += w[i] = weightAt(leafWeight_[i], leafFactors_[i], values);
       // The last leaf with a share here takes what rounding leaves of u * total.
       const float target = u * total;
       float run = 0.0f;
@@ -110,9 +113,11 @@ class Material {
   // their change per pixel, for trilinear textures), read only by textured parameters.
   Bsdf<N> bsdf(const R& repr, const Wl& wl, int channel, const UvFootprint& uv = {}) const {
     Bsdf<N> b;
+    float values[kMaxWeightTextures];
+    weightTexturesAt(uv, values);
     for (const Component& c : components_)
-      addComponent(b, c, c.factors.empty() ? c.weight : weightAt(c.weight, c.factors, uv), repr, wl,
-                   channel, uv);
+      addComponent(b, c, c.factors.empty() ? c.weight : weightAt(c.weight, c.factors, values), repr,
+                   wl, channel, uv);
     b.updateLobes();
     return b;
   }
@@ -138,10 +143,7 @@ class Material {
   struct WeightFactor {
     const FloatTexture* weight;
     bool second;
-    float operator()(const UvFootprint& uv) const {
-      const float w = weight->eval(uv);
-      return second ? 1.0f - w : w;
-    }
+    int slot = -1;  // the texture's place among the material's distinct weight textures
     // False when the factor is 0 at every (u, v): the component never contributes.
     bool canBePositive() const {
       return second ? weight->minValue() < 1.0f : weight->maxValue() > 0.0f;
@@ -149,9 +151,28 @@ class Material {
   };
   using WeightFactors = std::vector<WeightFactor>;
 
-  static float weightAt(float weight, const WeightFactors& factors, const UvFootprint& uv) {
-    for (const WeightFactor& f : factors) weight *= f(uv);
+  // Every distinct weight texture of the material, evaluated once per hit: several
+  // components or leaves below one textured mix share its value. At most one per mix on the
+  // way to each of at most 4 components, mixes nesting at most 17 deep (flatten's limits).
+  static constexpr int kMaxWeightTextures = Bsdf<N>::kMaxComponents * 17;
+  void weightTexturesAt(const UvFootprint& uv, float* values) const {
+    for (size_t i = 0; i < weightTextures_.size(); ++i) values[i] = weightTextures_[i]->eval(uv);
+  }
+  static float weightAt(float weight, const WeightFactors& factors, const float* values) {
+    for (const WeightFactor& f : factors)
+      weight *= f.second ? 1.0f - values[f.slot] : values[f.slot];
     return weight;
+  }
+  void assignWeightSlots(WeightFactors& factors, const std::string& name) {
+    for (WeightFactor& f : factors) {
+      auto it = std::find(weightTextures_.begin(), weightTextures_.end(), f.weight);
+      if (it == weightTextures_.end()) {
+        if (weightTextures_.size() == static_cast<size_t>(kMaxWeightTextures))
+          throw Error("material '" + name + "': more textured mix weights than mixes can nest");
+        it = weightTextures_.insert(weightTextures_.end(), f.weight);
+      }
+      f.slot = static_cast<int>(it - weightTextures_.begin());
+    }
   }
 
   // A mix picks among at most this many leaves per hit (Bsdf's component limit, which the
@@ -431,6 +452,7 @@ class Material {
   std::vector<float> leafWeight_;
   std::vector<WeightFactors> leafFactors_;
   bool leafWeightTextured_ = false;
+  std::vector<const FloatTexture*> weightTextures_;  // distinct, indexed by WeightFactor::slot
   std::shared_ptr<const BandedReradiation<N>> reradiation_;
   std::shared_ptr<const ReradiationSampler> heroReradiation_;
   const std::vector<float>* excitationImportance_ = nullptr;  // during construction only
