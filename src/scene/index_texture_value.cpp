@@ -39,29 +39,17 @@ std::string texelName(const TextureImage& image, int level, size_t i) {
          (level > 0 ? " of MIP level " + std::to_string(level) : "");
 }
 
-TexturePtr indexImage(const json::Value& v, const char* key, IndexSign sign, CurvePtr& standIn) {
-  json::ObjectReader r(v, std::string(key) + " texture");
-  const json::Value& file = r.required("texture");
-  if (!file.isString())
-    throw file.error("expected the texture's file name, found " +
-                     std::string(json::describe(file.type())));
-  double scale = 1.0;
-  if (const json::Value* sv = r.optional("scale")) {
-    if (!sv->isNumber() || !(sv->asNumber() > 0.0 && sv->asNumber() <= 1e30))
-      throw sv->error(std::string(key) + " texture scale must be a finite number > 0");
-    scale = sv->asNumber();
-  }
-  auto t = std::make_shared<SpectrumTexture>();
-  t->kind = SpectrumTexture::Kind::Image;
-  t->mapping = textureMapping(r);
-  t->wrap = textureWrap(r);
-  t->filter = textureFilter(r);
-  TextureEncoding encoding = textureEncoding(r, TextureEncoding::Auto);
-  r.finish();
-  const std::string path = resolveScenePath(file, file.asString()).string();
-  if (isSpectralTextureFile(path))
-    throw file.error(std::string(key) + ": '" + file.asString() +
-                     "' is a spectral image of reflectances; an index texture takes an RGB image");
+// An index image as held for every material that names it: the texels divided by
+// `divisor` (twice the largest channel) so that nothing is clamped, checked to be indices.
+struct IndexImage {
+  std::shared_ptr<const TextureImage> image;
+  float divisor;
+};
+
+std::shared_ptr<const IndexImage> readIndexImage(const json::Value& file, const char* key,
+                                                 const std::string& path,
+                                                 TextureEncoding encoding, double scale,
+                                                 IndexSign sign, bool pyramid) {
   DecodedImage d = readSceneTexture(file, key, path, encoding, "an index of refraction");
   float largest = 0.0f;
   for (size_t i = 0; i < d.rgb.size(); ++i) {
@@ -85,27 +73,59 @@ TexturePtr indexImage(const json::Value& v, const char* key, IndexSign sign, Cur
                      ", out of range: its square does not fit a float (indices of real "
                      "materials are below 100)");
   for (Vec3& c : d.rgb) c = c * static_cast<float>(scale) / divisor;
-  const bool pyramid = t->filter == TextureFilter::Trilinear;
-  std::ostringstream id;
-  id << path << "|index|" << static_cast<int>(encoding) << '|' << scale << '|' << pyramid;
-  t->image = sharedImage<TextureImage>(id.str(), [&] {
-    return std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);
-  });
-  t->valueScale = divisor;
+  auto image = std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);
   // Every value a lookup returns is a convex combination of the texels' spectra of its levels.
-  const TextureImage& image = *t->image;
-  for (int level = 0; level < image.levels(); ++level) {
-    const std::vector<TexelSpectrum>& spectra = image.level(level).spectra;
+  for (int level = 0; level < image->levels(); ++level) {
+    const std::vector<TexelSpectrum>& spectra = image->level(level).spectra;
     for (size_t i = 0; i < spectra.size(); ++i) {
       const double low = divisor * texelMinimum(spectra[i]);
       if (sign == IndexSign::Positive && !(low > 0.0 && indexFitsFloat(low)))
         throw file.error(std::string(key) + ": texture '" + file.asString() + "' upsamples to " +
                          formatNumber(low) + " at some wavelength at its " +
-                         texelName(image, level, i) + "; " + key +
+                         texelName(*image, level, i) + "; " + key +
                          " must be positive, with an inverse square that fits a float (a "
                          "saturated colour has a spectrum near 0 somewhere)");
     }
   }
+  return std::make_shared<const IndexImage>(IndexImage{std::move(image), divisor});
+}
+
+TexturePtr indexImage(const json::Value& v, const char* key, IndexSign sign, CurvePtr& standIn) {
+  json::ObjectReader r(v, std::string(key) + " texture");
+  const json::Value& file = r.required("texture");
+  if (!file.isString())
+    throw file.error("expected the texture's file name, found " +
+                     std::string(json::describe(file.type())));
+  double scale = 1.0;
+  if (const json::Value* sv = r.optional("scale")) {
+    if (!sv->isNumber() || !(sv->asNumber() > 0.0 && sv->asNumber() <= 1e30))
+      throw sv->error(std::string(key) + " texture scale must be a finite number > 0");
+    scale = sv->asNumber();
+  }
+  auto t = std::make_shared<SpectrumTexture>();
+  t->kind = SpectrumTexture::Kind::Image;
+  t->mapping = textureMapping(r);
+  t->wrap = textureWrap(r);
+  t->filter = textureFilter(r);
+  TextureEncoding encoding = textureEncoding(r, TextureEncoding::Auto);
+  r.finish();
+  const std::string path = resolveScenePath(file, file.asString()).string();
+  if (isSpectralTextureFile(path))
+    throw file.error(std::string(key) + ": '" + file.asString() +
+                     "' is a spectral image of reflectances; an index texture takes an RGB image");
+  const bool pyramid = t->filter == TextureFilter::Trilinear;
+  std::ostringstream id;
+  id << path << "|index|" << static_cast<int>(encoding) << '|' << scale << '|' << pyramid << '|'
+     << static_cast<int>(sign);
+  // Read and checked once while any material holds it: the checks depend only on the id.
+  std::shared_ptr<const IndexImage> held = sharedImage<IndexImage>(id.str(), [&] {
+    return readIndexImage(file, key, path, encoding, scale, sign, pyramid);
+  });
+  // Aliasing: the texture holds the cache entry, so the entry lives as long as any texture.
+  t->image = std::shared_ptr<const TextureImage>(held, held->image.get());
+  t->valueScale = held->divisor;
+  const TextureImage& image = *t->image;
+  const float divisor = held->divisor;
   const Vec3 mean = image.meanRgb();
   if (mean.x == mean.y && mean.y == mean.z)
     standIn = std::make_shared<ConstantCurve>(static_cast<double>(divisor) * mean.x);

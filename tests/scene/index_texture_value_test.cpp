@@ -100,5 +100,22 @@ TEST(IndexTextureValue, ValuesAFresnelTermCannotTakeAreRefusedWhereTheyAre) {
   EXPECT_NE(e.find("eta and k (conductor"), std::string::npos) << e;
 }
 
+TEST(IndexTextureValue, AnImageStillHeldByAMaterialIsNotReadOrCheckedAgain) {
+  auto dir = testing::textureTestDir();
+  testing::writeImage(dir / "held.exr", 1, 1, 3, {0.5f, 1.0f, 2.0f}, OIIO::TypeDesc::FLOAT);
+  const char* material = R"({"type": "conductor", "eta": {"texture": "held.exr"}, "k": 3})";
+  MaterialDescription first = parseMaterialScene(material, dir);
+  ASSERT_TRUE(first.etaTexture);
+  // Were the file read again, the zero channel now in it would be refused.
+  testing::writeImage(dir / "held.exr", 1, 1, 3, {0.0f, 1.0f, 2.0f}, OIIO::TypeDesc::FLOAT);
+  MaterialDescription second = parseMaterialScene(material, dir);
+  ASSERT_TRUE(second.etaTexture);
+  EXPECT_EQ(second.etaTexture->image, first.etaTexture->image);
+  EXPECT_FLOAT_EQ(second.etaTexture->valueScale, 4.0f);
+  // Released, it is read afresh: the new file's zero is found.
+  first = second = MaterialDescription{};
+  EXPECT_NE(materialErrorOf(material, dir).find("zero channel"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace prisme
