@@ -78,7 +78,8 @@ class Material {
       float w[kMaxLeaves], total = 0.0f, values[kMaxWeightTextures];
       weightTexturesAt(uv, values);
       const size_t n = leaves_.size();
-      for (size_t i = 0; i < n; ++i) total += w[i] = weightAt(leafWeight_[i], leafFactors_[i], values);
+      for (size_t i = 0; i < n; ++i)
+        total += w[i] = weightAt(leafWeight_[i], leafFactors_[i], values);
       // The last leaf with a share here takes what rounding leaves of u * total.
       const float target = u * total;
       float run = 0.0f;

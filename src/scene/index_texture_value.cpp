@@ -47,9 +47,8 @@ struct IndexImage {
 };
 
 std::shared_ptr<const IndexImage> readIndexImage(const json::Value& file, const char* key,
-                                                 const std::string& path,
-                                                 TextureEncoding encoding, double scale,
-                                                 IndexSign sign, bool pyramid) {
+                                                 const std::string& path, TextureEncoding encoding,
+                                                 double scale, IndexSign sign, bool pyramid) {
   DecodedImage d = readSceneTexture(file, key, path, encoding, "an index of refraction");
   float largest = 0.0f;
   for (size_t i = 0; i < d.rgb.size(); ++i) {
@@ -118,9 +117,8 @@ TexturePtr indexImage(const json::Value& v, const char* key, IndexSign sign, Cur
   id << path << "|index|" << static_cast<int>(encoding) << '|' << scale << '|' << pyramid << '|'
      << static_cast<int>(sign);
   // Read and checked once while any material holds it: the checks depend only on the id.
-  std::shared_ptr<const IndexImage> held = sharedImage<IndexImage>(id.str(), [&] {
-    return readIndexImage(file, key, path, encoding, scale, sign, pyramid);
-  });
+  std::shared_ptr<const IndexImage> held = sharedImage<IndexImage>(
+      id.str(), [&] { return readIndexImage(file, key, path, encoding, scale, sign, pyramid); });
   // Aliasing: the texture holds the cache entry, so the entry lives as long as any texture.
   t->image = std::shared_ptr<const TextureImage>(held, held->image.get());
   t->valueScale = held->divisor;

@@ -83,6 +83,37 @@ bool onSquareA(int x, int y) {
   return (x < 32) == (y >= 32);
 }
 
+// Each pixel inside a square against the render of `a` (square a) or `b`: the worst relative
+// difference, and the least difference to the other material (how far apart the two are).
+struct SquareMatch {
+  double worst = 0.0, contrast = 0.0;
+  int pixels = 0;
+};
+SquareMatch matchSquares(const RenderResult& textured, const RenderResult& a,
+                         const RenderResult& b) {
+  SquareMatch m;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      if (!insideOneSquare(x, y)) continue;
+      const bool onA = onSquareA(x, y);
+      m.worst = std::max(m.worst, relativeDifference(textured, onA ? a : b, x, y));
+      m.contrast = std::max(m.contrast, relativeDifference(textured, onA ? b : a, x, y));
+      ++m.pixels;
+    }
+  return m;
+}
+
+// Every pixel inside a square of `textured` renders as the constant that square holds (`a` or
+// `b`), and the two constants render far apart, or the comparison proves nothing.
+void expectEachSquareRendersAsItsConstant(const RenderResult& textured, const RenderResult& a,
+                                          const RenderResult& b, double minContrast,
+                                          const std::string& label) {
+  SquareMatch m = matchSquares(textured, a, b);
+  EXPECT_GT(m.pixels, 1000);
+  EXPECT_LT(m.worst, 1e-4) << label;
+  EXPECT_GT(m.contrast, minContrast) << label;
+}
+
 class ScalarTextureRender : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ScalarTextureRender, RoughnessCheckerboardRendersEachSquareAsItsConstant) {
@@ -90,21 +121,7 @@ TEST_P(ScalarTextureRender, RoughnessCheckerboardRendersEachSquareAsItsConstant)
       run(cookTorrance(R"({"checkerboard": [0.08, 0.35], "uv_scale": [2, 2]})"), GetParam());
   RenderResult smooth = run(cookTorrance("0.08"), GetParam());
   RenderResult rough = run(cookTorrance("0.35"), GetParam());
-  double worst = 0.0, contrast = 0.0;
-  int pixels = 0;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      if (!insideOneSquare(x, y)) continue;
-      const RenderResult& expected = onSquareA(x, y) ? smooth : rough;
-      const RenderResult& other = onSquareA(x, y) ? rough : smooth;
-      worst = std::max(worst, relativeDifference(textured, expected, x, y));
-      contrast = std::max(contrast, relativeDifference(textured, other, x, y));
-      ++pixels;
-    }
-  EXPECT_GT(pixels, 1000);
-  EXPECT_LT(worst, 1e-4) << GetParam();
-  // The two roughnesses must render far apart, or the comparison above proves nothing.
-  EXPECT_GT(contrast, 0.5) << GetParam();
+  expectEachSquareRendersAsItsConstant(textured, smooth, rough, 0.5, GetParam());
 }
 
 TEST_P(ScalarTextureRender, ConstantScalarTextureRendersExactlyAsTheConstant) {
@@ -135,48 +152,21 @@ std::string mixWith(const std::string& weight) {
   return R"({"type": "mix", "materials": ["glossy", "matte"], "weight": )" + weight + "}";
 }
 
-// Each pixel inside a square against the render of `a` (square a) or `b`: the worst relative
-// difference, and the least difference to the other material (how far apart the two are).
-struct SquareMatch {
-  double worst = 0.0, contrast = 0.0;
-  int pixels = 0;
-};
-SquareMatch matchSquares(const RenderResult& textured, const RenderResult& a,
-                         const RenderResult& b) {
-  SquareMatch m;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      if (!insideOneSquare(x, y)) continue;
-      const bool onA = onSquareA(x, y);
-      m.worst = std::max(m.worst, relativeDifference(textured, onA ? a : b, x, y));
-      m.contrast = std::max(m.contrast, relativeDifference(textured, onA ? b : a, x, y));
-      ++m.pixels;
-    }
-  return m;
-}
-
-// A weight of 1 on square a and 0 on square b: each square is one material alone.
-TEST_P(ScalarTextureRender, MixWeightCheckerboardRendersEachSquareAsOneOfItsMaterials) {
-  RenderResult textured =
-      run(mixWith(R"({"checkerboard": [1, 0], "uv_scale": [2, 2]})"), GetParam(), kMixed);
-  RenderResult glossy = run(mixWith("1"), GetParam(), kMixed);
-  RenderResult matte = run(mixWith("0"), GetParam(), kMixed);
-  SquareMatch m = matchSquares(textured, glossy, matte);
-  EXPECT_GT(m.pixels, 1000);
-  EXPECT_LT(m.worst, 1e-4) << GetParam();
-  EXPECT_GT(m.contrast, 0.5) << GetParam();
-}
-
-// Between 0 and 1 the shares at each hit are those of the constant weight the square holds.
-TEST_P(ScalarTextureRender, MixWeightBetweenTheExtremesMixesAsTheConstantWeight) {
-  RenderResult textured =
-      run(mixWith(R"({"checkerboard": [0.25, 0.8], "uv_scale": [2, 2]})"), GetParam(), kMixed);
-  RenderResult quarter = run(mixWith("0.25"), GetParam(), kMixed);
-  RenderResult most = run(mixWith("0.8"), GetParam(), kMixed);
-  SquareMatch m = matchSquares(textured, quarter, most);
-  EXPECT_GT(m.pixels, 1000);
-  EXPECT_LT(m.worst, 1e-4) << GetParam();
-  EXPECT_GT(m.contrast, 0.2) << GetParam();
+// A weight of 1 on square a and 0 on square b: each square is one material alone. Between 0
+// and 1 the shares at each hit are those of the constant weight the square holds.
+TEST_P(ScalarTextureRender, MixWeightCheckerboardRendersEachSquareAsItsConstantWeight) {
+  struct Case {
+    const char *a, *b;
+    double contrast;
+  };
+  for (const Case& c : {Case{"1", "0", 0.5}, Case{"0.25", "0.8", 0.2}}) {
+    const std::string board =
+        std::string(R"({"checkerboard": [)") + c.a + ", " + c.b + R"(], "uv_scale": [2, 2]})";
+    expectEachSquareRendersAsItsConstant(run(mixWith(board), GetParam(), kMixed),
+                                         run(mixWith(c.a), GetParam(), kMixed),
+                                         run(mixWith(c.b), GetParam(), kMixed), c.contrast,
+                                         std::string(GetParam()) + " weights " + c.a + ", " + c.b);
+  }
 }
 
 // The lecture's local model adds Ia ka; with kd = ks = 0 that is all a pixel holds, so a
@@ -190,10 +180,7 @@ TEST_P(ScalarTextureRender, AmbientCoefficientCheckerboardGivesEachSquareIaKa) {
           "local");
   RenderResult a = run(phong("0.2"), GetParam(), "", "local");
   RenderResult b = run(phong("[0.9, 0.6, 0.1]"), GetParam(), "", "local");
-  SquareMatch m = matchSquares(textured, a, b);
-  EXPECT_GT(m.pixels, 1000);
-  EXPECT_LT(m.worst, 1e-4) << GetParam();
-  EXPECT_GT(m.contrast, 0.5) << GetParam();
+  expectEachSquareRendersAsItsConstant(textured, a, b, 0.5, GetParam());
   // Ia ka, with Ia = 0.5 (Y of a flat spectrum is its value): square a's Y is 0.1 (hero's
   // few random wavelengths per pixel estimate it).
   EXPECT_NEAR(a.film.xyz(20, 40).y, 0.1, std::string(GetParam()) == "rgb" ? 1e-3 : 0.03);
@@ -212,10 +199,7 @@ TEST_P(ScalarTextureRender, ConductorIndexCheckerboardRendersEachSquareAsItsCons
                               GetParam());
   RenderResult metal = run(conductor("0.2", "3.5"), GetParam());
   RenderResult dull = run(conductor("1.2", "0.3"), GetParam());
-  SquareMatch m = matchSquares(textured, metal, dull);
-  EXPECT_GT(m.pixels, 1000);
-  EXPECT_LT(m.worst, 1e-4) << GetParam();
-  EXPECT_GT(m.contrast, 0.5) << GetParam();
+  expectEachSquareRendersAsItsConstant(textured, metal, dull, 0.5, GetParam());
 }
 
 TEST_P(ScalarTextureRender, GreyIndexImageRendersAsTheConstantIndex) {
