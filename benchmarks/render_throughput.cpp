@@ -354,7 +354,7 @@ struct ThroughputResult {
   // in earlier reports (shadow rays at the rtcIntersect1 rate of cosine rays).
   std::vector<double> renderer, rendererSeconds, rawCamera, rawCameraPackets, rawSecondary,
       rawShadow, rawSecondaryPackets, rawShadowPackets;
-  std::vector<double> rawSeconds, rawMix, ratio, ratioCpu, ratioIntersectOnly;
+  std::vector<double> rawSeconds, rawMix, ratio, ratioCpu, ratioIntersectOnly, ratioPacketBound;
   double meanY = 0.0;
 };
 
@@ -421,6 +421,16 @@ ThroughputResult measureThroughput(const std::string& name, const SceneDescripti
     t.ratio.push_back(rawWall / r.time.wall);
     t.ratioCpu.push_back(rawTime(rc.cpu, rs.cpu, rsh.cpu) / r.time.cpu);
     t.ratioIntersectOnly.push_back(rawTime(rc.wall, rs.wall, rs.wall) / r.time.wall);
+    // The most tracing side by side could give: the render minus what its extension and
+    // shadow rays would save in full packets of 8, with no bookkeeping of its own.
+    if (!t.rawSecondaryPackets.empty()) {
+      const double extPackets = t.rawSecondaryPackets.back();
+      const double shadowPackets =
+          t.rawShadowPackets.empty() ? rsh.wall : t.rawShadowPackets.back();
+      const double saved = t.extensionRays / rs.wall - t.extensionRays / extPackets +
+                           t.shadowRays / rsh.wall - t.shadowRays / shadowPackets;
+      t.ratioPacketBound.push_back(rawWall / (r.time.wall - saved));
+    }
     t.meanY = r.result.film.meanXyz().y;
   }
   return t;
@@ -611,6 +621,9 @@ int run(const Config& c) {
   });
   row("earlier definition, shadow rays at the rtcIntersect1 rate (context)",
       [](const ThroughputResult& t) { return fmt("%.2f", median(t.ratioIntersectOnly)); });
+  row("bound on a wavefront: the ratio with the render's extension and shadow rays at their "
+      "packet rates above, for free (context)",
+      [](const ThroughputResult& t) { return fmt("%.2f", median(t.ratioPacketBound)); });
   std::printf(
       "\nRaw rays are precomputed through the same prisme::Camera and from the "
       "renderer's own first hits; only the parallel rtcIntersect1 / rtcOccluded1 loops are "
