@@ -1,6 +1,9 @@
 #pragma once
 // Sample warps: maps from the unit square to directions or points, each with its pdf.
 // Kept as pure functions so the chi-square tests can check them one by one.
+#include <bit>
+#include <cstdint>
+
 #include "core/math.h"
 
 namespace prisme::warp {
@@ -22,14 +25,19 @@ inline Vec2 squareToUniformDisk(Vec2 u) {
   // Shirley-Chiu concentric map: area preserving, low distortion. The angle is pi/4 times
   // the smaller coordinate's ratio to the larger, plus pi/2 in the upper and lower wedges,
   // where cos(pi/2 - x) = sin x and sin(pi/2 - x) = cos x.
+  // Both wedges in one branch-free pass: u is random, so a branch on the wedge would be
+  // mispredicted half the time.
   float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
   if (a == 0.0f && b == 0.0f) return Vec2(0.0f);
-  if (a * a > b * b) {
-    Vec2 cs = cosSinQuarterTurn((kPi / 4.0f) * (b / a));
-    return {a * cs.x, a * cs.y};
-  }
-  Vec2 cs = cosSinQuarterTurn((kPi / 4.0f) * (a / b));
-  return {b * cs.y, b * cs.x};
+  // A bit mask, not a conditional: GCC turns a float select into a branch.
+  const uint32_t wide = 0u - static_cast<uint32_t>(a * a > b * b);
+  const auto pick = [wide](float x, float y) {
+    return std::bit_cast<float>((std::bit_cast<uint32_t>(x) & wide) |
+                                (std::bit_cast<uint32_t>(y) & ~wide));
+  };
+  const float r = pick(a, b);
+  Vec2 cs = cosSinQuarterTurn((kPi / 4.0f) * (pick(b, a) / r));
+  return {r * pick(cs.x, cs.y), r * pick(cs.y, cs.x)};
 }
 
 inline Vec3 squareToCosineHemisphere(Vec2 u) {
