@@ -382,17 +382,18 @@ ThroughputResult measureThroughput(const std::string& name, const SceneDescripti
       t.rawCameraPackets.push_back(double(rays.cameraPackets.size() / 8 * 8) * repCamera / tp.wall);
     }
     Rate rs = rawRate(handle, rays.secondary, false, repSecondary);
-    {
-      // What tracing side by side would buy: the same extension and shadow rays in packets of
-      // 8 consecutive rays (neighbouring pixels' paths), as a wavefront renderer would send
-      // them (context; the renderer traces them one at a time).
-      Span te = timeRawPackets(handle, rays.secondary, repSecondary, false, false);
-      t.rawSecondaryPackets.push_back(double(rays.secondary.size() / 8 * 8) * repSecondary /
-                                      te.wall);
-      if (!rays.shadow.empty()) {
-        Span ts = timeRawPackets(handle, rays.shadow, repShadow, true, false);
-        t.rawShadowPackets.push_back(double(rays.shadow.size() / 8 * 8) * repShadow / ts.wall);
-      }
+    // What tracing side by side would buy: the same extension and shadow rays in packets of
+    // 8 consecutive rays (neighbouring pixels' paths), as a wavefront renderer would send them
+    // (context; the renderer traces them one at a time).
+    const double extPackets =
+        double(rays.secondary.size() / 8 * 8) * repSecondary /
+        timeRawPackets(handle, rays.secondary, repSecondary, false, false).wall;
+    t.rawSecondaryPackets.push_back(extPackets);
+    double shadowPackets = 0.0;
+    if (!rays.shadow.empty()) {
+      shadowPackets = double(rays.shadow.size() / 8 * 8) * repShadow /
+                      timeRawPackets(handle, rays.shadow, repShadow, true, false).wall;
+      t.rawShadowPackets.push_back(shadowPackets);
     }
     Rate rsh = rays.shadow.empty() ? rs : rawRate(handle, rays.shadow, true, repShadow);
     const PathStats& st = r.result.stats;
@@ -423,14 +424,10 @@ ThroughputResult measureThroughput(const std::string& name, const SceneDescripti
     t.ratioIntersectOnly.push_back(rawTime(rc.wall, rs.wall, rs.wall) / r.time.wall);
     // The most tracing side by side could give: the render minus what its extension and
     // shadow rays would save in full packets of 8, with no bookkeeping of its own.
-    if (!t.rawSecondaryPackets.empty()) {
-      const double extPackets = t.rawSecondaryPackets.back();
-      const double shadowPackets =
-          t.rawShadowPackets.empty() ? rsh.wall : t.rawShadowPackets.back();
-      const double saved = t.extensionRays / rs.wall - t.extensionRays / extPackets +
-                           t.shadowRays / rsh.wall - t.shadowRays / shadowPackets;
-      t.ratioPacketBound.push_back(rawWall / (r.time.wall - saved));
-    }
+    const double saved =
+        t.extensionRays / rs.wall - t.extensionRays / extPackets +
+        (rays.shadow.empty() ? 0.0 : t.shadowRays / rsh.wall - t.shadowRays / shadowPackets);
+    t.ratioPacketBound.push_back(rawWall / (r.time.wall - saved));
     t.meanY = r.result.film.meanXyz().y;
   }
   return t;
