@@ -7,6 +7,52 @@
 #include "core/warp.h"
 
 namespace prisme {
+namespace {
+
+// Two triangles that share an edge, turn the same way, and whose two other corners sum to
+// the shared edge's ends form a parallelogram. On success, origin is t0's corner off the
+// shared edge and e1, e2 lead from it to the shared corners in t0's winding order, so
+// cross(e1, e2) is t0's normal and origin + e1 + e2 is t1's far corner.
+bool asParallelogram(const TriangleMesh& mesh, uint32_t t0, uint32_t t1, Vec3& origin, Vec3& e1,
+                     Vec3& e2) {
+  const glm::uvec3 a = mesh.indices[t0], b = mesh.indices[t1];
+  const auto contains = [](const glm::uvec3& t, uint32_t v) {
+    return t.x == v || t.y == v || t.z == v;
+  };
+  // t0's corners in its winding order, rotated so that the one not shared comes first.
+  uint32_t c[3] = {a.x, a.y, a.z};
+  int lone = -1, shared = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (contains(b, c[i]))
+      ++shared;
+    else
+      lone = i;
+  }
+  if (shared != 2 || lone < 0) return false;
+  const uint32_t o = c[lone], s1 = c[(lone + 1) % 3], s2 = c[(lone + 2) % 3];
+  uint32_t far = b.x;
+  for (uint32_t v : {b.x, b.y, b.z})
+    if (v != s1 && v != s2) far = v;
+  const Vec3 &po = mesh.positions[o], &p1 = mesh.positions[s1], &p2 = mesh.positions[s2],
+             &pf = mesh.positions[far];
+  // The far corner must be o + (s1 - o) + (s2 - o) to within rounding of the coordinates,
+  // so that every sampled point lies on the mesh to a few ULPs.
+  const float scale = std::max({glm::length(po), glm::length(p1), glm::length(p2), glm::length(pf),
+                                glm::length(p1 - po), glm::length(p2 - po)});
+  if (glm::length(pf - (p1 + p2 - po)) > 1e-6f * scale) return false;
+  // The same winding: t1 must turn the same way as t0 (equal normals), else its side of
+  // emission differs and one normal cannot stand for both.
+  const Vec3 n0 = glm::normalize(glm::cross(p1 - po, p2 - po));
+  const Vec3 n1 = glm::normalize(glm::cross(mesh.positions[b.y] - mesh.positions[b.x],
+                                            mesh.positions[b.z] - mesh.positions[b.x]));
+  if (!(glm::dot(n0, n1) > 1.0f - 1e-6f)) return false;
+  origin = po;
+  e1 = p1 - po;
+  e2 = p2 - po;
+  return true;
+}
+
+}  // namespace
 
 ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
   validateMesh(mesh);
@@ -24,6 +70,8 @@ ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
   }
   if (!(total > 0.0)) throw Error("emitting mesh '" + mesh.name + "' has no area to sample");
   area_ = static_cast<float>(total);
+  if (triangles_.size() == 2)
+    parallelogram_ = asParallelogram(mesh, triangles_[0], triangles_[1], origin_, edge1_, edge2_);
 }
 
 ShapeSampler::ShapeSampler(Vec3 center, float radius) : center_(center), radius_(radius) {
@@ -38,6 +86,13 @@ ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
   if (isSphere()) {
     s.n = warp::squareToUniformSphere(u);
     s.p = center_ + radius_ * s.n;
+    return s;
+  }
+  if (parallelogram_) {
+    s.p = origin_ + u.x * edge1_ + u.y * edge2_;
+    const bool first = u.x + u.y <= 1.0f;
+    s.primId = triangles_[first ? 0 : 1];
+    s.n = normals_[0];
     return s;
   }
   double target = static_cast<double>(uComponent) * cdf_.back();

@@ -2,6 +2,10 @@
 // Points on emitting shapes for next-event estimation: uniform by area over a mesh or a
 // sphere, and, for a sphere seen from outside, uniform over the solid angle it subtends
 // (much less variance than area sampling when the sphere is small or far away).
+// A mesh that is one parallelogram (a rectangular quad light, the commonest area light) is
+// sampled as a whole, p = o + u.x e1 + u.y e2, as Mitsuba's rectangle is: no triangle to
+// choose, so no component number, and the sampler's 2D stratification covers the whole
+// light rather than each triangle separately.
 #include <cstdint>
 #include <vector>
 
@@ -38,8 +42,11 @@ class ShapeSampler {
   float area() const { return area_; }
   float pdfArea() const { return 1.0f / area_; }
   bool isSphere() const { return mesh_ == nullptr; }
-  // Whether sample() reads its uComponent (a mesh of more than one sampled triangle).
-  bool usesComponent() const { return !isSphere() && cdf_.size() > 1; }
+  // Whether sample() reads its uComponent (a mesh of more than one sampled triangle that is
+  // not one parallelogram).
+  bool usesComponent() const { return !isSphere() && !parallelogram_ && cdf_.size() > 1; }
+  // Whether the mesh is sampled as one parallelogram.
+  bool isParallelogram() const { return parallelogram_; }
 
   // Uniform direction inside the cone of the sphere as seen from ref, and the point it
   // hits. Returns false for meshes and when ref is inside, on or very near the sphere
@@ -54,6 +61,10 @@ class ShapeSampler {
   std::vector<uint32_t> triangles_;  // non-degenerate triangles, in CDF order
   std::vector<double> cdf_;          // inclusive cumulative area
   std::vector<Vec3> normals_;        // unit normal of each triangle, in CDF order
+  // A parallelogram: p = origin_ + u.x edge1_ + u.y edge2_; points with u.x + u.y <= 1 lie
+  // in triangles_[0], the others in triangles_[1].
+  bool parallelogram_ = false;
+  Vec3 origin_{0.0f}, edge1_{0.0f}, edge2_{0.0f};
   Vec3 center_{0.0f};
   float radius_ = 0.0f;
   float area_ = 0.0f;

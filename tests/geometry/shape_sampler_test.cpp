@@ -1,6 +1,8 @@
 // Emitter sampling: points on the shape, area-proportional triangle choice, cone pdfs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/warp.h"
@@ -76,6 +78,86 @@ TEST(ShapeSampler, TrianglesOfArea1And3Get25And75PercentWithin4Sigma) {
   // uniform, not merely land inside the triangle.
   const double sigmaBig = std::sqrt(big * 0.25 * 0.75);
   EXPECT_LT(std::abs(bigLeft - big * 0.25), 4.0 * sigmaBig) << bigLeft << " of " << big;
+}
+
+// The Cornell box's light: a rectangle as two triangles (0,1,2), (0,2,3).
+TriangleMesh cornellLight() {
+  return makeQuad(Vec3(343.0f, 548.8f, 227.0f), Vec3(343.0f, 548.8f, 332.0f),
+                  Vec3(213.0f, 548.8f, 332.0f), Vec3(213.0f, 548.8f, 227.0f));
+}
+
+TEST(ShapeSampler, ARectangleIsSampledAsOneParallelogramWithoutAComponentNumber) {
+  TriangleMesh mesh = cornellLight();
+  ShapeSampler sampler(mesh);
+  ASSERT_TRUE(sampler.isParallelogram());
+  EXPECT_FALSE(sampler.usesComponent());
+  EXPECT_NEAR(sampler.area(), 130.0f * 105.0f, 1e-2f);
+  Rng rng(11, 3);
+  const Vec3 n = glm::normalize(
+      glm::cross(mesh.positions[1] - mesh.positions[0], mesh.positions[2] - mesh.positions[0]));
+  for (int i = 0; i < 10000; ++i) {
+    // The component number is ignored: any value gives the same point.
+    Vec2 u(rng.nextFloat(), rng.nextFloat());
+    ShapeSample s = sampler.sample(u, rng.nextFloat());
+    ShapeSample same = sampler.sample(u, 0.5f);
+    ASSERT_EQ(s.p, same.p);
+    ASSERT_LT(s.primId, 2u);
+    const glm::uvec3& t = mesh.indices[s.primId];
+    // Inside the triangle it reports (scaled down, since coordinates near 500 round to
+    // 3e-5).
+    const float k = 0.01f;
+    ASSERT_TRUE(insideTriangle(k * s.p, k * mesh.positions[t.x], k * mesh.positions[t.y],
+                               k * mesh.positions[t.z]))
+        << s.p.x << " " << s.p.y << " " << s.p.z;
+    ASSERT_NEAR(glm::dot(s.n, n), 1.0f, 1e-6f);
+    ASSERT_EQ(s.pdfArea, sampler.pdfArea());
+  }
+}
+
+// The map is affine, so stratified numbers give stratified points: 16 numbers, one per cell
+// of a 4x4 grid of the unit square, land one per cell of the light's 4x4 grid (triangle by
+// triangle, with a component number, no such grid survives).
+TEST(ShapeSampler, AParallelogramKeepsTheStratificationOfItsNumbers) {
+  TriangleMesh mesh = cornellLight();
+  ShapeSampler sampler(mesh);
+  int count[4][4] = {};
+  Rng rng(4, 4);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      Vec2 u((i + rng.nextFloat()) / 4.0f, (j + rng.nextFloat()) / 4.0f);
+      ShapeSample s = sampler.sample(u, 0.5f);
+      // Light coordinates: x from 213 to 343, z from 227 to 332.
+      int cx = std::clamp(static_cast<int>((s.p.x - 213.0f) / 130.0f * 4.0f), 0, 3);
+      int cz = std::clamp(static_cast<int>((s.p.z - 227.0f) / 105.0f * 4.0f), 0, 3);
+      ASSERT_NEAR(s.p.y, 548.8f, 1e-4f);
+      ++count[cx][cz];
+    }
+  for (int x = 0; x < 4; ++x)
+    for (int z = 0; z < 4; ++z) EXPECT_EQ(count[x][z], 1) << "cell " << x << "," << z;
+}
+
+// Not parallelograms: a trapezoid, and a quad folded along its diagonal. Both keep the
+// triangle choice, and their samples stay on their triangles.
+TEST(ShapeSampler, QuadsThatAreNotParallelogramsKeepTheTriangleChoice) {
+  TriangleMesh trapezoid = makeQuad(Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(3, 1, 0), Vec3(1, 1, 0));
+  TriangleMesh folded = makeQuad(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0.5f), Vec3(0, 1, 0));
+  for (const TriangleMesh* mesh : {&trapezoid, &folded}) {
+    ShapeSampler sampler(*mesh);
+    EXPECT_FALSE(sampler.isParallelogram());
+    EXPECT_TRUE(sampler.usesComponent());
+    Rng rng(8, 1);
+    for (int i = 0; i < 2000; ++i) {
+      ShapeSample s = sampler.sample({rng.nextFloat(), rng.nextFloat()}, rng.nextFloat());
+      const glm::uvec3& t = mesh->indices[s.primId];
+      ASSERT_TRUE(
+          insideTriangle(s.p, mesh->positions[t.x], mesh->positions[t.y], mesh->positions[t.z]));
+    }
+  }
+  // Two triangles of one rectangle wound opposite ways emit to opposite sides: not one
+  // parallelogram either.
+  TriangleMesh mixed =
+      makeTriangleList({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 3, 2}});
+  EXPECT_FALSE(ShapeSampler(mixed).isParallelogram());
 }
 
 TEST(ShapeSampler, MeshWithoutAreaIsAnError) {
