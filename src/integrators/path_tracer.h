@@ -85,9 +85,16 @@ class PathTracer {
         }
         break;
       }
+      int hitMaterial = s_.shapeMaterial[hit.shapeId];
+      using sample_dim::Use;
+      const auto dim = [depth](Use use, int i = 0) { return sample_dim::bounce(depth, use, i); };
+      // The direction's numbers are drawn before the hit is worked out, once it is known that
+      // the path scatters here: their hashes depend on nothing else, and the processor runs
+      // them while it waits for the hit's vertices.
+      const bool scatters = hitMaterial >= 0 && depth < s_.desc.render.maxDepth;
+      const Vec2 uDirection = scatters ? sampler.get2D(dim(Use::Direction)) : Vec2(0.5f);
       // Tangents (uv, dpdu) only for anisotropic or textured materials: the others shade with
       // Frame(ns) and read no uv.
-      int hitMaterial = s_.shapeMaterial[hit.shapeId];
       bool tangents = hitMaterial >= 0 && s_.materials[hitMaterial].needsTangents();
       SurfaceInteraction si = embree.interaction(ray, hit, tangents);
       s_.addUvDifferentials(si, hitMaterial);
@@ -105,12 +112,8 @@ class PathTracer {
           L += beta * le * w;
         }
       }
-      int materialIndex = s_.shapeMaterial[si.shapeId];
-      if (materialIndex < 0 || depth >= s_.desc.render.maxDepth) break;
-
-      using sample_dim::Use;
-      const auto dim = [depth](Use use, int i = 0) { return sample_dim::bounce(depth, use, i); };
-      const Material<R>& material = s_.materials[materialIndex].pick(
+      if (!scatters) break;
+      const Material<R>& material = s_.materials[hitMaterial].pick(
           [&] { return sampler.get1D(dim(Use::MixLeaf)); }, si.uvFootprint());
       if (material.dispersive() && wl.keptChannel < 0) {
         // Each wavelength refracts its own way: continue with one of them (unbiased).
@@ -143,6 +146,10 @@ class PathTracer {
         beta = Spectrum(1.0f);
       }
       auto bsdf = material.bsdf(repr, wl, wl.keptChannel, si.uvFootprint());
+      // Light sampling's numbers, drawn as soon as it is known they are used (for the same
+      // reason as the direction's).
+      const bool samplesLight = bsdf.hasNonDeltaLobes() && !s_.lights.empty();
+      const Vec2 uLight = samplesLight ? sampler.get2D(dim(Use::LightPosition)) : Vec2(0.5f);
       // One-sided models see the side the viewer is on: the shading frame is turned towards
       // it. Transmissive ones (glass) need to know inside from outside: the frame follows
       // the geometric normal. A shading normal that puts the viewer or the light below the
@@ -152,7 +159,21 @@ class PathTracer {
       Frame frame = material.anisotropic() ? Frame(ns, si.dpdu) : Frame(ns);
       Vec3 woLocal = frame.toLocal(wo);
 
-      if (bsdf.hasNonDeltaLobes() && !s_.lights.empty()) {
+      // The continuation is sampled, and its ray and roulette number made, before the light
+      // is: none of it depends on the light sample, and the vertex's work is a few long
+      // chains of dependent operations (the cosine warp alone is a division, a polynomial and
+      // a square root in a row), so the processor overlaps these with the light's and the
+      // shadow ray's. The values are the same as in any other order.
+      auto bs = bsdf.sample(woLocal, bsdf.readsLobeNumber() ? sampler.get1D(dim(Use::Lobe)) : 0.5f,
+                            uDirection);
+      const Vec3 wi = bs ? frame.toWorld(bs->wi) : Vec3(0.0f);
+      // The sampled side must agree with the geometry: reflection stays on the viewer's
+      // side of the true surface, transmission crosses it.
+      const bool continues = bs && (glm::dot(wi, ng) > 0.0f) != bs->isTransmission();
+      const bool roulette = continues && depth + 1 >= s_.desc.render.rouletteDepth;
+      const float uRoulette = roulette ? sampler.get1D(dim(Use::Roulette)) : 1.0f;
+      const Ray next = continues ? Ray{offsetRayOrigin(si.p, ng, wi), wi} : Ray{};
+      if (samplesLight) {
         float pmf = 0.0f;
         // Numbers only for choices there are (each dimension is addressed on its own, so
         // skipping one changes no other).
@@ -160,7 +181,7 @@ class PathTracer {
             s_.pickLight(s_.lights.size() > 1 ? sampler.get1D(dim(Use::LightChoice)) : 0.5f, pmf);
         const Light<R>& light = s_.lights[picked];
         auto ls = light.sample(
-            emission(picked), si.p, sampler.get2D(dim(Use::LightPosition)),
+            emission(picked), si.p, uLight,
             light.usesComponent() ? sampler.get1D(dim(Use::LightComponent)) : 0.5f, wl);
         // Reflection needs wi on the viewer's geometric side, else it is a leak.
         if (ls && lightSideAgrees(bsdf, glm::dot(ls->wi, ng) > 0.0f, frame.toLocal(ls->wi).z,
@@ -174,13 +195,7 @@ class PathTracer {
         }
       }
 
-      auto bs = bsdf.sample(woLocal, bsdf.readsLobeNumber() ? sampler.get1D(dim(Use::Lobe)) : 0.5f,
-                            sampler.get2D(dim(Use::Direction)));
-      if (!bs) break;
-      Vec3 wi = frame.toWorld(bs->wi);
-      // The sampled side must agree with the geometry: reflection stays on the viewer's
-      // side of the true surface, transmission crosses it.
-      if ((glm::dot(wi, ng) > 0.0f) == bs->isTransmission()) break;
+      if (!continues) break;
       beta *= bs->weight;
       specularBounce = bs->isDelta();
       prevPdf = bs->pdf;
@@ -188,12 +203,12 @@ class PathTracer {
       // Radiance is scaled by 1/η² through glass and back by η² on leaving: roulette
       // decides on the throughput without that factor (pbrt-v4's etaScale).
       etaScale *= sqr(bs->eta);
-      if (depth + 1 >= s_.desc.render.rouletteDepth) {
+      if (roulette) {
         float q = std::max(0.05f, 1.0f - beta.maxValue() * prefix * etaScale);
-        if (sampler.get1D(dim(Use::Roulette)) < q) break;
+        if (uRoulette < q) break;
         beta /= (1.0f - q);
       }
-      ray = Ray{offsetRayOrigin(si.p, ng, wi), wi};
+      ray = next;
       ++stats.extensionRays;
     }
     if (reradiated) {
