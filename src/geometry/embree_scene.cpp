@@ -248,6 +248,31 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   return r.tfar < 0.0f;
 }
 
+void EmbreeScene::prefetchInteractions(const Hit* hits, const bool* found, int count) const {
+  // Two rounds: the index triples first, for every hit; then the corners they name, whose
+  // addresses need the triples (by then in flight together, so waiting for the first one
+  // is waiting for all).
+  const auto meshOf = [&](int i) -> const State::Shape* {
+    if (!found[i]) return nullptr;
+    const State::Shape& shape = s_->shapes[hits[i].shapeId];
+    return shape.kind == ShapeKind::Mesh ? &shape : nullptr;
+  };
+  for (int i = 0; i < count; ++i)
+    if (const State::Shape* shape = meshOf(i)) {
+      __builtin_prefetch(&shape->mesh->indices[hits[i].primId]);
+      __builtin_prefetch(&shape->faceNormals[hits[i].primId]);
+    }
+  for (int i = 0; i < count; ++i)
+    if (const State::Shape* shape = meshOf(i)) {
+      const TriangleMesh& m = *shape->mesh;
+      const glm::uvec3 tri = m.indices[hits[i].primId];
+      for (uint32_t v : {tri.x, tri.y, tri.z}) {
+        __builtin_prefetch(&m.positions[v]);
+        if (!m.normals.empty()) __builtin_prefetch(&m.normals[v]);
+      }
+    }
+}
+
 SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
                                             bool withTangents) const {
   const State::Shape& shape = s_->shapes[hit.shapeId];

@@ -68,6 +68,11 @@ class EmbreeScene {
   // last bits); untraceable rays are left out of the packet, reported as misses and counted.
   static constexpr int kPacket = 8;
   void intersectPacket(const Ray* rays, int count, Hit* hits, bool* found) const;
+  // Starts fetching what interaction() reads for these hits (a triangle's indices, corners,
+  // vertex normals and face normal) without waiting for it. On a large mesh each of those is
+  // a cache miss; issued for a whole packet at once, the packet's misses overlap instead of
+  // following one another. Changes no result.
+  void prefetchInteractions(const Hit* hits, const bool* found, int count) const;
   uint64_t untraceableRays() const;  // so far, over all threads
   // withTangents = false skips the uv, dpdu and dpdv computation of meshes (dpdu is then an
   // arbitrary tangent, dpdv zero) and a sphere's dpdv: for isotropic, untextured shading,

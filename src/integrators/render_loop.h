@@ -168,6 +168,7 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                       std::array<bool, kPacket> found{};
                       geometry.embree.intersectPacket(rays.data(), lanes, hits.data(),
                                                       found.data());
+                      geometry.embree.prefetchInteractions(hits.data(), found.data(), lanes);
                       for (int i = 0; i < lanes; ++i)
                         if (found[i]) firstHits[i] = hits[i];
                     }
