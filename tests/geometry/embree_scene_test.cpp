@@ -258,5 +258,43 @@ TEST(EmbreeScene, UntraceableRaysInAPacketAreCountedMissesAndSpareTheOthers) {
   EXPECT_EQ(scene.untraceableRays(), 1u);
 }
 
+// Prefetching reads the index triples of a packet's hits: only of lanes that hit a mesh.
+// The misses keep Hit's invalid ids and sphere hits have no triangles; reading either would
+// be out of bounds (the sanitized suite reports it). The hits' interactions are unchanged.
+TEST(EmbreeScene, PrefetchingAPacketsHitsReadsOnlyMeshHitsAndChangesNoInteraction) {
+  EmbreeScene scene;
+  scene.addMesh(makeUvSphere({0, 0, 0}, 1.0f, 2000));
+  scene.addSphere({2.5f, 0, 0}, 1.0f);
+  scene.commit();
+  Ray rays[EmbreeScene::kPacket];
+  for (int i = 0; i < EmbreeScene::kPacket; ++i)
+    rays[i] = makeRay({-1.0f + 0.6f * i, 0.1f, -5}, {0, 0, 1});  // mesh, sphere and misses
+  Hit hits[EmbreeScene::kPacket];
+  bool found[EmbreeScene::kPacket];
+  scene.intersectPacket(rays, EmbreeScene::kPacket, hits, found);
+  int meshHits = 0, sphereHits = 0, misses = 0;
+  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+    if (!found[i])
+      ++misses;
+    else if (hits[i].shapeId == 0)
+      ++meshHits;
+    else
+      ++sphereHits;
+  }
+  ASSERT_GT(meshHits, 0);
+  ASSERT_GT(sphereHits, 0);
+  ASSERT_GT(misses, 0);
+  std::vector<SurfaceInteraction> before;
+  for (int i = 0; i < EmbreeScene::kPacket; ++i)
+    if (found[i]) before.push_back(scene.interaction(rays[i], hits[i]));
+  scene.prefetchInteractions(hits, found, EmbreeScene::kPacket);
+  for (int i = 0, k = 0; i < EmbreeScene::kPacket; ++i) {
+    if (!found[i]) continue;
+    SurfaceInteraction after = scene.interaction(rays[i], hits[i]);
+    EXPECT_EQ(after.p, before[k].p);
+    EXPECT_EQ(after.ns, before[k].ns);
+    ++k;
+  }
+}
 }  // namespace
 }  // namespace prisme
