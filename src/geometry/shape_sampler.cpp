@@ -9,10 +9,10 @@
 namespace prisme {
 namespace {
 
-// Two triangles that share an edge, turn the same way, and whose two other corners sum to
-// the shared edge's ends form a parallelogram. On success, origin is t0's corner off the
-// shared edge and e1, e2 lead from it to the shared corners in t0's winding order, so
-// cross(e1, e2) is t0's normal and origin + e1 + e2 is t1's far corner.
+// Two triangles that share an edge and whose two other corners sum to the shared edge's
+// ends form a parallelogram (the caller checks that they turn the same way). On success, origin is
+// t0's corner off the shared edge and e1, e2 lead from it to the shared corners in t0's winding
+// order, so cross(e1, e2) is t0's normal and origin + e1 + e2 is t1's far corner.
 bool asParallelogram(const TriangleMesh& mesh, uint32_t t0, uint32_t t1, Vec3& origin, Vec3& e1,
                      Vec3& e2) {
   const glm::uvec3 a = mesh.indices[t0], b = mesh.indices[t1];
@@ -40,12 +40,6 @@ bool asParallelogram(const TriangleMesh& mesh, uint32_t t0, uint32_t t1, Vec3& o
   const float scale = std::max({glm::length(po), glm::length(p1), glm::length(p2), glm::length(pf),
                                 glm::length(p1 - po), glm::length(p2 - po)});
   if (glm::length(pf - (p1 + p2 - po)) > 1e-6f * scale) return false;
-  // The same winding: t1 must turn the same way as t0 (equal normals), else its side of
-  // emission differs and one normal cannot stand for both.
-  const Vec3 n0 = glm::normalize(glm::cross(p1 - po, p2 - po));
-  const Vec3 n1 = glm::normalize(glm::cross(mesh.positions[b.y] - mesh.positions[b.x],
-                                            mesh.positions[b.z] - mesh.positions[b.x]));
-  if (!(glm::dot(n0, n1) > 1.0f - 1e-6f)) return false;
   origin = po;
   e1 = p1 - po;
   e2 = p2 - po;
@@ -70,7 +64,9 @@ ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
   }
   if (!(total > 0.0)) throw Error("emitting mesh '" + mesh.name + "' has no area to sample");
   area_ = static_cast<float>(total);
-  if (triangles_.size() == 2)
+  // Both triangles must turn the same way (equal normals), else their sides of emission
+  // differ and one normal cannot stand for both.
+  if (triangles_.size() == 2 && glm::dot(normals_[0], normals_[1]) > 1.0f - 1e-6f)
     parallelogram_ = asParallelogram(mesh, triangles_[0], triangles_[1], origin_, edge1_, edge2_);
 }
 

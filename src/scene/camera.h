@@ -55,7 +55,7 @@ class Camera {
   // ignores it and gives the ray above, bit for bit.
   bool hasLens() const { return lensRadius_ > 0.0f; }  // else a pinhole: no lens sample
   Ray generateRay(float x, float y, Vec2 uLens) const {
-    if (!(lensRadius_ > 0.0f)) return generateRay(x, y);
+    if (!hasLens()) return generateRay(x, y);
     const Vec2 lens = lensRadius_ * warp::squareToUniformDisk(uLens);
     const Vec3 offset = lens.x * right_ + lens.y * up_;
     Ray r;
