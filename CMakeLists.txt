@@ -39,7 +39,8 @@ find_package(assimp 5.2 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
-# Texture images (PNG, JPEG, TIFF, EXR, ...) are read through OpenImageIO's ImageInput.
+# Texture images (PNG, JPEG, TIFF, EXR, ...) are read through OpenImageIO, in a module loaded
+# on demand (src/textures/image_codec.h says why).
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian 12's OpenImageIO targets declare /usr/include/opencv4 (its build had OpenCV), which
 # exists only with libopencv-dev installed; prisme uses none of OpenCV, so the directory is
@@ -73,6 +74,8 @@ prisme_embed_files(OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_spectra.cpp
 file(GLOB_RECURSE PRISME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER PRISME_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 list(FILTER PRISME_SOURCES EXCLUDE REGEX ".*/src/tools/.*")
+# The image module is a shared object of its own (below).
+list(FILTER PRISME_SOURCES EXCLUDE REGEX ".*/src/textures/oiio_codec\\.cpp$")
 
 add_library(prisme_data STATIC ${CMAKE_BINARY_DIR}/generated/embedded_spectra.cpp)
 target_include_directories(prisme_data PUBLIC ${CMAKE_SOURCE_DIR}/src)
@@ -149,7 +152,19 @@ target_compile_definitions(prisme_lib PUBLIC PRISME_VERSION="${PROJECT_VERSION}"
                            GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(prisme_lib PUBLIC prisme_data embree OpenEXR::OpenEXR OpenColorIO::OpenColorIO
                       glm::glm tinyobjloader::tinyobjloader assimp::assimp TBB::tbb CLI11::CLI11 PNG::PNG
-                      OpenImageIO::OpenImageIO Threads::Threads)
+                      Threads::Threads ${CMAKE_DL_LIBS})
+
+# The image module: OpenImageIO and the ~260 libraries it brings are loaded only when a file
+# is read or written through it, never at the start of every program. Built beside the
+# executables, where the loader looks for it first; the loader also knows its build path.
+add_library(prisme_oiio MODULE src/textures/oiio_codec.cpp)
+set_target_properties(prisme_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(prisme_oiio PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(prisme_oiio PRIVATE ${PRISME_WARNINGS})
+target_link_libraries(prisme_oiio PRIVATE OpenImageIO::OpenImageIO)
+add_dependencies(prisme_lib prisme_oiio)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/textures/image_codec_loader.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "PRISME_IMAGE_MODULE_BUILT=\"$<TARGET_FILE:prisme_oiio>\"")
 
 # Sanitizer flags go on prisme_lib and everything built on it, never on the table generator
 # (uninstrumented it fits the table in seconds). -fno-sanitize-recover makes the first
@@ -236,6 +251,8 @@ if(PRISME_BUILD_BENCHMARKS)
     target_compile_definitions(${name} PRIVATE PRISME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     target_link_libraries(${name} PRIVATE prisme_lib benchmark::benchmark)
   endforeach()
+  # It writes its test files with OpenImageIO's tile options, which the module does not offer.
+  target_link_libraries(texture_tiles PRIVATE OpenImageIO::OpenImageIO)
 endif()
 
 if(PRISME_BUILD_FUZZERS)

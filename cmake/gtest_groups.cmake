@@ -2,10 +2,11 @@
 # suite, or per run of at most GROUP_SIZE cases of a larger suite, each running its cases in
 # one process (--gtest_filter with their full names).
 #
-# Why not gtest_discover_tests (one process per case): prisme_tests links about 260 shared
-# libraries (OpenImageIO, assimp and OpenColorIO bring most), and loading them costs about
-# 0.5 s of CPU per process, more than most cases take; with thousands of cases that was the
-# larger part of the suite's time, and more so under the sanitizers.
+# Why not gtest_discover_tests (one process per case): thousands of processes, each paying
+# the dynamic loader and the test binary's static set-up. When prisme_tests linked
+# OpenImageIO (about 260 shared libraries, 0.4 s of CPU per process) that was the larger part
+# of the suite's time; OpenImageIO is now a module loaded on demand (textures/image_codec.h),
+# and groups still save the rest.
 #
 # Run after every build of the test binary (a POST_BUILD step):
 #   cmake -DTEST_EXECUTABLE=... -DTEST_WORKING_DIR=... -DCTEST_FILE=... -DGROUP_SIZE=N

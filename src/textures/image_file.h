@@ -1,6 +1,6 @@
 #pragma once
 // Texture images read through OpenImageIO's ImageInput (any format it reads: PNG, JPEG, TIFF,
-// EXR, HDR, ...) and decoded to linear floats.
+// EXR, HDR, ...; textures/image_codec.h) and decoded to linear floats.
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -36,8 +36,9 @@ inline Vec3 decodeTexel(const float* p, int nc, bool srgb) {
   return c;
 }
 
-// Whether stored values of this OIIO base type are display-encoded under `encoding`.
-bool decodesSrgb(TextureEncoding encoding, int basetype);
+// Whether stored values are display-encoded under `encoding`: `integerFormat`, stored as 8-
+// or 16-bit integers.
+bool decodesSrgb(TextureEncoding encoding, bool integerFormat);
 
 // Throws prisme::Error naming `path` when the file is missing, unreadable or has no pixels.
 DecodedImage readTextureFile(const std::string& path, TextureEncoding encoding);

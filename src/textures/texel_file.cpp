@@ -1,27 +1,9 @@
 #include "textures/texel_file.h"
 
-#include <OpenImageIO/imagecache.h>
-
 #include "core/error.h"
+#include "textures/image_codec.h"
 
 namespace prisme {
-namespace {
-
-// One private ImageCache for every tiled texture (a shared one would mix with a host
-// application's settings), never torn down while a texture may still read from it.
-OIIO::ImageCache& imageCache() {
-  static OIIO::ImageCache* cache = [] {
-    OIIO::ImageCache* c = OIIO::ImageCache::create(false);
-    c->attribute("max_memory_MB", TexelFile::kImageCacheMB);
-    c->attribute("autotile", 64);
-    // Full-width strips: a PNG or JPEG decodes a row once, not once per 64-column tile.
-    c->attribute("autoscanline", 1);
-    return c;
-  }();
-  return *cache;
-}
-
-}  // namespace
 
 TexelFile::TexelFile(std::string path, TextureEncoding encoding)
     : path_(std::move(path)), info_(probeTextureFile(path_, encoding)) {}
@@ -31,10 +13,11 @@ void TexelFile::read(int x0, int x1, int y0, int y1, std::vector<Vec3>& out) con
   std::vector<float> pixels(static_cast<size_t>(w) * h * nc);
   // Bottom rows [y0, y1) are the file's rows [H - y1, H - y0), top first.
   const int fileY0 = info_.height - y1;
-  if (!imageCache().get_pixels(OIIO::ustring(path_), 0, 0, info_.originX + x0, info_.originX + x1,
-                               info_.originY + fileY0, info_.originY + fileY0 + h, 0, 1, 0, nc,
-                               OIIO::TypeDesc::FLOAT, pixels.data()))
-    throw Error("cannot read the pixels of texture '" + path_ + "': " + imageCache().geterror());
+  std::string error;
+  if (!imageCodec().readRegion(path_, info_.originX + x0, info_.originX + x1,
+                               info_.originY + fileY0, info_.originY + fileY0 + h, nc,
+                               kImageCacheMB, pixels.data(), error))
+    throw Error("cannot read the pixels of texture '" + path_ + "': " + error);
   out.resize(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y) {
     const float* row = pixels.data() + static_cast<size_t>(h - 1 - y) * w * nc;

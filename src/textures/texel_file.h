@@ -1,8 +1,9 @@
 #pragma once
-// A texture file read a rectangle at a time through OpenImageIO's ImageCache, for textures
-// too large to hold whole (TextureImage's tiled store). The ImageCache keeps its own small
-// cache of the file's stored tiles (or of 64-row strips of a scanline file: "autotile" with
-// "autoscanline"), bounded at kImageCacheMB; the texels fitted from them live in TileCache.
+// A texture file read a rectangle at a time through OpenImageIO's ImageCache (in the image
+// module, textures/image_codec.h), for textures too large to hold whole (TextureImage's
+// tiled store). The ImageCache keeps its own small cache of the file's stored tiles (or of 64-row
+// strips of a scanline file: "autotile" with "autoscanline"), bounded at kImageCacheMB; the texels
+// fitted from them live in TileCache.
 //
 // The texels are decoded as readTextureFile decodes them (decodeTexel), rows bottom first.
 #include <memory>

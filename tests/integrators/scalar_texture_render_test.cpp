@@ -204,8 +204,8 @@ TEST_P(ScalarTextureRender, ConductorIndexCheckerboardRendersEachSquareAsItsCons
 
 TEST_P(ScalarTextureRender, GreyIndexImageRendersAsTheConstantIndex) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "eta.exr", 1, 1, 3, {1.5f, 1.5f, 1.5f}, OIIO::TypeDesc::FLOAT);
-  testing::writeImage(dir / "k.exr", 1, 1, 3, {2.0f, 2.0f, 2.0f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "eta.exr", 1, 1, 3, {1.5f, 1.5f, 1.5f}, StoredAs::Float);
+  testing::writeImage(dir / "k.exr", 1, 1, 3, {2.0f, 2.0f, 2.0f}, StoredAs::Float);
   const std::string file = (dir / "scene.json").string();
   RenderResult textured = run(conductor(R"({"texture": "eta.exr"})", R"({"texture": "k.exr"})"),
                               GetParam(), "", "path", file);

@@ -43,7 +43,7 @@ void writeAlternating(const std::filesystem::path& path, int size) {
   std::vector<float> v(static_cast<size_t>(size) * size);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) v[static_cast<size_t>(y) * size + x] = float((x + y) % 2);
-  testing::writeImage(path, size, size, 1, v, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(path, size, size, 1, v, StoredAs::Float);
 }
 
 std::string texture(const char* file, const char* filter) {

@@ -40,7 +40,7 @@ class TextureRender : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TextureRender, ConstantTextureRendersAsTheConstantColour) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "c.exr", 1, 1, 3, {0.6f, 0.3f, 0.2f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "c.exr", 1, 1, 3, {0.6f, 0.3f, 0.2f}, StoredAs::Float);
   const std::string file = (dir / "scene.json").string();
   RenderOptions o;
   o.representation = GetParam();
@@ -63,7 +63,7 @@ TEST_P(TextureRender, TexelRegionsOfALitPlaneHaveRadianceKdTimesEOverPi) {
   auto dir = testing::textureTestDir();
   // Greys, top row first as files store them: (0, 1) = 0.6, (1, 1) = 0.8, (0, 0) = 0.2,
   // (1, 0) = 0.4. Grey reflectances are flat, so Y = kd Le exactly in every representation.
-  testing::writeImage(dir / "g.exr", 2, 2, 1, {0.6f, 0.8f, 0.2f, 0.4f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "g.exr", 2, 2, 1, {0.6f, 0.8f, 0.2f, 0.4f}, StoredAs::Float);
   const int size = 64;
   RenderOptions o;
   o.representation = GetParam();
@@ -107,7 +107,7 @@ TEST_P(TextureRender, TextureTiledUnderASmallBudgetRendersBitIdenticalToTheResid
     state = state * 1664525u + 1013904223u;
     v = static_cast<float>(state >> 24);
   }
-  testing::writeImage(dir / "n.png", w, h, 3, texels, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "n.png", w, h, 3, texels, StoredAs::Uint8);
   // A lambert plane with the colour texture, and in front of it a cook_torrance sphere with a
   // roughness from the same file: a scalar image, tiled too.
   const std::string text =

@@ -53,7 +53,7 @@ TEST(FloatTextureValue, ExponentImageReadsEachTexelTimesScaleLinearByDefault) {
   auto dir = testing::textureTestDir();
   // An 8-bit grey image, top row first: 51 102 / 153 204, i.e. 0.2 0.4 / 0.6 0.8 stored.
   // Linear by default: n = 100 x the stored value, no sRGB decoding.
-  testing::writeImage(dir / "n.png", 2, 2, 1, {51, 102, 153, 204}, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "n.png", 2, 2, 1, {51, 102, 153, 204}, StoredAs::Uint8);
   MaterialDescription m = parseMaterialScene(
       R"({"type": "phong", "kd": 0.3, "ks": 0.5,
           "n": {"texture": "n.png", "scale": 100, "filter": "nearest"}})",
@@ -75,7 +75,7 @@ TEST(FloatTextureValue, ExponentImageReadsEachTexelTimesScaleLinearByDefault) {
 
 TEST(FloatTextureValue, ColourImageIsItsLuminanceOrTheChosenChannel) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "c.exr", 1, 1, 3, {0.1f, 0.5f, 0.9f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "c.exr", 1, 1, 3, {0.1f, 0.5f, 0.9f}, StoredAs::Float);
   auto value = [&](const std::string& extra) {
     return parseMaterialScene(
                R"({"type": "cook_torrance", "roughness": {"texture": "c.exr")" + extra + "}}", dir)
@@ -108,7 +108,7 @@ TEST(FloatTextureValue, OutOfRangeCheckerboardSquareIsLocatedAtTheSquare) {
 TEST(FloatTextureValue, OutOfRangeTexelIsNamedWithItsPositionAndLocatedAtTheFile) {
   auto dir = testing::textureTestDir();
   // Top row first: the 20 is at column 1 of the top row.
-  testing::writeImage(dir / "r.exr", 2, 2, 1, {0.1f, 20.0f, 0.3f, 0.4f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "r.exr", 2, 2, 1, {0.1f, 20.0f, 0.3f, 0.4f}, StoredAs::Float);
   std::string e =
       materialErrorOf(R"({"type": "cook_torrance", "roughness": {"texture": "r.exr"}})", dir);
   EXPECT_NE(e.find("scene.json:3:73"), std::string::npos) << e;

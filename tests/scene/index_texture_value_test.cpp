@@ -42,7 +42,7 @@ TEST(IndexTextureValue, ImageTexelsAreReadUnclampedAtEveryWavelength) {
   auto dir = testing::textureTestDir();
   // Left: a coloured index above 1 in blue; right: a grey 2.5 (the largest channel).
   testing::writeImage(dir / "eta.exr", 2, 1, 3, {0.2f, 0.4f, 1.2f, 2.5f, 2.5f, 2.5f},
-                      OIIO::TypeDesc::FLOAT);
+                      StoredAs::Float);
   MaterialDescription m = parseMaterialScene(
       R"({"type": "cook_torrance", "fresnel": "conductor", "eta": {"texture": "eta.exr",
           "wrap": "clamp"}, "k": {"texture": "eta.exr", "scale": 2}})",
@@ -73,8 +73,8 @@ TEST(IndexTextureValue, ImageTexelsAreReadUnclampedAtEveryWavelength) {
 TEST(IndexTextureValue, ValuesAFresnelTermCannotTakeAreRefusedWhereTheyAre) {
   auto dir = testing::textureTestDir();
   testing::writeImage(dir / "zero.exr", 2, 1, 3, {0.2f, 0.0f, 1.2f, 1.0f, 1.0f, 1.0f},
-                      OIIO::TypeDesc::FLOAT);
-  testing::writeImage(dir / "huge.exr", 1, 1, 3, {1e20f, 1e20f, 1e20f}, OIIO::TypeDesc::FLOAT);
+                      StoredAs::Float);
+  testing::writeImage(dir / "huge.exr", 1, 1, 3, {1e20f, 1e20f, 1e20f}, StoredAs::Float);
   std::string e = materialErrorOf(
       R"({"type": "conductor", "eta": {"texture": "zero.exr"}, "k": {"texture": "zero.exr"}})",
       dir);
@@ -102,12 +102,12 @@ TEST(IndexTextureValue, ValuesAFresnelTermCannotTakeAreRefusedWhereTheyAre) {
 
 TEST(IndexTextureValue, AnImageStillHeldByAMaterialIsNotReadOrCheckedAgain) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "held.exr", 1, 1, 3, {0.5f, 1.0f, 2.0f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "held.exr", 1, 1, 3, {0.5f, 1.0f, 2.0f}, StoredAs::Float);
   const char* material = R"({"type": "conductor", "eta": {"texture": "held.exr"}, "k": 3})";
   MaterialDescription first = parseMaterialScene(material, dir);
   ASSERT_TRUE(first.etaTexture);
   // Were the file read again, the zero channel now in it would be refused.
-  testing::writeImage(dir / "held.exr", 1, 1, 3, {0.0f, 1.0f, 2.0f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "held.exr", 1, 1, 3, {0.0f, 1.0f, 2.0f}, StoredAs::Float);
   MaterialDescription second = parseMaterialScene(material, dir);
   ASSERT_TRUE(second.etaTexture);
   EXPECT_EQ(second.etaTexture->image, first.etaTexture->image);

@@ -247,10 +247,9 @@ TEST(MeshShapeValue, GltfBaseColourAndRoughnessTexturesAreReadAndOthersWarnedAbo
   fs::create_directories(dir / "tex");
   write(dir / "textured.gltf", texturedBlocks());
   // sRGB 8-bit: 255 decodes to 1 and 0 to 0; the factor multiplies the texel.
-  testing::writeImage(dir / "tex/wood.png", 2, 1, 3, {255, 255, 255, 0, 0, 0},
-                      OIIO::TypeDesc::UINT8);
-  testing::writeImage(dir / "tex/mr.png", 1, 1, 3, {0, 128, 255}, OIIO::TypeDesc::UINT8);
-  testing::writeImage(dir / "tex/normal.png", 1, 1, 3, {128, 128, 255}, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "tex/wood.png", 2, 1, 3, {255, 255, 255, 0, 0, 0}, StoredAs::Uint8);
+  testing::writeImage(dir / "tex/mr.png", 1, 1, 3, {0, 128, 255}, StoredAs::Uint8);
+  testing::writeImage(dir / "tex/normal.png", 1, 1, 3, {128, 128, 255}, StoredAs::Uint8);
   SceneDescription s = parseScene(
       R"({"camera": {"position": [0, 0, -5]}, "shapes": [{"type": "mesh", "file": "textured.gltf"}]})",
       (dir / "s.json").string());
@@ -309,7 +308,7 @@ TEST(MeshShapeValue, MtlMapKdRendersEachTexelTimesKdAndMapNsScalesNs) {
   std::vector<float> texels;
   for (const auto* row : {&top, &top, &bottom, &bottom})
     texels.insert(texels.end(), row->begin(), row->end());
-  testing::writeImage(dir / "g.exr", 4, 4, 1, texels, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "g.exr", 4, 4, 1, texels, StoredAs::Float);
   const std::string text = R"({
     "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [64, 64]},
     "render": {"spp": 64, "max_depth": 4, "seed": 7},
@@ -359,7 +358,7 @@ TEST(MeshShapeValue, MtlTexturesTiledUnderASmallBudgetRenderAsTheResidentOnes) {
   for (int i = 0; i < 96 * 80; ++i)
     texels.insert(texels.end(), {0.1f + 0.8f * static_cast<float>(i % 96) / 96.0f,
                                  0.3f + 0.5f * static_cast<float>(i / 96) / 80.0f, 0.5f});
-  testing::writeImage(dir / "c.exr", 96, 80, 3, texels, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "c.exr", 96, 80, 3, texels, StoredAs::Float);
   const std::string text = R"({
     "camera": {"position": [0, 0, -4], "look_at": [0, 0, 0], "fov": 40, "resolution": [32, 32]},
     "render": {"spp": 4, "max_depth": 3, "seed": 3, "representation": "hero:4"},

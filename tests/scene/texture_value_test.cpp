@@ -20,7 +20,7 @@ using testing::sceneWithMaterial;
 
 TEST(TextureValue, ImageAndCheckerboardParseWithTheirKeys) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "c.png", 2, 1, 3, {255, 0, 0, 0, 0, 255}, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "c.png", 2, 1, 3, {255, 0, 0, 0, 0, 255}, StoredAs::Uint8);
   SceneDescription s = parseScene(
       sceneWithMaterial(R"({"type": "lambert", "kd": {"texture": "c.png", "uv_scale": [4, 2],
                  "uv_offset": [0.5, 0], "wrap": "clamp", "filter": "trilinear", "scale": 0.5}})"),
@@ -67,7 +67,7 @@ TEST(TextureValue, NonFiniteTexelsAreCountedAndRefused) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   testing::writeImage(dir / "bad.exr", 3, 1, 3, {0.5f, 0.5f, 0.5f, nan, 0, 0, 0, inf, 0},
-                      OIIO::TypeDesc::FLOAT);
+                      StoredAs::Float);
   std::string e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
   EXPECT_NE(e.find("has 2 of 3 texels that are not finite"), std::string::npos) << e;
   EXPECT_NE(e.find("scene.json:3:60"), std::string::npos) << e;
@@ -78,7 +78,7 @@ TEST(TextureValue, ATiledTextureGivesTheResidentOnesLocatedErrors) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   testing::writeImage(dir / "bad.exr", 3, 1, 3, {0.5f, 0.5f, 0.5f, nan, 0, 0, 0, inf, 0},
-                      OIIO::TypeDesc::FLOAT);
+                      StoredAs::Float);
   { std::ofstream(dir / "junk.png") << "not an image"; }
   const std::string nonFinite =
       materialErrorOf(R"({"type": "lambert", "kd": {"texture": "bad.exr"}})", dir);
@@ -132,7 +132,7 @@ TEST(TextureValue, AmbientCoefficientTakesItsOwnTextureAndIsCheckedAsAReflectanc
 
 TEST(TextureValue, UnknownKeysAndNamesGetSuggestions) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "c.png", 1, 1, 3, {10, 20, 30}, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "c.png", 1, 1, 3, {10, 20, 30}, StoredAs::Uint8);
   std::string e =
       materialErrorOf(R"({"type": "lambert", "kd": {"texture": "c.png", "wrapp": "clamp"}})", dir);
   EXPECT_NE(e.find("did you mean 'wrap'"), std::string::npos) << e;

@@ -1,12 +1,13 @@
 #pragma once
-// Texture files for the tests, written with OpenImageIO into a fresh directory.
+// Texture files for the tests, written with OpenImageIO (the image module) into a fresh
+// directory.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
+#include "textures/image_codec.h"
 
 namespace prisme::testing {
 
@@ -21,19 +22,13 @@ inline std::filesystem::path textureTestDir() {
   return dir;
 }
 
-// `values`: width * height * channels, top row first (as files store them). `type`: UINT8
-// values are given in [0, 255], FLOAT or HALF ones as they are.
+// `values`: width * height * channels, top row first (as files store them). `type`: Uint8
+// values are given in [0, 255], Float or Half ones as they are.
 inline void writeImage(const std::filesystem::path& path, int width, int height, int channels,
-                       const std::vector<float>& values, OIIO::TypeDesc type) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  ASSERT_TRUE(out) << OIIO::geterror();
-  OIIO::ImageSpec spec(width, height, channels, type);
-  ASSERT_TRUE(out->open(path.string(), spec)) << out->geterror();
-  std::vector<float> scaled = values;
-  if (type == OIIO::TypeDesc::UINT8)
-    for (float& v : scaled) v /= 255.0f;
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, scaled.data())) << out->geterror();
-  out->close();
+                       const std::vector<float>& values, StoredAs type) {
+  std::string error;
+  ASSERT_TRUE(imageCodec().write(path.string(), width, height, channels, values, type, error))
+      << error;
 }
 
 }  // namespace prisme::testing

@@ -81,7 +81,7 @@ TEST(TextureImage, SrgbDecodeOfHalfAndOfAnEightBitFile) {
   EXPECT_NEAR(srgbToLinear(0.5f), 0.214041f, 1e-6f);
   EXPECT_NEAR(srgbToLinear(0.02f), 0.02f / 12.92f, 1e-9f);
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "grey.png", 1, 1, 3, {128, 128, 128}, OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "grey.png", 1, 1, 3, {128, 128, 128}, StoredAs::Uint8);
   DecodedImage srgb = readTextureFile((dir / "grey.png").string(), TextureEncoding::Auto);
   ASSERT_EQ(srgb.rgb.size(), 1u);
   EXPECT_TRUE(srgb.srgbDecoded);
@@ -93,7 +93,7 @@ TEST(TextureImage, SrgbDecodeOfHalfAndOfAnEightBitFile) {
 TEST(TextureImage, FileRowsAreFlippedSoThatVZeroIsTheBottomRow) {
   auto dir = testing::textureTestDir();
   // Top row 1.0, bottom row 0.25 (linear float file).
-  testing::writeImage(dir / "rows.exr", 1, 2, 1, {1.0f, 0.25f}, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "rows.exr", 1, 2, 1, {1.0f, 0.25f}, StoredAs::Float);
   DecodedImage d = readTextureFile((dir / "rows.exr").string(), TextureEncoding::Auto);
   EXPECT_FALSE(d.srgbDecoded);
   ASSERT_EQ(d.rgb.size(), 2u);

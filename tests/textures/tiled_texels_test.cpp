@@ -26,6 +26,8 @@ struct BudgetScope {
   size_t old;
   explicit BudgetScope(size_t bytes) : old(TileCache::textures().budget()) {
     TileCache::textures().setBudget(bytes);
+    // The peak is the process's: another suite's textures must not count against this one.
+    TileCache::textures().resetStats();
   }
   ~BudgetScope() { TileCache::textures().setBudget(old); }
 };
@@ -80,10 +82,8 @@ TEST(TiledTexels, EveryTexelOfEveryLevelIsBitIdenticalToTheResidentImage) {
   auto dir = testing::textureTestDir();
   // An 8-bit RGBA file (sRGB decode, alpha associated by OIIO as for the resident reader) and
   // a float file with texels beyond [0, 1] (clamped) and a scale.
-  testing::writeImage(dir / "n.png", kW, kH, 4, noise(kW, kH, 4, 0.0f, 255.0f, 1),
-                      OIIO::TypeDesc::UINT8);
-  testing::writeImage(dir / "n.exr", kW, kH, 3, noise(kW, kH, 3, -0.2f, 1.4f, 2),
-                      OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "n.png", kW, kH, 4, noise(kW, kH, 4, 0.0f, 255.0f, 1), StoredAs::Uint8);
+  testing::writeImage(dir / "n.exr", kW, kH, 3, noise(kW, kH, 3, -0.2f, 1.4f, 2), StoredAs::Float);
   BudgetScope budget(kBudget);
   for (const char* name : {"n.png", "n.exr"}) {
     SCOPED_TRACE(name);
@@ -107,8 +107,7 @@ TEST(TiledTexels, EveryTexelOfEveryLevelIsBitIdenticalToTheResidentImage) {
 
 TEST(TiledTexels, LookupsAtRandomUvWithEveryFilterAndWrapMatchTheResidentImage) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "n.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 3),
-                      OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "n.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 3), StoredAs::Uint8);
   BudgetScope budget(kBudget);
   Pair p = colourPair(dir / "n.png", Vec3(1.0f), true);
   ASSERT_TRUE(p.tiled->tiled());
@@ -161,8 +160,7 @@ TEST(TiledTexels, LookupsAtRandomUvWithEveryFilterAndWrapMatchTheResidentImage) 
 
 TEST(TiledTexels, CacheStaysWithinItsBudgetUnderConcurrentLookups) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "n.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 4),
-                      OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "n.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 4), StoredAs::Uint8);
   BudgetScope budget(kBudget);
   Pair p = colourPair(dir / "n.png", Vec3(1.0f), true);
   TileCache::textures().resetStats();
@@ -202,7 +200,7 @@ constexpr size_t kSweepBudget = 8 * kTileBytes;
 
 Pair sweepPair(const std::filesystem::path& dir) {
   testing::writeImage(dir / "s.exr", kSweepSize, kSweepSize, 3,
-                      noise(kSweepSize, kSweepSize, 3, 0.0f, 1.0f, 8), OIIO::TypeDesc::FLOAT);
+                      noise(kSweepSize, kSweepSize, 3, 0.0f, 1.0f, 8), StoredAs::Float);
   Pair p = colourPair(dir / "s.exr", Vec3(1.0f), true);
   EXPECT_EQ(p.tiled->tiledLevels(), 4);
   return p;
@@ -298,8 +296,7 @@ TEST(TiledTexels, CoarseTilesOutliveTheLevelZeroTilesReadBetweenTheirLookups) {
 
 TEST(TiledTexels, ScalarImageTexelsAndExtremesMatchTheResidentOne) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "r.exr", kW, kH, 1, noise(kW, kH, 1, -0.5f, 3.0f, 5),
-                      OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "r.exr", kW, kH, 1, noise(kW, kH, 1, -0.5f, 3.0f, 5), StoredAs::Float);
   BudgetScope budget(kBudget / 4);
   const std::string path = (dir / "r.exr").string();
   DecodedImage d = readTextureFile(path, TextureEncoding::Linear);
@@ -328,7 +325,7 @@ TEST(TiledTexels, NonFiniteTexelsAreCountedAndNoImageIsMade) {
   std::vector<float> v = noise(kW, kH, 3, 0.0f, 1.0f, 6);
   v[5] = std::numeric_limits<float>::quiet_NaN();
   v[3 * 1000] = std::numeric_limits<float>::infinity();
-  testing::writeImage(dir / "bad.exr", kW, kH, 3, v, OIIO::TypeDesc::FLOAT);
+  testing::writeImage(dir / "bad.exr", kW, kH, 3, v, StoredAs::Float);
   BudgetScope budget(kBudget);
   size_t nonFinite = 0;
   auto image = TextureImage::tiled(
@@ -341,8 +338,7 @@ TEST(TiledTexels, NonFiniteTexelsAreCountedAndNoImageIsMade) {
 
 TEST(TiledTexels, TruncatedFileIsRefusedWithTheWholeFileReadersMessage) {
   auto dir = testing::textureTestDir();
-  testing::writeImage(dir / "t.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 7),
-                      OIIO::TypeDesc::UINT8);
+  testing::writeImage(dir / "t.png", kW, kH, 3, noise(kW, kH, 3, 0.0f, 255.0f, 7), StoredAs::Uint8);
   const auto path = dir / "t.png";
   std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
   std::string resident, tiled;

@@ -61,7 +61,7 @@ TEST(PbrtMaterials, TexturedDielectricRoughnessIsRoughAndLinearFilesStayLinear) 
 TEST(PbrtMaterials, ImportedRoughnessTextureLoadsAsTheSquareRootOfTheFilteredTexel) {
   auto dir = prisme::testing::textureTestDir();
   // 0.04 and 0.36 stored linearly: alphas 0.2 and 0.6, and sqrt(0.2) between the centres.
-  prisme::testing::writeImage(dir / "rough.exr", 2, 1, 1, {0.04f, 0.36f}, OIIO::TypeDesc::FLOAT);
+  prisme::testing::writeImage(dir / "rough.exr", 2, 1, 1, {0.04f, 0.36f}, StoredAs::Float);
   Conversion conv =
       convertText(world("Texture \"r\" \"float\" \"imagemap\" \"string filename\" \"rough.exr\" "
                         "\"string wrap\" \"clamp\"\n"
@@ -109,7 +109,7 @@ TEST(PbrtMaterials, TexturedMixAmountBecomesTheWeightOfTheSecondMaterial) {
 // prisme's index texture.
 TEST(PbrtMaterials, ConductorEtaImagemapBecomesAnIndexTexture) {
   auto dir = prisme::testing::textureTestDir();
-  prisme::testing::writeImage(dir / "eta.exr", 1, 1, 3, {0.2f, 0.9f, 1.1f}, OIIO::TypeDesc::FLOAT);
+  prisme::testing::writeImage(dir / "eta.exr", 1, 1, 3, {0.2f, 0.9f, 1.1f}, StoredAs::Float);
   Conversion conv = convertText(
       world("Texture \"e\" \"spectrum\" \"imagemap\" \"string filename\" \"eta.exr\"\n"
             "Material \"conductor\" \"texture eta\" \"e\" \"spectrum k\" [300 3 800 3]\n"
