@@ -6,7 +6,12 @@
 // - environment of radiance Le over the plane with a black sphere above it: the sphere
 //   hides the cosine-weighted fraction F = (R/d)² cos ψ of the sky (the form factor from a
 //   surface element to a sphere wholly above its horizon, d the distance to the centre,
-//   ψ its angle from the normal), so L = kd Le (1 - F).
+//   ψ its angle from the normal), so L = kd Le (1 - F);
+// - a rectangular area light of radiance Le facing the plane: E = Le (1/2) Σ Θ_i (n · Γ_i)
+//   over the edges of the part of the rectangle a point sees (Lambert's polygon formula,
+//   Θ_i the angle edge i subtends, Γ_i the unit normal of the plane through the point and
+//   the edge); the occluder's shadow on the light's plane is a rectangle too, so the part
+//   seen is the light minus one rectangle.
 // The exact image is integrated per pixel over a 16 x 16 grid of film positions. Pixels
 // whose every position is in shadow must be exactly black; pixels wholly lit are grouped by
 // their exact value, and in each group the mean of rendered / exact must be 1 within five
@@ -264,6 +269,76 @@ TEST(LightTransport, EnvironmentOverAPlaneUnderABlackSphereGivesTheSphereFormFac
       return kKd * le * (1.0 - formFactor);
     };
     expectMatchesExact(s, radiance, occluder ? "environment, occluded by a sphere" : "environment");
+  }
+}
+
+// Irradiance at p, normal +y, from a polygon of unit radiance wholly above p's horizon
+// (Lambert 1760; Arvo 1995, "Applications of irradiance tensors").
+double polygonIrradiance(const Vec3d& p, const std::vector<Vec3d>& corners) {
+  double sum = 0.0;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    Vec3d a = glm::normalize(corners[i] - p);
+    Vec3d b = glm::normalize(corners[(i + 1) % corners.size()] - p);
+    double theta = std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
+    sum += theta * glm::normalize(glm::cross(a, b)).y;
+  }
+  return 0.5 * std::abs(sum);
+}
+
+// An axis-aligned rectangle [x0, x1] x [z0, z1] at height y.
+struct Rect {
+  double x0, x1, z0, z1, y;
+  bool empty() const { return !(x1 > x0 && z1 > z0); }
+  Rect intersect(const Rect& o) const {
+    return {std::max(x0, o.x0), std::min(x1, o.x1), std::max(z0, o.z0), std::min(z1, o.z1), y};
+  }
+  double irradianceAt(const Vec3d& p) const {
+    if (empty()) return 0.0;
+    return polygonIrradiance(p, {{x0, y, z0}, {x1, y, z0}, {x1, y, z1}, {x0, y, z1}});
+  }
+  // Whether the ray o + t d meets it at some t > 0.
+  bool hitBy(const Vec3d& o, const Vec3d& d) const {
+    if (std::abs(d.y) < 1e-12) return false;
+    double t = (y - o.y) / d.y;
+    Vec3d x = o + t * d;
+    return t > 0.0 && x.x >= x0 && x.x <= x1 && x.z >= z0 && x.z <= z1;
+  }
+};
+
+TEST(LightTransport, RectangleLightOverAPlaneGivesLambertsPolygonIrradianceAndAnExactShadow) {
+  // Off-centre and not square, so that a wrong orientation or a swapped edge shows.
+  const Rect light{-0.6, 0.4, -0.3, 0.5, 1.5};
+  const Rect occluderRect{-0.5, 0.5, -0.5, 0.5, 0.5};  // addSquareOccluder's square
+  const double le = 4.0;
+  for (bool occluder : {false, true}) {
+    SceneDescription s = planeScene(24);
+    if (occluder) addSquareOccluder(s);
+    ShapeDescription emitter;
+    // The winding makes its one emitting side face down, towards the plane.
+    emitter.mesh = makeQuad(Vec3(light.x1, light.y, light.z0), Vec3(light.x1, light.y, light.z1),
+                            Vec3(light.x0, light.y, light.z1), Vec3(light.x0, light.y, light.z0));
+    emitter.emission = EmissionDescription{constant(le), false};
+    s.shapes.push_back(emitter);
+    Radiance radiance = [&](const Vec3d& o, const Vec3d& d) {
+      // The camera sees the light's back (black) and the black occluder before the plane.
+      if (light.hitBy(o, d) || (occluder && occluderRect.hitBy(o, d))) return 0.0;
+      if (d.y >= 0.0) return 0.0;
+      Vec3d p = o + d * (-o.y / d.y);
+      double e = light.irradianceAt(p);
+      if (occluder) {
+        // The occluder seen from p, projected onto the light's plane: a rectangle scaled
+        // about p by the ratio of the heights.
+        const double k = light.y / occluderRect.y;
+        Rect shadow{p.x + (occluderRect.x0 - p.x) * k, p.x + (occluderRect.x1 - p.x) * k,
+                    p.z + (occluderRect.z0 - p.z) * k, p.z + (occluderRect.z1 - p.z) * k, light.y};
+        const Rect hidden = light.intersect(shadow);
+        const bool umbra = hidden.x0 == light.x0 && hidden.x1 == light.x1 &&
+                           hidden.z0 == light.z0 && hidden.z1 == light.z1;
+        e = umbra ? 0.0 : e - hidden.irradianceAt(p);
+      }
+      return kKd / kPi * le * std::max(e, 0.0);
+    };
+    expectMatchesExact(s, radiance, occluder ? "rectangle light, occluded" : "rectangle light");
   }
 }
 
