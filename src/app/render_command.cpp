@@ -312,10 +312,10 @@ void run(Options o) {
   const TileCacheStats tiles = TileCache::textures().stats();
   if (tiles.made > 0)
     std::cout << "texture tiles: " << tiles.made << " made (" << tiles.streamed
-              << " finer ones streamed through), " << tiles.hits << " cache hits, "
-              << tiles.evictions << " evicted, peak " << formatNumber(tiles.peakBytes / 1048576.0)
-              << " MB of the " << formatNumber(tiles.budget / 1048576.0)
-              << " MB --texture-memory\n";
+              << " finer ones streamed through), " << tiles.hits << " cache hits, " << tiles.waited
+              << " waits for a tile another thread was making, " << tiles.evictions
+              << " evicted, peak " << formatNumber(tiles.peakBytes / 1048576.0) << " MB of the "
+              << formatNumber(tiles.budget / 1048576.0) << " MB --texture-memory\n";
   if (!r.droppedEffects.empty())
     std::cerr << "prisme: warning: " << r.representation << " with " << r.integrator << " drops "
               << r.droppedEffects << "\n";

@@ -45,6 +45,40 @@ TilePtr TileCache::find(const TileKey& key) {
   return it->second->second.tile;
 }
 
+TileCache::Claim TileCache::claim(const TileKey& key) {
+  Shard& s = shardOf(key);
+  std::lock_guard lock(s.mutex);
+  Claim c;
+  // Inserted by another thread since find() looked.
+  if (auto it = s.map.find(key); it != s.map.end()) {
+    hits_.fetch_add(1, std::memory_order_relaxed);
+    c.tile = it->second->second.tile;
+    return c;
+  }
+  if (auto it = s.making.find(key); it != s.making.end()) {
+    waited_.fetch_add(1, std::memory_order_relaxed);
+    c.future = it->second->future;
+    return c;
+  }
+  c.making = std::make_shared<Making>();
+  c.maker = true;
+  s.making.emplace(key, c.making);
+  return c;
+}
+
+void TileCache::settle(const TileKey& key, Claim& c, TilePtr tile, std::exception_ptr error) {
+  {
+    Shard& s = shardOf(key);
+    std::lock_guard lock(s.mutex);
+    s.making.erase(key);
+  }
+  // Outside the lock: the waiters wake to a shard they can use.
+  if (error)
+    c.making->promise.set_exception(error);
+  else
+    c.making->promise.set_value(std::move(tile));
+}
+
 bool TileCache::holds(const TileKey& key) {
   Shard& s = shardOf(key);
   std::lock_guard lock(s.mutex);
@@ -137,6 +171,7 @@ TileCacheStats TileCache::stats() const {
   out.hits = hits_.load();
   out.evictions = evictions_.load();
   out.streamed = streamed_.load();
+  out.waited = waited_.load();
   out.bytes = bytes_.load();
   out.peakBytes = peak_.load();
   out.budget = budget_.load();
@@ -148,6 +183,7 @@ void TileCache::resetStats() {
   hits_.store(0);
   evictions_.store(0);
   streamed_.store(0);
+  waited_.store(0);
   peak_.store(bytes_.load());
 }
 

@@ -22,10 +22,14 @@
 // level, the tile's place), never on what the cache holds, so results do not either.
 //
 // Concurrency: the map is cut into shards, each with its own mutex and LRU list, so threads
-// that read different tiles rarely wait for one another.
+// that read different tiles rarely wait for one another. A tile is made once however many
+// threads miss it at the same time: the first claims the making, the others wait for its
+// result (or its error) instead of making it again.
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -66,6 +70,7 @@ struct TileCacheStats {
   uint64_t hits = 0;       // lookups the cache answered
   uint64_t evictions = 0;  // tiles dropped to make room
   uint64_t streamed = 0;   // finer tiles computed to make a coarser one, not kept
+  uint64_t waited = 0;     // lookups that waited for the tile another thread was making
   size_t bytes = 0, peakBytes = 0, budget = 0;
 };
 
@@ -86,12 +91,26 @@ class TileCache {
   // Evicts down to the new budget.
   void setBudget(size_t bytes);
 
-  // The tile of `key`, computed by make() (outside any lock) when the cache has none. Two
-  // threads may compute the same tile at once; the first inserted is kept.
+  // The tile of `key`, computed by make() (outside any lock) when the cache has none. A
+  // thread that misses a tile another is making waits for that one; an exception make()
+  // throws reaches every thread that waited for it. make() must not look up, in this
+  // cache, a tile that waits for the one it makes (the textures' coarser tiles are made from
+  // finer ones only).
   template <class Make>
   TilePtr get(const TileKey& key, Make&& make) {
     if (TilePtr t = find(key)) return t;
-    return insert(key, make());
+    Claim c = claim(key);
+    if (c.tile) return c.tile;
+    if (!c.maker) return c.future.get();
+    TilePtr t;
+    try {
+      t = insert(key, make());
+    } catch (...) {
+      settle(key, c, nullptr, std::current_exception());
+      throw;
+    }
+    settle(key, c, t, nullptr);
+    return t;
   }
   // The tile of `key` if the cache holds it (a hit), else null.
   TilePtr peek(const TileKey& key) { return find(key); }
@@ -116,14 +135,31 @@ class TileCache {
   };
   // By priority, the next victim first; equal priorities in the order they were set.
   using Order = std::multimap<double, Entry>;
+  // A tile being made: its maker's promise, and the future the waiting threads share.
+  struct Making {
+    std::promise<TilePtr> promise;
+    std::shared_future<TilePtr> future = promise.get_future().share();
+  };
   struct Shard {
     std::mutex mutex;
     Order order;
     std::unordered_map<TileKey, Order::iterator, KeyHash> map;
+    std::unordered_map<TileKey, std::shared_ptr<Making>, KeyHash> making;
+  };
+  // What a miss found under the shard's lock: the tile (inserted since), or the making of
+  // it, this thread's to do (maker) or another's to wait for.
+  struct Claim {
+    TilePtr tile;
+    std::shared_ptr<Making> making;      // the maker's
+    std::shared_future<TilePtr> future;  // a waiter's
+    bool maker = false;
   };
   static constexpr size_t kShards = 64;
 
   TilePtr find(const TileKey& key);
+  Claim claim(const TileKey& key);
+  // Ends the making that `c` claimed: the waiting threads get `tile`, or `error`.
+  void settle(const TileKey& key, Claim& c, TilePtr tile, std::exception_ptr error);
   TilePtr insert(const TileKey& key, TilePtr tile);
   // Room for `n` more bytes, evicting as needed; false if it cannot be made.
   bool reserve(size_t n);
@@ -135,7 +171,7 @@ class TileCache {
   std::vector<Shard> shards_;
   std::atomic<size_t> budget_, bytes_{0}, peak_{0};
   std::atomic<double> inflation_{0.0};  // GreedyDual-Size's L
-  std::atomic<uint64_t> made_{0}, hits_{0}, evictions_{0}, streamed_{0};
+  std::atomic<uint64_t> made_{0}, hits_{0}, evictions_{0}, streamed_{0}, waited_{0};
 };
 
 }  // namespace prisme

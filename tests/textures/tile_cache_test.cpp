@@ -1,9 +1,12 @@
 // The texel tile cache: its byte bound under concurrent lookups from several threads, tiles
 // larger than the budget, hits, that a tile's texels are its key's whatever was evicted, and
-// its GreedyDual-Size eviction (LRU without costs, costly tiles kept in proportion).
+// its GreedyDual-Size eviction (LRU without costs, costly tiles kept in proportion), and that
+// threads missing a tile at the same time make it once.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -49,7 +52,74 @@ TEST(TileCache, ResidentBytesNeverExceedTheBudgetUnderConcurrentLookups) {
   EXPECT_GE(s.peakBytes, 9 * tileBytes);  // the cache did fill up
   EXPECT_GT(s.evictions, 0u);
   EXPECT_GT(s.hits, 0u);
-  EXPECT_EQ(s.made + s.hits, 4u * 20000u);
+  EXPECT_EQ(s.made + s.hits + s.waited, 4u * 20000u);
+}
+
+// kThreads threads look up one key at once; the make() that runs first holds on until the
+// others wait for it (or 2 s have passed, which is the failure: they made it themselves).
+constexpr int kThreads = 4;
+template <class Lookup>
+void missTogether(Lookup&& lookup) {
+  std::atomic<int> ready{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&] {
+      ++ready;
+      while (ready.load() < kThreads) std::this_thread::yield();
+      lookup();
+    });
+  for (std::thread& th : threads) th.join();
+}
+
+void waitForWaiters(TileCache& cache) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (cache.stats().waited < kThreads - 1 && std::chrono::steady_clock::now() < until)
+    std::this_thread::yield();
+}
+
+TEST(TileCache, ThreadsMissingATileBeingMadeWaitForItInsteadOfMakingItAgain) {
+  TileCache cache(1 << 20);
+  const TileKey key{3, 1, 2, 5};
+  std::atomic<int> made{0};
+  std::vector<TilePtr> got(kThreads);
+  std::atomic<int> slot{0};
+  missTogether([&] {
+    got[static_cast<size_t>(slot++)] = cache.get(key, [&] {
+      ++made;
+      waitForWaiters(cache);
+      return tileFor(key, 64);
+    });
+  });
+  EXPECT_EQ(made.load(), 1);
+  EXPECT_EQ(cache.stats().made, 1u);
+  EXPECT_EQ(cache.stats().waited, static_cast<uint64_t>(kThreads - 1));
+  for (const TilePtr& t : got) EXPECT_EQ(t, got[0]);  // one tile, shared
+  // And kept: the next lookup is a hit.
+  cache.get(key, [&] { return ++made, tileFor(key, 64); });
+  EXPECT_EQ(made.load(), 1);
+}
+
+TEST(TileCache, AnErrorMakingATileReachesEveryThreadThatWaitedForItAndIsNotKept) {
+  TileCache cache(1 << 20);
+  const TileKey key{4, 0, 1, 1};
+  std::atomic<int> made{0}, failed{0};
+  missTogether([&] {
+    try {
+      cache.get(key, [&]() -> TilePtr {
+        ++made;
+        waitForWaiters(cache);
+        throw std::runtime_error("truncated file");
+      });
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()) == "truncated file") ++failed;
+    }
+  });
+  EXPECT_EQ(made.load(), 1);
+  EXPECT_EQ(failed.load(), kThreads);
+  // Nothing is left claimed: the next lookup makes the tile.
+  TilePtr t = cache.get(key, [&] { return ++made, tileFor(key, 8); });
+  EXPECT_EQ(made.load(), 2);
+  EXPECT_EQ(t->values.size(), 8u);
 }
 
 TEST(TileCache, ATileLargerThanTheBudgetIsHandedOutButNotKept) {

@@ -219,16 +219,16 @@ int differingTaps(const Pair& p, const TexelTaps& taps) {
   return differ;
 }
 
-TEST(TiledTexels, TrilinearSweepAtACoarseLevelMakesEachOfItsTilesOncePerThread) {
+TEST(TiledTexels, TrilinearSweepAtACoarseLevelFromFourThreadsMakesEachOfItsTilesOnce) {
   auto dir = testing::textureTestDir();
   BudgetScope budget(kSweepBudget);
   Pair p = sweepPair(dir);
   TileCache::textures().resetStats();
   // A footprint of 6 texels reads levels 2 and 3: 4 + 1 tiles, which fit the budget. Made
-  // without caching the finer tiles under them, they are never evicted, so each thread
-  // makes each at most once (two threads may make one at the same time): at most 4 x 5
-  // tiles however long the sweep. Caching the 16 + 4 finer tiles under each made them evict
-  // one another and the sweep made tiles in proportion to its length.
+  // without caching the finer tiles under them, they are never evicted, and a thread that
+  // misses a tile another is making waits for it: level 2's 4 tiles are made once each,
+  // however long the sweep and however many threads. Caching the 16 + 4 finer tiles under
+  // each made them evict one another and the sweep made tiles in proportion to its length.
   constexpr int kThreads = 4, kLookups = 5000;
   std::atomic<int> differ{0};
   std::vector<std::thread> threads;
@@ -250,8 +250,7 @@ TEST(TiledTexels, TrilinearSweepAtACoarseLevelMakesEachOfItsTilesOncePerThread) 
   for (std::thread& th : threads) th.join();
   const TileCacheStats s = TileCache::textures().stats();
   EXPECT_EQ(differ.load(), 0);
-  EXPECT_GE(s.made, 4u);  // level 2's tiles; level 3's was made at load
-  EXPECT_LE(s.made, 5u * kThreads);
+  EXPECT_EQ(s.made, 4u);  // level 2's tiles; level 3's was made at load
   EXPECT_EQ(s.evictions, 0u);
   // Each level-2 tile streams at most its 4 + 16 finer tiles.
   EXPECT_LE(s.streamed, 20u * s.made);
