@@ -59,7 +59,9 @@ void addCompareCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "compare",
       "Render a scene in several representations and measure their error against a reference");
-  cmd->add_option("scenes", c.scenes, "scene JSON files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenes", c.scenes, "scene files: prisme JSON, or pbrt-v4 (.pbrt)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-r,--repr", c.representations, "representations, comma-separated")
       ->delimiter(',')
       ->capture_default_str();

@@ -29,7 +29,9 @@ void addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "plan", "What a render of SCENE would simulate and with what, without rendering");
-  cmd->add_option("scene", o->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scene", o->scene, "scene file: prisme JSON, or pbrt-v4 (.pbrt)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-r,--repr", o->representation, "representation the render would be given");
   cmd->add_option("--integrator", o->integrator, "integrator the render would be given")
       ->check(integratorName());

@@ -7,6 +7,7 @@
 #include "app/cli_support.h"
 #include "app/output_paths.h"
 #include "core/error.h"
+#include "scene/pbrt/pbrt_import.h"
 #include "scene/scene_loader.h"
 #include "spectral/representation_dispatch.h"
 
@@ -102,7 +103,11 @@ void run(const SlurmOptions& o) {
       imageKind(o.output, "-o", {ImageKind::Exr}) != ImageKind::Exr)
     throw Error("prisme: error: -o '" + o.output + "': the merged image is an EXR");
   checkOutputFile(o.output, "-o", {o.scene});
-  SceneDescription scene = loadScene(o.scene);
+  // Each task renders the scene file itself (a .pbrt is converted on the task); it is read
+  // here for its sample count and so that an error shows before anything is submitted.
+  std::vector<std::string> imported;
+  SceneDescription scene =
+      pbrt::isPbrtPath(o.scene) ? pbrt::loadScene(o.scene, imported) : loadScene(o.scene);
   if (!o.representation.empty()) RepresentationSpec::parse(o.representation);
   const int spp = o.spp.value_or(scene.render.spp);
   if (o.shardBy == "samples" && spp < o.shards)
@@ -120,7 +125,9 @@ void addSlurmCommand(CLI::App& app) {
       "slurm-script",
       "Print a bash script that renders a scene on a Slurm cluster: a job array of shards "
       "and a dependent merge job");
-  cmd->add_option("scene", o->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scene", o->scene, "scene file: prisme JSON, or pbrt-v4 (.pbrt)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "NAME.exr: the merged image")->required();
   cmd->add_option("--shards", o->shards, "number of parts (array tasks)")
       ->check(intRange(1, 65536))

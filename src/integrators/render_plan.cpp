@@ -131,7 +131,10 @@ RenderPlan planRender(const SceneDescription& scene, const PlanOverrides& overri
     std::string why = byRepresentation ? plan.representation + ": " : plan.integrator + ": ";
     int i = 0;
     for (unsigned b = static_cast<unsigned>(e); b > 1; b >>= 1) ++i;
-    why += byRepresentation            ? kSpectralWhy[i]
+    const bool meyerColour =
+        byRepresentation && e == Effect::Spectral && spec.kind == RepresentationSpec::Kind::Meyer;
+    why += meyerColour                 ? "colour from four fixed wavelengths"
+           : byRepresentation          ? kSpectralWhy[i]
            : e == Effect::Fluorescence ? "rendered as the diagonal reflectance"
                                        : "not simulated";
     plan.droppedWhy +=

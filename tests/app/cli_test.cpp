@@ -378,6 +378,29 @@ TEST_F(Cli, RenderWarnsOnceThatThePathTracerShadesGouraudLikePhong) {
   EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << r.output;
 }
 
+// The cluster's tasks render the .pbrt themselves; slurm-script reads it for its sample count
+// (6 here, which cannot be cut into 8 sample ranges) and refers to it in the script.
+TEST_F(Cli, SlurmScriptReadsAPbrtSceneForItsSampleCount) {
+  std::string scene = write("scene.pbrt",
+                            "LookAt 0 0 -5 0 0 0 0 1 0\nCamera \"perspective\"\n"
+                            "Sampler \"halton\" \"integer pixelsamples\" 6\nWorldBegin\n"
+                            "LightSource \"point\" \"point3 from\" [0 3 -3] \"rgb I\" [5 5 5]\n"
+                            "Shape \"sphere\"\n");
+  std::string out = (dir_ / "merged.exr").string();
+  CommandResult ok = runPrisme("slurm-script " + scene + " --shards 2 -o " + out);
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  EXPECT_NE(ok.output.find("render '" + fs::absolute(scene).lexically_normal().string() + "'"),
+            std::string::npos)
+      << ok.output;
+  CommandResult refused =
+      runPrisme("slurm-script " + scene + " --shards 8 --shard-by samples -o " + out);
+  EXPECT_NE(refused.exitCode, 0);
+  EXPECT_NE(refused.output.find("6 samples per pixel cannot be cut into 8"), std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+
 }  // namespace
 
 TEST_F(Cli, IntegratorOptionOverridesTheSceneAndRejectsUnknownNamesWithASuggestion) {

@@ -201,6 +201,10 @@ TEST(RenderPlan, NamedChoicesAreKeptAndWhatTheyCannotSimulateIsDropped) {
       << p.droppedWhy;
   EXPECT_LT(p.relativeCost, p.cheapestCost);
   EXPECT_NE(planSummary(p).find("drops"), std::string::npos);
+  RenderPlan meyer = planRender(s, {"local", "meyer"});
+  EXPECT_NE(meyer.droppedWhy.find("spectral (meyer: colour from four fixed wavelengths)"),
+            std::string::npos)
+      << meyer.droppedWhy;
 }
 
 TEST(RenderPlan, AnUnknownEffectIsALocatedErrorWithASuggestion) {
