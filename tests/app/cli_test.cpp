@@ -400,7 +400,6 @@ TEST_F(Cli, SlurmScriptReadsAPbrtSceneForItsSampleCount) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-
 }  // namespace
 
 TEST_F(Cli, IntegratorOptionOverridesTheSceneAndRejectsUnknownNamesWithASuggestion) {
