@@ -9,6 +9,7 @@
 #include "app/interrupt.h"
 #include "app/output_paths.h"
 #include "core/format.h"
+#include "core/input_files.h"
 #include "image/render_output.h"
 #include "image/render_parts.h"
 #include "image/resume_data.h"
@@ -153,6 +154,12 @@ void run(Options o) {
   SceneDescription scene =
       pbrt::isPbrtPath(o.scene) ? pbrt::loadScene(o.scene, imported) : loadScene(o.scene);
   for (const std::string& message : imported) std::cerr << message << "\n";
+  // The files the scene reads (its textures, environment map, meshes, spectra) are inputs
+  // as much as the scene file: an output under one of their names would destroy it.
+  std::vector<std::string> sceneInputs;
+  for (const auto& path : recordedInputFiles()) sceneInputs.push_back(path.string());
+  if (!paths.exr.empty()) checkOutputFile(paths.exr, "-o", sceneInputs);
+  if (!paths.png.empty()) checkOutputFile(paths.png, o.png.empty() ? "-o" : "--png", sceneInputs);
   for (const std::string& warning : scene.warnings)
     std::cerr << "prisme: warning: " << warning << "\n";
   // The plan decides what neither the command line nor the scene file names: the cheapest

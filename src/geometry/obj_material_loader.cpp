@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_files.h"
 #include "geometry/obj_loader.h"
 
 namespace prisme {
@@ -42,6 +43,7 @@ ObjFile loadObjWithMaterials(const std::string& path) {
     for (std::string name; words >> name;) {
       if (name.front() == '#') break;
       const int column = static_cast<int>(line.find(name)) + 1;
+      recordInputFile(dir / name);
       mtlText += readText((dir / name).string(), SourceLocation{path, lineNo, column},
                           "material library", line);
       mtlText += '\n';

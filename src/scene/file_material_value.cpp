@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/input_files.h"
 #include "scene/spectrum_value.h"
 #include "scene/texture_options.h"
 #include "spectral/rgb_upsampling.h"
@@ -92,7 +93,9 @@ struct FileTexture {
 
 FileTexture fileTexture(const std::string& file, const std::string& what, const std::string& name,
                         const SourceLocation& where) {
-  return {std::filesystem::path(where.file).parent_path() / file, file, what, name, where};
+  std::filesystem::path path = std::filesystem::path(where.file).parent_path() / file;
+  recordInputFile(path);
+  return {path, file, what, name, where};
 }
 
 // A colour texture times `factor` (in [0, 1]), and the curve that stands for it where one is

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/format.h"
+#include "core/input_files.h"
 #include "scene/json_reader.h"
 #include "spectral/curve_checks.h"
 #include "spectral/rgb_upsampling.h"
@@ -258,8 +259,10 @@ std::filesystem::path resolveScenePath(const json::Value& at, const std::string&
     throw at.error("the file name contains a NUL character (\\u0000) after '" +
                    relative.substr(0, nul) + "'; no file name can hold one");
   std::filesystem::path path(relative);
-  if (path.is_absolute() || !at.doc()) return path;
-  return std::filesystem::path(at.doc()->fileName()).parent_path() / path;
+  if (!path.is_absolute() && at.doc())
+    path = std::filesystem::path(at.doc()->fileName()).parent_path() / path;
+  recordInputFile(path);
+  return path;
 }
 
 std::string displayPath(const std::filesystem::path& path) {

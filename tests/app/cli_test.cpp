@@ -378,6 +378,29 @@ TEST_F(Cli, RenderWarnsOnceThatThePathTracerShadesGouraudLikePhong) {
   EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << r.output;
 }
 
+// A texture is an input like the scene file: a render named after it is refused before
+// anything is written, and the texture is untouched.
+TEST_F(Cli, AnOutputNamedAfterATextureTheSceneReadsIsRefused) {
+  const std::uint8_t texels[4 * 3] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+  const std::string texture = (dir_ / "wood.png").string();
+  prisme::writePng8(texture, texels, 2, 2);
+  const std::string before = read(texture);
+  std::string text = kTinyScene;
+  text.replace(text.find("\"kd\": 0.5"), 9, "\"kd\": {\"texture\": \"wood.png\"}");
+  std::string scene = write("scene.json", text);
+  for (const std::string& args :
+       {std::string("-o ") + (dir_ / "wood.exr").string(), "-o " + texture,
+        "-o " + (dir_ / "image.exr").string() + " --png " + texture}) {
+    CommandResult r = runPrisme("render " + scene + " -q " + args);
+    EXPECT_NE(r.exitCode, 0) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("would overwrite the input '" + texture + "'"), std::string::npos)
+        << args << ": " << r.output;
+    EXPECT_EQ(read(texture), before) << args;
+    EXPECT_FALSE(fs::exists(dir_ / "wood.exr"));
+    EXPECT_FALSE(fs::exists(dir_ / "image.exr"));
+  }
+}
+
 // The cluster's tasks render the .pbrt themselves; slurm-script reads it for its sample count
 // (6 here, which cannot be cut into 8 sample ranges) and refers to it in the script.
 TEST_F(Cli, SlurmScriptReadsAPbrtSceneForItsSampleCount) {

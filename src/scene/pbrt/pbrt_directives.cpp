@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/input_files.h"
 #include "core/suggest.h"
 #include "scene/pbrt/pbrt_converter.h"
 
@@ -187,6 +188,7 @@ void Converter::directive(const Token& word, Tokenizer& tokens, int depth) {
                           " deep (does a file include itself?)");
     std::filesystem::path p(name);
     if (!p.is_absolute()) p = std::filesystem::path(at.file->path).parent_path() / p;
+    recordInputFile(p);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(p, ec))
       throw fileLoc.error(d + " file '" + name + "' not found (resolved to " +
