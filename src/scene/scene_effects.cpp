@@ -1,5 +1,6 @@
 #include "scene/scene_effects.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/format.h"
@@ -75,6 +76,43 @@ std::vector<const SpectralCurve*> lightCurves(const SceneDescription& s) {
   for (const LightDescription& l : s.lights)
     if (l.spectrum) out.push_back(l.spectrum.get());
   return out;
+}
+
+// A specular reflectance that reflects something: a texture, or a curve above 0 somewhere.
+bool reflectsSpecularly(const MaterialDescription& m) {
+  if (m.ksTexture) return true;
+  if (!m.ks) return false;
+  for (double nm = kLambdaMin; nm <= kLambdaMax; nm += 5.0)
+    if (m.ks->eval(nm) > 0.0) return true;
+  return false;
+}
+
+// A glossy lobe below the models' roughness threshold (materials/models/common.h, 1e-4 on
+// both axes) is replaced by its mirror limit: the material reflects specularly.
+bool deltaLimitLobe(const MaterialDescription& m) {
+  const bool halfVector = m.type == MaterialType::CookTorrance || m.type == MaterialType::Ward;
+  return halfVector && reflectsSpecularly(m) && !m.alphaXTexture && !m.alphaYTexture &&
+         std::max(m.alphaX, m.alphaY) < 1e-4f;
+}
+
+// A glossy lobe narrower than about half a degree on some axis: a microfacet roughness below
+// 0.01, or a Phong exponent above 2 / 0.01^2 - 2 (the Beckmann roughness sqrt(2 / (n + 2))
+// that matches a Phong lobe, Walter et al. 2007). A textured parameter counts by the value
+// the description holds for it, the texture's largest.
+bool nearMirrorLobe(const MaterialDescription& m) {
+  constexpr float kAlpha = 0.01f, kExponent = 2.0f / (kAlpha * kAlpha) - 2.0f;
+  if (!reflectsSpecularly(m) || deltaLimitLobe(m)) return false;
+  switch (m.type) {
+    case MaterialType::CookTorrance:
+    case MaterialType::Ward:
+      return std::min(m.alphaX, m.alphaY) < kAlpha;
+    case MaterialType::Phong:
+    case MaterialType::PhongClassic:
+    case MaterialType::BlinnPhong:
+      return m.exponent > kExponent;
+    default:
+      return false;
+  }
 }
 
 // Whether some light emits where the material absorbs to reradiate: the reradiated power
@@ -210,11 +248,13 @@ SceneEffects analyseEffects(const SceneDescription& s) {
   };
   const MaterialDescription* specular = firstOf([](const MaterialDescription& m) {
     return m.type == MaterialType::Mirror || m.type == MaterialType::Conductor ||
-           m.type == MaterialType::Dielectric;
+           m.type == MaterialType::Dielectric || deltaLimitLobe(m);
   });
   set(Effect::Reflection, specular != nullptr,
-      specular ? "material '" + specular->name + "' reflects specularly"
-               : "no mirror, conductor or glass");
+      !specular                   ? "no mirror, conductor or glass"
+      : deltaLimitLobe(*specular) ? "material '" + specular->name +
+                                        "' is smoother than roughness 1e-4: its lobe is a mirror"
+                                  : "material '" + specular->name + "' reflects specularly");
   const MaterialDescription* glass =
       firstOf([](const MaterialDescription& m) { return m.type == MaterialType::Dielectric; });
   set(Effect::Refraction, glass != nullptr,
@@ -225,9 +265,25 @@ SceneEffects analyseEffects(const SceneDescription& s) {
   const MaterialDescription* roughGlass = firstOf([](const MaterialDescription& m) {
     return m.type == MaterialType::Dielectric && m.rough && (m.alphaX > 0.0f || m.alphaY > 0.0f);
   });
+  // A near-mirror glossy lobe under an area or environment light: light sampling alone almost
+  // never finds the directions it reflects (the local and Whitted integrators leave it black
+  // or speckled); sampling the lobe, as the path tracer does, finds them.
+  const bool wideLight =
+      std::any_of(
+          s.shapes.begin(), s.shapes.end(),
+          [](const ShapeDescription& sh) { return sh.emission && sh.emission->radiance; }) ||
+      std::any_of(s.lights.begin(), s.lights.end(), [](const LightDescription& l) {
+        return l.kind == LightDescription::Kind::Environment;
+      });
+  const MaterialDescription* nearMirror =
+      wideLight ? firstOf([](const MaterialDescription& m) { return nearMirrorLobe(m); }) : nullptr;
   if (roughGlass)
     set(Effect::IndirectLight, true,
         "material '" + roughGlass->name + "' is a rough dielectric: it scatters what it transmits");
+  else if (nearMirror)
+    set(Effect::IndirectLight, true,
+        "material '" + nearMirror->name +
+            "' has a near-mirror lobe: what it reflects of a wide light is found by sampling it");
   else if (coplanar)
     set(Effect::IndirectLight, false, "every shape lies in one plane: none sees another");
   else if (receivers >= 2)

@@ -44,7 +44,7 @@ constexpr Row kScenes[] = {
      "full:5"},
     {"fluorescence/under_d65.json", "shadows, indirect, fluorescence, spectral, uv", "path",
      "full:5"},
-    {"hard/anisotropic_1000.json", "none", "local", "rgb"},
+    {"hard/anisotropic_1000.json", "indirect", "path", "rgb"},
     {"hard/degenerate_mesh.json", "shadows, indirect", "path", "rgb"},
     {"hard/enclosure.json", "shadows, indirect", "path", "rgb"},
     {"hard/enclosure_1e5.json", "shadows, indirect", "path", "rgb"},
@@ -59,10 +59,10 @@ constexpr Row kScenes[] = {
     {"hard/grazing_light.json", "none", "local", "rgb"},
     {"hard/grazing_view.json", "none", "local", "rgb"},
     {"hard/mirror.json", "reflection", "whitted", "rgb"},
-    {"hard/phong_1e6.json", "none", "local", "rgb"},
+    {"hard/phong_1e6.json", "indirect", "path", "rgb"},
     {"hard/reflectance_one.json", "none", "local", "rgb"},
-    {"hard/rough_1e-4.json", "none", "local", "rgb"},
-    {"hard/rough_1e-6.json", "none", "local", "rgb"},
+    {"hard/rough_1e-4.json", "indirect", "path", "rgb"},
+    {"hard/rough_1e-6.json", "reflection", "whitted", "rgb"},
     {"illumination/local_vs_whitted.json", "shadows, reflection, refraction, indirect", "path",
      "rgb"},
     {"meshes/ply_and_gltf.json", "shadows, indirect", "path", "rgb"},
@@ -160,6 +160,35 @@ TEST(RenderPlan, RoughGlassNeedsThePathTracerEvenAlone) {
             kSphere, kPointLight));
   EXPECT_TRUE(p.effects.found.has(Effect::IndirectLight)) << describeEffects(p.effects.found);
   EXPECT_EQ(p.integrator, "path");
+}
+
+// Below the models' roughness threshold a glossy lobe is its mirror limit, which Whitted
+// follows. A near-mirror lobe above it is glossy: under a wide light only sampling the lobe
+// (the path tracer) finds what it reflects, while under a point light the local model's
+// highlight is exact.
+TEST(RenderPlan, MirrorLimitLobesNeedWhittedAndNearMirrorLobesUnderWideLightsThePathTracer) {
+  const char* sky = R"([{"type": "environment", "radiance": "d65"}])";
+  RenderPlan limit = planRender(scene(
+      R"({"m": {"type": "cook_torrance", "kd": 0, "ks": 1, "roughness": 5e-5, "fresnel": "none"}})",
+      kSphere, sky));
+  EXPECT_EQ(describeEffects(limit.effects.found), "reflection");
+  EXPECT_EQ(limit.integrator, "whitted");
+  for (const char* m : {R"({"m": {"type": "cook_torrance", "ks": 1, "roughness": 0.005}})",
+                        R"({"m": {"type": "ward", "ks": 0.5, "roughness": [0.002, 0.5]}})",
+                        R"({"m": {"type": "blinn_phong", "kd": 0.1, "ks": 0.5, "n": 50000}})"}) {
+    RenderPlan wide = planRender(scene(m, kSphere, sky));
+    EXPECT_EQ(describeEffects(wide.effects.found), "indirect") << m;
+    EXPECT_EQ(wide.integrator, "path") << m;
+    RenderPlan point = planRender(scene(m, kSphere, kPointLight));
+    EXPECT_TRUE(point.effects.found.empty()) << m << ": " << describeEffects(point.effects.found);
+    EXPECT_EQ(point.integrator, "local") << m;
+  }
+  // Rough enough, or no specular reflectance: the local model suffices.
+  for (const char* m :
+       {R"({"m": {"type": "cook_torrance", "ks": 1, "roughness": 0.02}})",
+        R"({"m": {"type": "blinn_phong", "kd": 0.5, "ks": 0.5, "n": 4000}})",
+        R"({"m": {"type": "cook_torrance", "kd": 0.5, "ks": 0, "roughness": 1e-6}})"})
+    EXPECT_EQ(planRender(scene(m, kSphere, sky)).integrator, "local") << m;
 }
 
 TEST(RenderPlan, SpectralInputDispersionAndFluorescenceNeedASpectralRepresentation) {
