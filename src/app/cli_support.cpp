@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <sstream>
 
 #include "core/suggest.h"
@@ -38,6 +39,22 @@ CLI::Validator positiveNumber() {
       "POSITIVE");
 }
 
+CLI::Validator seedRange() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        const bool digits =
+            !input.empty() && input.find_first_not_of("0123456789") == std::string::npos;
+        unsigned long long v = std::strtoull(input.c_str(), &end, 10);
+        if (!digits || *end != '\0') return "'" + input + "' is not a whole number from 0 to 2^53";
+        if (errno == ERANGE || v > (1ull << 53))
+          return input + " is out of range: expected a whole number from 0 to 2^53";
+        return {};
+      },
+      "UINT in [0, 2^53]");
+}
+
 CLI::Validator integratorName() {
   return CLI::Validator(
       [](std::string& input) -> std::string {
@@ -57,7 +74,7 @@ std::string integratorHelp() {
 CLI::Validator numberRange(double min, double max) {
   auto text = [](double x) {
     std::ostringstream s;
-    s << x;
+    s << std::setprecision(12) << x;  // 1048576, not 1.04858e+06
     return s.str();
   };
   std::string expected = "expected a number from " + text(min) + " to " + text(max);

@@ -13,6 +13,8 @@ namespace prisme::app {
 CLI::Validator intRange(long long min, long long max);
 // A finite number > 0: "--white: -1 is out of range: expected a number greater than 0".
 CLI::Validator positiveNumber();
+// A seed as a scene file takes it: a whole number in [0, 2^53] (exact as a JSON number).
+CLI::Validator seedRange();
 // A name from integrators/integrator_registry.h: "--integrator: unknown integrator 'whited'
 // (known: path, local, whitted); did you mean 'whitted'?".
 CLI::Validator integratorName();

@@ -84,7 +84,7 @@ void addCompareCommand(CLI::App& app) {
       ->check(positiveNumber())
       ->excludes(spp);
   cmd->add_option("-o,--output", c.outputDir, "output directory")->capture_default_str();
-  cmd->add_option("--seed", c.seed, "base seed (default: the scene's)");
+  cmd->add_option("--seed", c.seed, "base seed (default: the scene's)")->check(seedRange());
   cmd->add_option("--sampler", c.samplers,
                   "samplers, comma-separated: each representation is rendered with each "
                   "(sobol, independent; default: the scene's)")

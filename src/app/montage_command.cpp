@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "analysis/contact_sheet.h"
+#include "app/cli_support.h"
 #include "app/output_paths.h"
 #include "image/png_io.h"
 
@@ -43,12 +44,12 @@ void addMontageCommand(CLI::App& app) {
   cmd->add_option("images", o->inputs, "PNG files, in order")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
   cmd->add_option("--columns", o->columns, "images per row")
-      ->check(CLI::Range(1, 64))
+      ->check(intRange(1, 64))
       ->capture_default_str();
   cmd->add_option("--size", o->size,
                   "zoom every image by one integer factor (nearest neighbour, at most 8) so "
                   "the largest is about this many pixels; 1 keeps them as they are")
-      ->check(CLI::Range(1, 4096))
+      ->check(intRange(1, 4096))
       ->capture_default_str();
   cmd->callback([o] { run(*o); });
 }

@@ -6,6 +6,7 @@
 
 #include "analysis/compare_outputs.h"
 #include "analysis/row_profile.h"
+#include "app/cli_support.h"
 #include "app/output_paths.h"
 #include "core/error.h"
 #include "image/atomic_file.h"
@@ -46,7 +47,7 @@ void addProfileCommand(CLI::App& app) {
   cmd->add_option("image", o->input, "EXR file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "SVG file to write")->required();
   cmd->add_option("--row", o->row, "row to plot, 0 at the top (default: the middle row)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(intRange(0, 1 << 30));
   cmd->add_option("--channel", o->channel,
                   "channel to plot; Y falls back to the luminance of R, G, B")
       ->capture_default_str();

@@ -356,7 +356,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--integrator", o->integrator, integratorHelp())->check(integratorName());
   cmd->add_option("--spp", o->spp, "samples per pixel (default: the scene's)")
       ->check(intRange(1, 1 << 24));
-  cmd->add_option("--seed", o->seed, "random seed (default: the scene's)");
+  cmd->add_option("--seed", o->seed, "random seed (default: the scene's)")->check(seedRange());
   cmd->add_option("--sampler", o->sampler,
                   "where the random numbers come from: sobol (Owen-scrambled Sobol, stratified) "
                   "or independent (default: the scene's, else sobol)")
@@ -386,7 +386,7 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--checkpoint", o->checkpointMinutes,
                   "write a resumable EXR of the render so far every MINUTES")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   CLI::Option* shard = cmd->add_option(
       "--shard", o->shard, "render part I of N (counted from 0) into an EXR for prisme merge");
   cmd->add_option("--shard-by", o->shardBy,
@@ -398,7 +398,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--texture-memory", o->textureMemoryMB,
                   "MB of texture texels held in memory: a texture larger is read in tiles on "
                   "demand, kept in a cache of this size")
-      ->check(CLI::Range(1.0, 1048576.0))
+      ->check(numberRange(1.0, 1048576.0))
       ->capture_default_str();
   cmd->callback([o, workingSpace] {
     o->workingSpaceGiven = workingSpace->count() > 0;

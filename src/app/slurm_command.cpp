@@ -142,7 +142,7 @@ void addSlurmCommand(CLI::App& app) {
                   "the prisme binary the nodes run (default: this one, by absolute path)");
   cmd->add_option("--spp", o->spp, "samples per pixel (default: the scene's)")
       ->check(intRange(1, 1 << 24));
-  cmd->add_option("--seed", o->seed, "random seed (default: the scene's)");
+  cmd->add_option("--seed", o->seed, "random seed (default: the scene's)")->check(seedRange());
   cmd->add_option("-r,--repr", o->representation, "representation (default: the scene's)");
   cmd->add_option("--integrator", o->integrator, integratorHelp())->check(integratorName());
   cmd->add_option("--sampler", o->sampler, "sobol or independent")

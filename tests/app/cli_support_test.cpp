@@ -21,6 +21,7 @@ std::string parseError(CLI::App& app, std::vector<std::string> args) {
 struct FakePrisme {
   CLI::App app{"prisme"};
   int spp = 1;
+  uint64_t seed = 0;
   double white = 1.0;
   std::string scene;
   FakePrisme() {
@@ -28,7 +29,7 @@ struct FakePrisme {
     CLI::App* render = app.add_subcommand("render", "render a scene");
     render->add_option("scene", scene)->required();
     render->add_option("--spp", spp)->check(intRange(1, 1 << 24));
-    render->add_option("--seed", spp);
+    render->add_option("--seed", seed)->check(seedRange());
     render->add_flag("--spectral");
     render->add_option("-o,--output", scene);
     CLI::App* diff = app.add_subcommand("diff", "compare two images");
@@ -65,6 +66,18 @@ TEST(CliSupport, PositiveNumberHasNoThreeHundredDigitBound) {
   EXPECT_EQ(message.find("179769"), std::string::npos) << message;
   FakePrisme q;
   EXPECT_EQ(parseError(q.app, {"diff", "--white", "1e-3"}), "");
+}
+
+// The scene file's bounds: a negative seed does not wrap to 2^64 - 1, and 2^53 is the largest.
+TEST(CliSupport, SeedRangeRefusesNegativeAndBeyondTwoToThe53) {
+  for (const char* bad : {"-1", "9007199254740993", "1.5", "", "+3"}) {
+    FakePrisme p;
+    std::string message = parseError(p.app, {"render", "s.json", "--seed", bad});
+    EXPECT_NE(message.find("2^53"), std::string::npos) << bad << ": " << message;
+  }
+  FakePrisme q;
+  EXPECT_EQ(parseError(q.app, {"render", "s.json", "--seed", "9007199254740992"}), "");
+  EXPECT_EQ(q.seed, 9007199254740992ull);
 }
 
 TEST(CliSupport, MistypedOptionSuggestsTheClosestOfItsCommand) {

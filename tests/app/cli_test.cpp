@@ -378,6 +378,23 @@ TEST_F(Cli, RenderWarnsOnceThatThePathTracerShadesGouraudLikePhong) {
   EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << r.output;
 }
 
+// prisme's own options, through the binary: readable bounds (no 300-digit double), and a
+// negative seed refused instead of wrapping.
+TEST_F(Cli, NumericOptionsStateTheirBoundsReadably) {
+  std::string scene = write("scene.json", kTinyScene);
+  std::string out = (dir_ / "x.exr").string();
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--checkpoint 0", "expected a number greater than 0"},
+           {"--seed -1", "not a whole number from 0 to 2^53"},
+           {"--texture-memory 0", "expected a number from 1 to 1048576"}}) {
+    CommandResult r = runPrisme("render " + scene + " -q -o " + out + " " + args);
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(r.output.find("179769"), std::string::npos) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 // A texture is an input like the scene file: a render named after it is refused before
 // anything is written, and the texture is untouched.
 TEST_F(Cli, AnOutputNamedAfterATextureTheSceneReadsIsRefused) {
