@@ -7,7 +7,7 @@
 namespace prisme {
 
 int binCount(double step, double lo, double hi) {
-  return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1;
+  return static_cast<int>(std::ceil((hi - lo) / step - 1e-9)) + 1;
 }
 
 std::optional<std::vector<double>> knotsFinerThan(const SpectralCurve& curve, double step,

@@ -1,6 +1,9 @@
 #pragma once
-// full:STEP: the full spectrum at fixed wavelengths lo, lo+STEP, ... (each channel stands
-// for the bin of width STEP around it). XYZ is the trapezoid rule over the channels, so at
+// full:STEP: the full spectrum at fixed wavelengths lo, lo+STEP, ..., hi (each channel stands
+// for the bin of width STEP around it). A STEP that does not divide hi - lo is narrowed to
+// the widest spacing that does and is not wider (full:20 on 360-830 nm: 25 samples 19.58 nm
+// apart), so the range always ends at hi: stopping short of it (full:100 at 760 nm) cut off
+// the red end of every colour. XYZ is the trapezoid rule over the channels, so at
 // STEP = 5 nm on 360-830 nm it is exactly the sum over the CIE tables. The range reaches
 // down to 300 nm when a scene has UV light: the observer is zero there, but UV light can
 // excite fluorescence, and this is the one representation that can carry it.
@@ -15,6 +18,7 @@
 
 namespace prisme {
 
+// Samples from lo to hi inclusive, at most `step` apart.
 int binCount(double step, double lo, double hi);
 
 // The curve's knots when some lie closer together than `step` inside [lo, hi]: a line
@@ -33,12 +37,15 @@ class BinsRepresentation {
   using Spectrum = SampledSpectrum<N>;
 
   BinsRepresentation(double step, double lo = kLambdaMin, double hi = kLambdaMax)
-      : step_(step), lo_(lo), count_(binCount(step, lo, hi)) {
+      : requestedStep_(step),
+        lo_(lo),
+        count_(binCount(step, lo, hi)),
+        step_(count_ > 1 ? (hi - lo) / (count_ - 1) : step) {
     if (count_ > N) throw std::logic_error("BinsRepresentation capacity too small");
     const Observer& obs = cie1931();
     for (int i = 0; i < count_; ++i) {
-      double nm = lo + step * i;
-      double w = (i == 0 || i == count_ - 1) ? 0.5 * step : step;
+      double nm = lo + step_ * i;
+      double w = (i == 0 || i == count_ - 1) ? 0.5 * step_ : step_;
       Vec3d cmf = obs.eval(nm) * (w / obs.yIntegral);
       wx_[i] = static_cast<float>(cmf.x);
       wy_[i] = static_cast<float>(cmf.y);
@@ -48,11 +55,12 @@ class BinsRepresentation {
 
   std::string name() const {
     std::ostringstream s;
-    s << "full:" << step_;
+    s << "full:" << requestedStep_;
     if (lo_ < kLambdaMin) s << "(" << lo_ << "-" << lo_ + step_ * (count_ - 1) << "nm)";
     return s.str();
   }
   int channelCount() const { return count_; }
+  // The spacing of the samples: STEP, or the narrower one that divides the range.
   double step() const { return step_; }
   double lowest() const { return lo_; }
 
@@ -121,8 +129,9 @@ class BinsRepresentation {
   }
 
  private:
-  double step_, lo_;
+  double requestedStep_, lo_;
   int count_;
+  double step_;
   std::array<float, N> wx_{}, wy_{}, wz_{};  // CMF times trapezoid weight, per channel
 };
 

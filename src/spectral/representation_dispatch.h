@@ -44,9 +44,9 @@ decltype(auto) withRepresentation(const RepresentationSpec& spec, F&& f) {
   }
   double lo = spec.uv ? kLambdaMinUv : kLambdaMin;
   int bins = binCount(spec.step, lo, kLambdaMax);
-  // Capacities sized so the common steps waste no channel: full:20 (24), full:10 (48),
+  // Capacities sized so the common steps waste no channel: full:20 (25 -> 28), full:10 (48),
   // full:5 (95 -> 96), full:5 with UV (107 -> 128), full:2 (236 -> 256), full:1 (531 -> 544).
-  if (bins <= 24) return f(BinsRepresentation<24>(spec.step, lo));
+  if (bins <= 28) return f(BinsRepresentation<28>(spec.step, lo));
   if (bins <= 48) return f(BinsRepresentation<48>(spec.step, lo));
   if (bins <= 96) return f(BinsRepresentation<96>(spec.step, lo));
   if (bins <= 128) return f(BinsRepresentation<128>(spec.step, lo));

@@ -8,6 +8,7 @@ namespace prisme {
 RepresentationSpec RepresentationSpec::parse(std::string_view text) {
   RepresentationSpec spec;
   std::string_view head = text.substr(0, text.find(':'));
+  const bool hasArgument = text.find(':') != text.npos;  // "hero:" is an error, not hero:4
   std::string_view arg =
       text.find(':') == text.npos ? std::string_view() : text.substr(text.find(':') + 1);
   auto number = [&](double lo, double hi, const char* what) {
@@ -21,13 +22,13 @@ RepresentationSpec RepresentationSpec::parse(std::string_view text) {
     }
     return v;
   };
-  if (head == "rgb" && arg.empty()) {
+  if (head == "rgb" && !hasArgument) {
     spec.kind = Kind::Rgb;
-  } else if (head == "meyer" && arg.empty()) {
+  } else if (head == "meyer" && !hasArgument) {
     spec.kind = Kind::Meyer;
   } else if (head == "hero") {
     spec.kind = Kind::Hero;
-    if (!arg.empty()) {
+    if (hasArgument) {
       double n = number(1, 16, "the wavelength count N of hero:N");
       if (n != std::floor(n))
         throw Error("representation '" + std::string(text) + "': N must be an integer");
@@ -35,7 +36,7 @@ RepresentationSpec RepresentationSpec::parse(std::string_view text) {
     }
   } else if (head == "full") {
     spec.kind = Kind::Full;
-    if (!arg.empty()) spec.step = number(1, 100, "the bin width STEP (nm) of full:STEP");
+    if (hasArgument) spec.step = number(1, 100, "the bin width STEP (nm) of full:STEP");
   } else {
     throw Error("unknown representation '" + std::string(text) +
                 "'; expected rgb, meyer, hero:N (N = 1..16) or full:STEP (STEP in nm)");

@@ -80,7 +80,7 @@ TEST(FullRepresentation, EveryTestColourSampleMatchesDirectIntegrationWithin0_05
 TEST(FullRepresentation, CoarseBinsUnderSpikyF11DriftFromTheReference) {
   // Not a tolerance test: it shows the cost of coarse bins is real and measurable, so the
   // accuracy-cost study has something to measure (40 nm bins miss the F11 lines).
-  BinsRepresentation<24> coarse(40.0);
+  BinsRepresentation<28> coarse(40.0);
   BinsRepresentation<96> fine(5.0);
   CurvePtr f11 = namedSpectrum("f11");
   Vec3d white = throughRepresentation(fine, ConstantCurve(1.0), *f11);
@@ -100,14 +100,48 @@ TEST(FullRepresentation, UvRangeStartsAt300nmAndAddsNothingVisible) {
   EXPECT_NEAR(a.z, b.z, 1e-6);
 }
 
+// A STEP that does not divide 470 nm still spans 360-830 nm, with samples at most STEP
+// apart: an equal-energy white keeps the 5 nm white point (stopping at 760 nm, full:100 made
+// it (0.80, 1.07, 1.50) in linear Rec. 709).
+TEST(FullRepresentation, AStepThatDoesNotDivideTheRangeStillEndsAt830nm) {
+  BinsRepresentation<96> reference(5.0);
+  const ConstantCurve flat(1.0);
+  const Vec3d xyz5 = reference.toXyz(
+      reference.project(flat, CurveRole::Emission, reference.sampleWavelengths(0.5f)),
+      reference.sampleWavelengths(0.5f));
+  const std::pair<double, const char*> steps[] = {{7.0, "full:7"},
+                                                  {7.5, "full:7.5"},
+                                                  {20.0, "full:20"},
+                                                  {40.0, "full:40"},
+                                                  {100.0, "full:100"}};
+  for (const auto& [step, name] : steps) {
+    BinsRepresentation<96> full(step);
+    auto wl = full.sampleWavelengths(0.5f);
+    EXPECT_FLOAT_EQ(wl.nm[0], 360.0f) << name;
+    EXPECT_FLOAT_EQ(wl.nm[full.channelCount() - 1], 830.0f) << name;
+    // The widest spacing that divides 470 nm and is not wider than STEP.
+    EXPECT_LE(full.step(), step) << name;
+    EXPECT_GT(470.0 / (full.channelCount() - 2), step) << name;
+    EXPECT_EQ(full.name(), name);
+    // The observer integrated by the trapezoid rule at this spacing: within 1% up to 20 nm,
+    // 3% at 40 nm (z-bar, 50 nm wide, is where it errs). At 94 nm no rule holds z-bar.
+    if (step > 40.0) continue;
+    Vec3d xyz = full.toXyz(full.project(flat, CurveRole::Emission, wl), wl);
+    const double tolerance = step <= 20.0 ? 0.01 : 0.03;
+    EXPECT_NEAR(xyz.x / xyz5.x, 1.0, tolerance) << name;
+    EXPECT_NEAR(xyz.y / xyz5.y, 1.0, tolerance) << name;
+    EXPECT_NEAR(xyz.z / xyz5.z, 1.0, tolerance) << name;
+  }
+}
+
 TEST(FullRepresentation, CarriesAReradiationMatrixWhereRgbAndMeyerRefuse) {
   struct Diagonal : BispectralFunction {
     double eval(double o, double i) const override { return o == i ? 0.5 : 0.0; }
   } diag;
   std::string why;
-  auto m = BinsRepresentation<24>(20.0).projectReradiation(diag, why);
+  auto m = BinsRepresentation<28>(20.0).projectReradiation(diag, why);
   ASSERT_TRUE(m.has_value());
-  SampledSpectrum<24> in(2.0f);
+  SampledSpectrum<28> in(2.0f);
   EXPECT_FLOAT_EQ(m->apply(in)[3], 1.0f);
   EXPECT_FALSE(RgbRepresentation{}.projectReradiation(diag, why).has_value());
   EXPECT_NE(why.find("rgb cannot carry fluorescence"), std::string::npos);
@@ -122,7 +156,8 @@ TEST(RepresentationSpec, ParsesTheFourFormsAndRejectsOthersWithAMessage) {
   EXPECT_EQ(RepresentationSpec::parse("hero:8").heroCount, 8);
   EXPECT_DOUBLE_EQ(RepresentationSpec::parse("full:10").step, 10.0);
   EXPECT_DOUBLE_EQ(RepresentationSpec::parse("full").step, 5.0);
-  for (const char* bad : {"RGB", "hero:0", "hero:2.5", "hero:17", "full:0", "full:x", "spectral"}) {
+  for (const char* bad : {"RGB", "hero:0", "hero:2.5", "hero:17", "full:0", "full:x", "spectral",
+                          "hero:", "full:", "rgb:", "meyer:4"}) {
     try {
       RepresentationSpec::parse(bad);
       ADD_FAILURE() << bad << " was accepted";
