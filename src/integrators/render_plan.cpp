@@ -41,6 +41,15 @@ const char* kSpectralWhy[] = {"",
 
 }  // namespace
 
+std::string gouraudWarning(const SceneDescription& scene, const std::string& integrator) {
+  if (integrator == "local") return {};
+  for (const ShapeDescription& s : scene.shapes)
+    if (s.kind == ShapeDescription::Kind::Mesh && s.mesh.shading == ShadingMode::Gouraud)
+      return "gouraud shading is a local-model technique; " + integrator +
+             " shades it per hit like phong";
+  return {};
+}
+
 unsigned integratorSimulates(const std::string& integrator) {
   const IntegratorInfo* info = findIntegrator(integrator);
   return info ? info->simulates : 0u;

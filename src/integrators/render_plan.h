@@ -37,6 +37,11 @@ RenderPlan planRender(const SceneDescription& scene, const PlanOverrides& overri
 std::string planSummary(const RenderPlan& plan);
 // The whole plan, one finding per line, for `prisme plan`.
 std::string planReport(const RenderPlan& plan);
+// Gouraud shading lights a mesh's vertices with the local model and interpolates the
+// result; an integrator that follows light per hit has no such step, and the geometry gives
+// Gouraud hits the interpolated (Phong) normal, so they render as Phong. The warning that
+// says so for the integrator the render uses, or "" when no Gouraud mesh is shaded otherwise.
+std::string gouraudWarning(const SceneDescription& scene, const std::string& integrator);
 // Which effects integrator/representation `spec` simulate, as EffectSet bits.
 unsigned integratorSimulates(const std::string& integrator);
 unsigned representationSimulates(const std::string& representation);

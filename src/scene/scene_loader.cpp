@@ -61,16 +61,6 @@ SceneDescription build(const json::Document& doc) {
     }
   }
 
-  // Gouraud shading lights the vertices with the local model and interpolates the result;
-  // an integrator that follows light per hit has no such step. The geometry gives Gouraud
-  // hits the interpolated (Phong) normal, so they render as Phong: say so once.
-  if (scene.render.integrator != "local")
-    for (const ShapeDescription& s : scene.shapes)
-      if (s.kind == ShapeDescription::Kind::Mesh && s.mesh.shading == ShadingMode::Gouraud) {
-        scene.warnings.push_back("gouraud shading is a local-model technique; " +
-                                 scene.render.integrator + " shades it per hit like phong");
-        break;
-      }
   for (const ShapeDescription& s : scene.shapes)
     if (s.emission && hasUvPower(*s.emission->radiance)) scene.hasUvLight = true;
   for (const LightDescription& l : scene.lights)

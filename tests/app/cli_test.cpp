@@ -376,6 +376,16 @@ TEST_F(Cli, RenderWarnsOnceThatThePathTracerShadesGouraudLikePhong) {
   size_t first = r.output.find(warning);
   ASSERT_NE(first, std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << r.output;
+  // The integrator named on the command line, not the scene file's, is the one warned about.
+  CommandResult whitted =
+      runPrisme("render " + scene + " -q --integrator whitted -o " + (dir_ / "w.exr").string());
+  ASSERT_EQ(whitted.exitCode, 0) << whitted.output;
+  EXPECT_NE(whitted.output.find("whitted shades it per hit like phong"), std::string::npos)
+      << whitted.output;
+  CommandResult local =
+      runPrisme("render " + scene + " -q --integrator local -o " + (dir_ / "l.exr").string());
+  ASSERT_EQ(local.exitCode, 0) << local.output;
+  EXPECT_EQ(local.output.find("gouraud shading"), std::string::npos) << local.output;
 }
 
 // prisme's own options, through the binary: readable bounds (no 300-digit double), and a

@@ -12,6 +12,7 @@
 #include "geometry/embree_scene.h"
 #include "geometry/shapes.h"
 #include "integrators/render.h"
+#include "integrators/render_plan.h"
 #include "scene/scene_loader.h"
 
 namespace prisme {
@@ -142,10 +143,9 @@ TEST(ShadingRender, GouraudWarnsOnceUnderThePathTracerAndRendersLikePhong) {
     return parseScene(t, "gouraud.json");
   };
   SceneDescription gouraud = withShading("gouraud"), phong = withShading("phong");
-  ASSERT_EQ(gouraud.warnings.size(), 1u);
-  EXPECT_EQ(gouraud.warnings[0],
+  EXPECT_EQ(gouraudWarning(gouraud, "path"),
             "gouraud shading is a local-model technique; path shades it per hit like phong");
-  EXPECT_TRUE(phong.warnings.empty());
+  EXPECT_EQ(gouraudWarning(phong, "path"), "");
   RenderResult a = render(gouraud, RenderOptions{}), b = render(phong, RenderOptions{});
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 16; ++x) EXPECT_EQ(a.film.xyz(x, y).y, b.film.xyz(x, y).y);

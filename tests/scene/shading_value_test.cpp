@@ -9,6 +9,7 @@
 #include "../support/scene_error.h"
 #include "core/error.h"
 #include "geometry/shapes.h"
+#include "integrators/render_plan.h"
 #include "scene/scene_loader.h"
 
 namespace prisme {
@@ -101,9 +102,13 @@ TEST(ShadingValue, GouraudMeshGetsVertexNormalsAndOneWarningUnderThePathTracer) 
   EXPECT_NEAR(fold.normals[0].x, 1.0 / std::sqrt(2.0), 1e-6);  // mean of +z and +x
   EXPECT_NEAR(fold.normals[0].z, 1.0 / std::sqrt(2.0), 1e-6);
   EXPECT_EQ(s.shapes[1].mesh.normals.size(), 4u);  // angle weighted, built for Gouraud
-  ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_EQ(s.warnings[0],
+  // Which integrator renders it is decided after loading (the command line, the plan).
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_EQ(gouraudWarning(s, "path"),
             "gouraud shading is a local-model technique; path shades it per hit like phong");
+  EXPECT_EQ(gouraudWarning(s, "whitted"),
+            "gouraud shading is a local-model technique; whitted shades it per hit like phong");
+  EXPECT_EQ(gouraudWarning(s, "local"), "");
 }
 
 TEST(ShadingValue, TessellationOutOfBoundsIsALocatedError) {
