@@ -27,6 +27,9 @@ std::vector<std::string> runConvert(const ConvertRequest& request) {
   checkWritable(request.output);
   pbrt::Conversion c =
       pbrt::convertFile(request.input, request.output, pbrt::ConvertOptions{request.strict});
+  // Loaded as render would load it (textures and meshes included) before anything is
+  // written: a JSON scene that cannot load is not a conversion.
+  pbrt::parseConverted(c, request.output);
   AtomicOutput out(request.output);
   out.write(c.json.data(), c.json.size());
   out.commit();

@@ -66,6 +66,30 @@ TEST_F(ConvertCommand, WritesNothingOnASyntaxError) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
+// The converted document is loaded before it is written; the loader's complaint is moved
+// from the JSON line to the pbrt directive it came from, with that line and a caret.
+TEST_F(ConvertCommand, WritesNothingWhenTheConvertedSceneCannotLoadAndLocatesItInThePbrtFile) {
+  std::string in = write("glass.pbrt", std::string(kScene) +
+                                           "AttributeBegin\n  Material \"dielectric\" "
+                                           "\"float eta\" [ -2 ]\n  Shape \"sphere\"\n"
+                                           "AttributeEnd\n");
+  std::string out = (dir_ / "glass.json").string();
+  std::string e = errorOf({in, out, false});
+  EXPECT_NE(e.find("glass.pbrt:8:3: error: eta must be positive; found -2"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("\n    Material \"dielectric\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\"type\": \"dielectric\", \"eta\": -2"), std::string::npos) << e;
+  EXPECT_EQ(e.find("glass.json"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(out));
+  // prisme render reads the .pbrt directly and says the same.
+  prisme::testing::CommandResult r =
+      prisme::testing::runPrisme("render " + in + " -q -o " + (dir_ / "glass.exr").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("glass.pbrt:8:3: error: eta must be positive"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "glass.exr"));
+}
+
 TEST_F(ConvertCommand, AFailedConversionLeavesAnExistingOutputUntouched) {
   std::string in = write("bad.pbrt", "WorldBegin\nAttributeEnd\n");
   std::string out = write("old.json", "{\"camera\": {}}");

@@ -31,6 +31,9 @@ Conversion convertText(std::string text, const std::string& fileName, const std:
 // located and labelled, go to `messages`; the loader's own stay in the scene's warnings.
 SceneDescription loadScene(const std::string& pbrtPath, std::vector<std::string>& messages,
                            const ConvertOptions& options = {});
+// Loads a conversion's document as if it lived at `jsonName`; a loader error is located at
+// the pbrt directive the offending JSON line came from.
+SceneDescription parseConverted(const Conversion& c, const std::string& jsonName);
 
 bool isPbrtPath(const std::string& path);
 
