@@ -1,14 +1,17 @@
 #include "app/spectrum_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
+#include "core/error.h"
 #include "spectral/cie.h"
 #include "spectral/colorimetry.h"
 #include "spectral/representation_dispatch.h"
 #include "spectral/reradiation_matrix.h"
+#include "spectral/spectrum_file.h"
 #include "spectral/spectrum_library.h"
 
 namespace prisme::app {
@@ -18,12 +21,32 @@ struct SpectrumOptions {
   std::string name;
   std::string illuminant = "d65";
   std::string representation = "full:5";
+  std::string column;  // of a spectrum file with several value columns
 };
 
-CurvePtr resolve(const std::string& nameOrPath) {
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+CurvePtr resolve(const std::string& nameOrPath, const std::string& column = {}) {
   if (hasNamedSpectrum(nameOrPath)) return namedSpectrum(nameOrPath);
-  if (std::filesystem::exists(nameOrPath)) return loadSpectrumCurve(nameOrPath);
-  return namedSpectrum(nameOrPath);  // throws, listing the known names
+  if (!std::filesystem::exists(nameOrPath))
+    return namedSpectrum(nameOrPath);  // throws, listing the known names
+  SpectrumTable table = loadSpectrumTable(nameOrPath);
+  const std::string names = joined(table.columnNames);
+  if (column.empty() && table.columns.size() > 1)
+    throw Error("prisme: error: '" + nameOrPath + "' has " + std::to_string(table.columns.size()) +
+                " value columns" + (names.empty() ? "" : " (" + names + ")") +
+                "; pick one with --column NAME");
+  if (!column.empty() && std::find(table.columnNames.begin(), table.columnNames.end(), column) ==
+                             table.columnNames.end())
+    throw Error("prisme: error: --column '" + column + "': '" + nameOrPath +
+                "' has no such column" +
+                (names.empty() ? "; it names no columns (add a '# columns:' header)"
+                               : "; its columns: " + names));
+  return curveFromTable(table, column, nameOrPath);
 }
 
 bool isEmitter(const std::string& nameOrPath) {
@@ -64,7 +87,7 @@ void printReradiation(const ReradiationMatrix& m) {
 void run(const SpectrumOptions& o) {
   if (hasMeasuredReradiation(o.name)) return printReradiation(measuredReradiation(o.name));
   if (isBfcPath(o.name)) return printReradiation(loadBfc(o.name));
-  CurvePtr curve = resolve(o.name);
+  CurvePtr curve = resolve(o.name, o.column);
   CurvePtr light = resolve(o.illuminant);
   bool emitter = isEmitter(o.name);
   RepresentationSpec spec = RepresentationSpec::parse(o.representation);
@@ -128,6 +151,8 @@ void addSpectrumCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-r,--repr", options->representation, "rgb, meyer, hero:N or full:STEP")
       ->capture_default_str();
+  cmd->add_option("--column", options->column,
+                  "the value column of a spectrum file that has several (its '# columns:' names)");
   cmd->callback([options] { run(*options); });
 }
 

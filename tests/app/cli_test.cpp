@@ -405,6 +405,32 @@ TEST_F(Cli, NumericOptionsStateTheirBoundsReadably) {
   }
 }
 
+// A spectrum file with several value columns: prisme spectrum asks for one and reads the one
+// named, as a scene's {"file", "column"} does.
+TEST_F(Cli, SpectrumOfAFileWithSeveralColumnsAsksForOneAndReadsTheOneNamed) {
+  std::string file =
+      write("two.spd", "# columns: wavelength_nm flat ramp\n400 0.5 0.2\n700 0.5 0.8\n");
+  CommandResult ambiguous = runPrisme("spectrum " + file);
+  EXPECT_NE(ambiguous.exitCode, 0);
+  EXPECT_NE(ambiguous.output.find("has 2 value columns (flat, ramp); pick one with --column NAME"),
+            std::string::npos)
+      << ambiguous.output;
+  CommandResult unknown = runPrisme("spectrum " + file + " --column slope");
+  EXPECT_NE(unknown.exitCode, 0);
+  EXPECT_NE(unknown.output.find("has no such column; its columns: flat, ramp"), std::string::npos)
+      << unknown.output;
+  // The flat column is a grey: equal linear sRGB channels; the ramp is not.
+  CommandResult flat = runPrisme("spectrum " + file + " --column flat");
+  ASSERT_EQ(flat.exitCode, 0) << flat.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(flat.output, m, std::regex(R"(XYZ\s+(\S+) (\S+) (\S+))")))
+      << flat.output;
+  EXPECT_NEAR(std::stod(m[2]), 0.5, 0.01) << flat.output;  // Y of a 0.5 reflectance under D65
+  CommandResult ramp = runPrisme("spectrum " + file + " --column ramp");
+  ASSERT_EQ(ramp.exitCode, 0) << ramp.output;
+  EXPECT_NE(ramp.output, flat.output);
+}
+
 // A texture is an input like the scene file: a render named after it is refused before
 // anything is written, and the texture is untouched.
 TEST_F(Cli, AnOutputNamedAfterATextureTheSceneReadsIsRefused) {
