@@ -1,5 +1,7 @@
 #include "analysis/row_profile.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace prisme::analysis {
@@ -36,10 +38,20 @@ PlotSpec rowProfilePlot(const std::vector<double>& profile, const std::string& t
   plot.logX = plot.logY = false;
   PlotSeries s;
   s.name = channel + " along row " + std::to_string(row);
-  for (size_t x = 0; x < profile.size(); ++x)
+  int nonFinite = 0, first = -1;
+  for (size_t x = 0; x < profile.size(); ++x) {
+    if (!std::isfinite(profile[x])) {
+      if (nonFinite++ == 0) first = static_cast<int>(x);
+      continue;
+    }
     s.points.emplace_back(static_cast<double>(x) + 0.5, profile[x]);
+  }
   plot.series.push_back(std::move(s));
   plot.footnote = "values of the rendered EXR, one point per pixel centre";
+  if (nonFinite > 0)
+    plot.footnote += "; " + std::to_string(nonFinite) +
+                     " non-finite values left out (the first at column " + std::to_string(first) +
+                     ")";
   return plot;
 }
 

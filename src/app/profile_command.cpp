@@ -1,5 +1,6 @@
 #include "app/profile_command.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -31,6 +32,20 @@ void run(const Options& o) {
     throw Error("prisme: error: --row " + std::to_string(row) + ": " + o.input + " has rows 0 to " +
                 std::to_string(image.height - 1));
   std::vector<double> profile = analysis::rowProfile(image, row, o.channel);
+  // A NaN or an infinity is a defect of the render, never a value to draw through: it is
+  // left out and said, and a row of nothing else is refused.
+  int nonFinite = 0, first = -1;
+  for (size_t x = 0; x < profile.size(); ++x)
+    if (!std::isfinite(profile[x]) && nonFinite++ == 0) first = static_cast<int>(x);
+  const std::string where =
+      std::to_string(nonFinite) + " of its " + std::to_string(profile.size()) + " values in " +
+      o.channel + " are NaN or infinite (the first at column " + std::to_string(first) + ")";
+  if (nonFinite == static_cast<int>(profile.size()))
+    throw Error("prisme: error: row " + std::to_string(row) + " of " + o.input + ": " + where +
+                "; there is nothing to plot");
+  if (nonFinite > 0)
+    std::cerr << "prisme: warning: row " << row << " of " << o.input << ": " << where
+              << "; they are left out of the plot\n";
   std::string title =
       o.title.empty() ? std::filesystem::path(o.input).filename().string() : o.title;
   analysis::writeTextFile(

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace prisme::analysis {
@@ -49,6 +51,16 @@ TEST(RowProfile, PlotHasOnePointPerPixelOnLinearAxes) {
   EXPECT_EQ(plot.series[0].points.size(), 4u);
   EXPECT_EQ(plot.series[0].points[2].second, 3.0);
   EXPECT_NE(renderSvg(plot).find("<svg"), std::string::npos);
+}
+
+TEST(RowProfile, NonFiniteValuesAreLeftOutOfThePlotAndCounted) {
+  PlotSpec plot = rowProfilePlot({1, NAN, 3, INFINITY}, "strip", "Y", 0);
+  ASSERT_EQ(plot.series[0].points.size(), 2u);
+  EXPECT_EQ(plot.series[0].points[1].second, 3.0);
+  EXPECT_NE(plot.footnote.find("2 non-finite values left out (the first at column 1)"),
+            std::string::npos)
+      << plot.footnote;
+  EXPECT_EQ(renderSvg(plot).find("nan"), std::string::npos);
 }
 
 }  // namespace

@@ -80,6 +80,30 @@ TEST_F(HostileCli, DiffRefusesAnImageWithNaNOrInfPixelsAndCountsThem) {
   EXPECT_EQ(r.output.find("mean 0.0000"), std::string::npos) << r.output;
 }
 
+// A profile draws the finite values and says how many it left out; a row of NaN is refused.
+TEST_F(HostileCli, ProfileLeavesOutNaNPixelsAndSaysSoAndRefusesARowOfNothingElse) {
+  prisme::ExrImage bad = flatImage(0.5f);
+  bad.channels[1][1] = std::nanf("");  // row 0, column 1 (channel G)
+  for (auto& c : bad.channels)
+    for (int x = 4; x < 8; ++x) c[x] = std::nanf("");  // all of row 1
+  prisme::writeExr(path("bad.exr"), bad);
+  CommandResult some = runPrisme("profile " + path("bad.exr") + " --row 0 -o " + path("p0.svg"));
+  EXPECT_EQ(some.exitCode, 0) << some.output;
+  EXPECT_NE(
+      some.output.find("warning: row 0 of " + path("bad.exr") +
+                       ": 1 of its 4 values in Y are NaN or infinite (the first at column 1)"),
+      std::string::npos)
+      << some.output;
+  std::ifstream svg(path("p0.svg"));
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("1 non-finite values left out (the first at column 1)"), std::string::npos);
+  CommandResult none = runPrisme("profile " + path("bad.exr") + " --row 1 -o " + path("p1.svg"));
+  EXPECT_NE(none.exitCode, 0) << none.output;
+  EXPECT_NE(none.output.find("4 of its 4 values in Y are NaN or infinite"), std::string::npos)
+      << none.output;
+  EXPECT_FALSE(fs::exists(path("p1.svg")));
+}
+
 // A PNG chunk: length, type, data, CRC-32 of type and data (ISO 3309, as the PNG spec).
 std::string chunk(const std::string& type, const std::string& data) {
   auto be32 = [](uint32_t v) {
