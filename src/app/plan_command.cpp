@@ -20,6 +20,9 @@ void run(const Options& o) {
       pbrt::isPbrtPath(o.scene) ? pbrt::loadScene(o.scene, imported) : loadScene(o.scene);
   for (const std::string& message : imported) std::cerr << message << "\n";
   RenderPlan plan = planRender(scene, {o.integrator, o.representation});
+  for (const std::string& w :
+       {gouraudWarning(scene, plan.integrator), darknessWarning(scene, plan.integrator)})
+    if (!w.empty()) std::cerr << "prisme: warning: " << w << "\n";
   std::cout << o.scene << "\n" << planReport(plan);
 }
 

@@ -165,8 +165,9 @@ void run(Options o) {
   // The plan decides what neither the command line nor the scene file names: the cheapest
   // integrator, representation and depth that simulate the scene's effects.
   const RenderPlan plan = planRender(scene, {o.integrator, o.representation});
-  if (std::string w = gouraudWarning(scene, plan.integrator); !w.empty())
-    std::cerr << "prisme: warning: " << w << "\n";
+  for (const std::string& w :
+       {gouraudWarning(scene, plan.integrator), darknessWarning(scene, plan.integrator)})
+    if (!w.empty()) std::cerr << "prisme: warning: " << w << "\n";
   if (plan.integrator != "local") scene.render.maxDepth = plan.maxDepth;
   RepresentationSpec spec = RepresentationSpec::parse(plan.representation);
   spec.uv = scene.needsUvRange();  // as render() resolves it, for the canonical name

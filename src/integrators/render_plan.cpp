@@ -50,6 +50,19 @@ std::string gouraudWarning(const SceneDescription& scene, const std::string& int
   return {};
 }
 
+std::string darknessWarning(const SceneDescription& scene, const std::string& integrator) {
+  if (!scene.lights.empty()) return {};
+  for (const ShapeDescription& s : scene.shapes)
+    if (s.emission && s.emission->radiance) return {};
+  const bool addsAmbient = integrator == "local" || integrator == "whitted";
+  if (scene.ambient && addsAmbient) return {};
+  return std::string("the scene has no light (no light source, no emitting shape") +
+         (scene.ambient
+              ? "; its ambient term is the local and Whitted models' only, not " + integrator + "'s"
+              : ", no ambient term") +
+         "): the image is black";
+}
+
 unsigned integratorSimulates(const std::string& integrator) {
   const IntegratorInfo* info = findIntegrator(integrator);
   return info ? info->simulates : 0u;

@@ -42,6 +42,10 @@ std::string planReport(const RenderPlan& plan);
 // Gouraud hits the interpolated (Phong) normal, so they render as Phong. The warning that
 // says so for the integrator the render uses, or "" when no Gouraud mesh is shaded otherwise.
 std::string gouraudWarning(const SceneDescription& scene, const std::string& integrator);
+// A scene with nothing that gives light to the integrator the render uses (no light, no
+// emitting shape, and no ambient term where the integrator adds one) renders black, as
+// pbrt-v4 also warns: the warning, or "".
+std::string darknessWarning(const SceneDescription& scene, const std::string& integrator);
 // Which effects integrator/representation `spec` simulate, as EffectSet bits.
 unsigned integratorSimulates(const std::string& integrator);
 unsigned representationSimulates(const std::string& representation);

@@ -191,6 +191,23 @@ TEST(RenderPlan, MirrorLimitLobesNeedWhittedAndNearMirrorLobesUnderWideLightsThe
     EXPECT_EQ(planRender(scene(m, kSphere, sky)).integrator, "local") << m;
 }
 
+TEST(RenderPlan, ASceneWithNothingThatGivesLightIsWarnedBlack) {
+  const char* m = R"({"m": {"type": "lambert", "kd": 0.5}})";
+  EXPECT_EQ(darknessWarning(scene(m, kSphere, "[]"), "path"),
+            "the scene has no light (no light source, no emitting shape, no ambient term): the "
+            "image is black");
+  EXPECT_EQ(darknessWarning(scene(m, kSphere, kPointLight), "path"), "");
+  const char* glowing = R"([{"type": "sphere", "radius": 1, "material": "m",
+                             "emission": {"spectrum": 1}}])";
+  EXPECT_EQ(darknessWarning(scene(m, glowing, "[]"), "path"), "");
+  // An ambient term lights the lecture's models only.
+  SceneDescription ambient = scene(m, kSphere, "[]");
+  ambient.ambient = std::make_shared<ConstantCurve>(0.2);
+  EXPECT_EQ(darknessWarning(ambient, "local"), "");
+  EXPECT_EQ(darknessWarning(ambient, "whitted"), "");
+  EXPECT_NE(darknessWarning(ambient, "path").find("not path's"), std::string::npos);
+}
+
 TEST(RenderPlan, SpectralInputDispersionAndFluorescenceNeedASpectralRepresentation) {
   auto repr = [](const std::string& material, const std::string& lights) {
     return planRender(scene(R"({"m": )" + material + "}", kSphere, lights)).representation;
