@@ -29,7 +29,17 @@ std::string sharedCacheDir() {
 
 void run(Options& o) {
   // Fail on a misspelt representation before minutes of rendering, not after.
-  for (const std::string& r : o.compare.representations) RepresentationSpec::parse(r);
+  // The same representation twice (hero and hero:4 are one) would be rendered and reported
+  // twice under one name.
+  std::vector<std::string> canonical;
+  for (const std::string& r : o.compare.representations) {
+    const std::string name = RepresentationSpec::parse(r).name();
+    for (size_t i = 0; i < canonical.size(); ++i)
+      if (canonical[i] == name)
+        throw Error("prisme: error: --repr lists " + name + " twice ('" +
+                    o.compare.representations[i] + "' and '" + r + "')");
+    canonical.push_back(name);
+  }
   if (o.compare.referenceExr.empty()) RepresentationSpec::parse(o.compare.reference);
   if (o.sharedCache) o.compare.cacheDir = sharedCacheDir();
   // Output problems too: the renders take minutes.

@@ -45,7 +45,12 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return e.exitStatus;
   } catch (const prisme::Error& e) {
-    std::cerr << e.what() << "\n";
+    // Located errors ("file:line:col: error: ...") and those that name their option already
+    // say what they are; the rest get the program's prefix, as a compiler's do.
+    const std::string what = e.what();
+    const std::string firstLine = what.substr(0, what.find('\n'));
+    const bool labelled = firstLine.find("error: ") != std::string::npos;
+    std::cerr << (labelled ? "" : "prisme: error: ") << what << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "prisme: error: " << e.what() << "\n";

@@ -142,6 +142,12 @@ void checkAttributeSizes(const std::string& path) {
   in.seekg(0);
   unsigned char start[8];
   if (!in.read(reinterpret_cast<char*>(start), 8)) return;
+  // The magic number 20000630 (little-endian): another kind of file is named as such.
+  if (!(start[0] == 0x76 && start[1] == 0x2f && start[2] == 0x31 && start[3] == 0x01)) {
+    const bool png = start[0] == 0x89 && start[1] == 'P' && start[2] == 'N' && start[3] == 'G';
+    throw Error("cannot read EXR '" + path + "': it is not an OpenEXR file" +
+                (png ? std::string(" (it is a PNG)") : std::string()));
+  }
   const bool multipart = (start[5] & 0x10) != 0;  // version flag bit 12
   const auto readName = [&](std::string& out) {
     out.clear();

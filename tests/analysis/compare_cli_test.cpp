@@ -228,6 +228,15 @@ TEST_F(CompareCli, MisspeltRepresentationFailsBeforeRendering) {
   EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 
+TEST_F(CompareCli, ARepresentationListedTwiceFailsBeforeRendering) {
+  CommandResult r =
+      runPrisme("compare " + kScenes + "tcs_a.json --repr hero,rgb,hero:4 -o " + path("x"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--repr lists hero:4 twice ('hero' and 'hero:4')"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
 // The reduced study: the report and every scene's figures, with numbers that make sense.
 TEST_F(CompareCli, AccuracyStudySmokeRunProducesASaneReport) {
   CommandResult r = runShell("bash " + std::string(PRISME_SOURCE_DIR) +

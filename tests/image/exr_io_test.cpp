@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "image/atomic_file.h"
 #include "image/exr_io.h"
+#include "image/png_io.h"
 #include "image/spectral_channels.h"
 
 namespace prisme {
@@ -186,9 +187,22 @@ TEST(ExrIo, ReadErrorNamesThePath) {
     readExr(path);
     ADD_FAILURE() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + "': it is not an OpenEXR file"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(readExr(dir / "missing.exr"), Error);
+  // A PNG given where an EXR is expected is named as one.
+  const std::string png = dir / "image.png";
+  const std::uint8_t rgb[3] = {1, 2, 3};
+  writePng8(png, rgb, 1, 1);
+  try {
+    readExr(png);
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("it is not an OpenEXR file (it is a PNG)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ExrIo, DataWindowBeyondTheMachinesMemoryIsRefusedBeforeAllocating) {
