@@ -222,11 +222,22 @@ void run(Options o) {
     ro.spp = target;
     ro.resume = &*resumed;
   }
-  // Resumable EXR of a render so far; its PNG only with the finished render.
+  // Resumable EXR of a render so far, with its display PNG: a PNG of an earlier render left
+  // beside it would show another image than the EXR holds.
   const auto writePartial = [&](const RenderResult& partial) {
     ExrImage image = makeExr(partial, scene, out);
     addResumeData(image, partial.sums, partial.sppTarget, digest);
-    writeRenderFiles(paths.exr, &image, "", nullptr);
+    std::optional<DisplayImage> display;
+    if (!paths.png.empty())
+      display =
+          DisplayImage{makeDisplayImage(partial, ocio, out),
+                       partial.film.width(),
+                       partial.film.height(),
+                       {{"Software", "prisme " PRISME_VERSION},
+                        {"Source", scene.file},
+                        {"Comment", "partial render: " + std::to_string(partial.spp) + " of " +
+                                        std::to_string(partial.sppTarget) + " spp"}}};
+    writeRenderFiles(paths.exr, &image, paths.png, display ? &*display : nullptr);
   };
   if (o.checkpointMinutes > 0.0) {
     ro.checkpointSeconds = o.checkpointMinutes * 60.0;

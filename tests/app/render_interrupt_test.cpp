@@ -12,11 +12,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "image/exr_io.h"
+#include "image/png_io.h"
 
 namespace fs = std::filesystem;
 
@@ -120,6 +122,26 @@ TEST_F(RenderInterrupt, SigintWritesAValidResumableExrOfWholePassesAndExits130) 
     }
   EXPECT_TRUE(sawKept);
   EXPECT_EQ(names(), (std::vector<std::string>{"out.exr", "slow.json"})) << "a temporary stayed";
+}
+
+// The display PNG is written with the partial EXR, so a PNG of an earlier render never stays
+// beside an EXR that holds another image.
+TEST_F(RenderInterrupt, SigintReplacesAnEarlierPngWithThePartialRendersOwn) {
+  std::ofstream(dir_ / "out.png") << "old render";
+  Child c = start({"render", path("slow.json"), "-o", path("out.exr")});
+  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(c.pid, SIGINT);
+  EXPECT_EQ(finish(c), 130);
+  const prisme::ExrImage exr = prisme::readExr(path("out.exr"));
+  int w = 0, h = 0;
+  std::map<std::string, std::string> text;
+  prisme::readPng8(path("out.png"), w, h, &text);
+  EXPECT_EQ(w, exr.width);
+  EXPECT_EQ(h, exr.height);
+  EXPECT_EQ(text["Comment"],
+            "partial render: " + exr.stringAttributes.at("prisme:spp") + " of 1000000 spp");
+  EXPECT_EQ(names(), (std::vector<std::string>{"out.exr", "out.png", "slow.json"}));
 }
 
 TEST_F(RenderInterrupt, SigtermExits143WithTheExr) {
