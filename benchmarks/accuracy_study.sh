@@ -14,12 +14,14 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=full
 out=""
 prisme="${PRISME:-}"
+# An option that takes a value, given last without one.
+needs_value() { [ $# -ge 2 ] || { echo "accuracy_study.sh: $1 needs a value" >&2; exit 2; }; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --smoke) mode=smoke ;;
-    --out) out="$2"; shift ;;
-    --prisme) prisme="$2"; shift ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --out) needs_value "$@"; out="$2"; shift ;;
+    --prisme) needs_value "$@"; prisme="$2"; shift ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/{s/^# \{0,1\}//;p}}' "$0"; exit 0 ;;
     *) echo "accuracy_study.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -35,14 +37,16 @@ if [ "$mode" = full ]; then
   cornell=(--width 128 --spp 256 --reference-spp 1024)
   chart=(--width 160 --spp 64 --reference-spp 256)
   samples=rgb,meyer,hero:1,hero:2,hero:4,hero:8,hero:16,full:40,full:20,full:10,full:5,full:2,full:1
-  budget=(--width 160 --time-budget 0.5 --reference-spp 256)
+  budget_seconds=0.5
+  budget=(--width 160 --time-budget "$budget_seconds" --reference-spp 256)
 else
   [ -n "$out" ] || out=$(mktemp -d "${TMPDIR:-/tmp}/prisme-accuracy-smoke.XXXXXX")
   cache="$out/.cache"
   cornell=(--width 24 --spp 4 --reference-spp 8)
   chart=(--width 40 --spp 4 --reference-spp 8)
   samples=rgb,meyer,hero:1,hero:4,full:40,full:10,full:5
-  budget=(--width 40 --time-budget 0.05 --reference-spp 8)
+  budget_seconds=0.05
+  budget=(--width 40 --time-budget "$budget_seconds" --reference-spp 8)
 fi
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
@@ -86,9 +90,10 @@ section() {  # name, title, description
   echo
   echo "![error against time]($d/error_vs_time.svg)"
   echo
-  # In the table's order; file names as compare writes them (':' becomes '_').
+  # In the table's order; file names as compare writes them (every character other than a
+  # letter, a digit, '-' and '.' becomes '_': "full:5(300-830nm)" is "full_5_300-830nm_").
   for r in $(tail -n +2 "$out/$d/table.csv" | cut -d, -f1); do
-    printf '![%s heat map](%s/heatmap_%s.png) ' "$r" "$d" "${r//:/_}"
+    printf '![%s heat map](%s/heatmap_%s.png) ' "$r" "$d" "$(printf '%s' "$r" | sed 's/[^A-Za-z0-9.-]/_/g')"
   done
   echo
   echo
@@ -169,7 +174,7 @@ TEXT
   echo "![error against wavelength samples](samples/error_vs_samples.svg)"
   echo
   sed 's/^### /#### /' "$out/samples/summary.md"
-  section budget_tcs_a "Equal time: TCS01-14 under A with a 0.5 s budget" "\`scenes/accuracy/tcs_a.json\` with \`--time-budget 0.5\`: every representation gets the same render time (the time column), and the errors are compared at it."
+  section budget_tcs_a "Equal time: TCS01-14 under A with a $budget_seconds s budget" "\`scenes/accuracy/tcs_a.json\` with \`--time-budget $budget_seconds\`: every representation gets the same render time (the time column), and the errors are compared at it."
   if [ -f "$root/docs/accuracy/findings.md" ] && [ "$mode" = full ]; then
     echo "## Findings"
     echo

@@ -14,12 +14,14 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 prisme="${PRISME:-$root/build/prisme}"
 spp=64
 res="[192, 144]"
+# An option that takes a value, given last without one.
+needs_value() { [ $# -ge 2 ] || { echo "effect_savings.sh: $1 needs a value" >&2; exit 2; }; }
 while [ $# -gt 0 ]; do
   case "$1" in
-    --prisme) prisme="$2"; shift ;;
-    --spp) spp="$2"; shift ;;
+    --prisme) needs_value "$@"; prisme="$2"; shift ;;
+    --spp) needs_value "$@"; spp="$2"; shift ;;
     --quick) spp=4; res="[48, 36]" ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/{s/^# \{0,1\}//;p}}' "$0"; exit 0 ;;
     *) echo "effect_savings.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -41,10 +43,19 @@ scene() {
 JSON
 }
 
-# Seconds of the render loop from prisme's summary line ("in 1.13 s:", "in 830 ms:").
+# Seconds of the render loop from prisme's summary line, in any of the forms it prints
+# ("in 950 ns:", "in 830 ms:", "in 1.13 s:", "in 1 min 12 s:", "in 2 h 05 min:").
 seconds() {
-  sed -n 's/.*) in \([0-9.]*\) \([µm]*s\):.*/\1 \2/p' "$1" |
-    awk '{ v = $1; if ($2 == "ms") v /= 1000; if ($2 == "µs") v /= 1e6; printf "%.3f", v }'
+  sed -n 's/.*) in \([^:]*\):.*/\1/p' "$1" | awk '{
+    t = 0
+    for (i = 1; i < NF; i += 2) {
+      v = $i; u = $(i + 1)
+      if (u == "h") v *= 3600; else if (u == "min") v *= 60; else if (u == "ms") v /= 1e3
+      else if (u == "µs") v /= 1e6; else if (u == "ns") v /= 1e9
+      t += v
+    }
+    printf "%.9g", t
+  }'
 }
 meanDe() { "$prisme" diff "$1" "$2" | awk '/^mean/ { print $2 }'; }
 

@@ -19,20 +19,24 @@ full=full:5
 spp=64
 width=160
 refspp=256
+# An option that takes a value, given last without one.
+needs_value() { [ $# -ge 2 ] || { echo "hero_equal_noise.sh: $1 needs a value" >&2; exit 2; }; }
 while [ $# -gt 0 ]; do
   case "$1" in
-    --hero) hero="$2"; shift ;;
-    --full) full="$2"; shift ;;
-    --prisme) prisme="$2"; shift ;;
-    --spp) spp="$2"; shift ;;
-    --width) width="$2"; shift ;;
+    --hero) needs_value "$@"; hero="$2"; shift ;;
+    --full) needs_value "$@"; full="$2"; shift ;;
+    --prisme) needs_value "$@"; prisme="$2"; shift ;;
+    --spp) needs_value "$@"; spp="$2"; shift ;;
+    --width) needs_value "$@"; width="$2"; shift ;;
     --quick) spp=8; width=48; refspp=16 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/{s/^# \{0,1\}//;p}}' "$0"; exit 0 ;;
     *) echo "hero_equal_noise.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
 done
 [ -x "$prisme" ] || { echo "hero_equal_noise.sh: no prisme binary at '$prisme' (build first or pass --prisme)" >&2; exit 2; }
+# Absolute: the renders run from the source tree's root.
+prisme=$(cd "$(dirname "$prisme")" && pwd)/$(basename "$prisme")
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/prisme-hero-noise.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT

@@ -21,13 +21,15 @@ ref_spp=4096
 out=""
 scene="$root/scenes/cornell_box.json"
 white_point=scene
+# An option that takes a value, given last without one.
+needs_value() { [ $# -ge 2 ] || { echo "sampler_convergence.sh: $1 needs a value" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --reference-spp) ref_spp="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    --scene) scene="$2"; shift 2 ;;
-    --white-point) white_point="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --reference-spp) needs_value "$@"; ref_spp="$2"; shift 2 ;;
+    --out) needs_value "$@"; out="$2"; shift 2 ;;
+    --scene) needs_value "$@"; scene="$2"; shift 2 ;;
+    --white-point) needs_value "$@"; white_point="$2"; shift 2 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/{s/^# \{0,1\}//;p}}' "$0"; exit 0 ;;
     *) echo "sampler_convergence.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

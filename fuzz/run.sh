@@ -17,12 +17,14 @@ build="$root/build-fuzz"
 seconds=30
 all=(scene obj spectrum bfc exr png)
 targets=()
+# An option that takes a value, given last without one.
+needs_value() { [ $# -ge 2 ] || { echo "run.sh: $1 needs a value" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --seconds) seconds="$2"; shift 2 ;;
-    --target) targets+=("$2"); shift 2 ;;
-    --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --seconds) needs_value "$@"; seconds="$2"; shift 2 ;;
+    --target) needs_value "$@"; targets+=("$2"); shift 2 ;;
+    --build) needs_value "$@"; build="$2"; shift 2 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/{s/^# \{0,1\}//;p}}' "$0"; exit 0 ;;
     *) echo "fuzz/run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

@@ -23,7 +23,10 @@ def chunk(kind, data):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return
+    if len(sys.argv) != 2 or sys.argv[1].startswith("-"):
         sys.exit("usage: make-colour-chart.py OUT.png")
     width, height = 6 * SIZE, 4 * SIZE
     rows = bytearray()

@@ -121,6 +121,16 @@ def blacklight():
 
 
 if __name__ == "__main__":
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=OUT, help="directory to write the .spd files into "
+                        "(default: the source tree's spectra/)")
+    args = parser.parse_args()
+    if not os.path.isdir(COLORD):
+        raise SystemExit("make_spectra.py: %s not found: install Debian's colord-data "
+                         "(apt-get install colord-data)" % COLORD)
+    OUT = args.out
     os.makedirs(OUT, exist_ok=True)
     cie()
     cornell()

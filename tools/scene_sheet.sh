@@ -22,19 +22,21 @@ case "${1:-}" in
              repr=(); columns=3; size=() ;;
   hard) folder=hard; out="$root/docs/images/hard_cases_contact_sheet.png"
         repr=(--repr full:5); columns=5; size=(--size 128) ;;
-  -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,/^[^#]/{/^#/{s/^# \{0,1\}//;p}}' "$0"; exit 0 ;;
   *) echo "scene_sheet.sh: first argument must be 'materials' or 'hard' (see --help)" >&2; exit 2 ;;
 esac
 shift
 spp=()
+# An option that takes a value, given last without one.
+needs_value() { [ $# -ge 2 ] || { echo "scene_sheet.sh: $1 needs a value" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --repr) repr=(--repr "$2"); shift 2 ;;
-    --spp) spp=(--spp "$2"); shift 2 ;;
-    --columns) columns="$2"; shift 2 ;;
-    --size) size=(--size "$2"); shift 2 ;;
-    -o|--output) out="$2"; shift 2 ;;
+    --build) needs_value "$@"; build="$2"; shift 2 ;;
+    --repr) needs_value "$@"; repr=(--repr "$2"); shift 2 ;;
+    --spp) needs_value "$@"; spp=(--spp "$2"); shift 2 ;;
+    --columns) needs_value "$@"; columns="$2"; shift 2 ;;
+    --size) needs_value "$@"; size=(--size "$2"); shift 2 ;;
+    -o|--output) needs_value "$@"; out="$2"; shift 2 ;;
     *) echo "scene_sheet.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
