@@ -19,12 +19,38 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+namespace {
+
+std::string asciiLower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+}  // namespace
+
 const std::string* closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+  // Case is free: "GGX" is three substitutions from "ggx", yet plainly meant it. Among
+  // candidates equally close that way, the one closer as typed wins.
+  const std::string folded = asciiLower(word);
   const std::string* closest = nullptr;
   std::size_t best = std::max<std::size_t>(1, word.size() / 3) + 1;  // a suggestion must be close
-  for (const std::string& c : candidates)
-    if (std::size_t d = editDistance(word, c); d < best) best = d, closest = &c;
+  std::size_t bestAsTyped = 0;
+  for (const std::string& c : candidates) {
+    std::size_t d = editDistance(folded, asciiLower(c));
+    // `best` starts as a bound to stay below, and becomes a distance to tie once matched.
+    if (d > best || (d == best && !closest)) continue;
+    std::size_t asTyped = editDistance(word, c);
+    if (d == best && asTyped >= bestAsTyped) continue;
+    best = d, bestAsTyped = asTyped, closest = &c;
+  }
   return closest;
+}
+
+std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::string* close = closestMatch(word, candidates);
+  return close ? "; did you mean '" + *close + "'?" : std::string();
 }
 
 }  // namespace prisme

@@ -2,60 +2,30 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/suggest.h"
+#include "geometry/obj_syntax.h"
 #include "geometry/polygon_triangulation.h"
 
 namespace prisme {
 
 namespace {
 
-struct Token {
-  std::string_view text;
-  int column;  // 1-based, in the raw line
-};
-
-std::vector<Token> tokenize(std::string_view line) {
-  std::vector<Token> tokens;
-  size_t i = 0;
-  while (i < line.size() && line[i] != '#') {
-    if (line[i] == ' ' || line[i] == '\t') {
-      ++i;
-      continue;
-    }
-    size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '#') ++i;
-    tokens.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
-  }
-  return tokens;
-}
-
-// Built by appending: GCC 12 warns (-Wrestrict, falsely) on "literal" + std::string&&.
-std::string quoted(std::string_view s) {
-  std::string q(1, '\'');
-  q += s;
-  q += '\'';
-  return q;
-}
-
-bool parseFloat(std::string_view s, float& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);  // from_chars rejects '+'
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-}
-
-bool parseInt(std::string_view s, long& out) {
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-}
+using obj_syntax::parseFloat;
+using obj_syntax::parseInt;
+using obj_syntax::quoted;
+using obj_syntax::Token;
+using obj_syntax::tokenize;
 
 // Checks what tinyobjloader would otherwise accept silently, so that a broken file is
 // reported at the line and column where it breaks rather than rendered wrongly.
@@ -80,6 +50,48 @@ class ObjValidator {
       ++counts_[2];
     } else if (kw == "f") {
       face(tok);
+      if (use_ && !use_->governsFaces) {
+        use_->governsFaces = true;
+        uses_.push_back(*use_);
+      }
+    } else if (kw == "mtllib") {
+      for (size_t i = 1; i < tok.size(); ++i) mtllibs_.emplace_back(tok[i].text);
+    } else if (kw == "usemtl") {
+      // tinyobjloader looks the name up in the libraries of the mtllib lines above.
+      use_ = MaterialUse{tok.size() > 1 ? std::string(tok[1].text) : std::string(),
+                         lineNo,
+                         tok.size() > 1 ? tok[1].column : obj_syntax::endColumn(tok),
+                         std::string(raw),
+                         !mtllibs_.empty(),
+                         false};
+    }
+  }
+
+  // Fails at the first usemtl that faces follow and that names none of `defined`, the
+  // materials of the file's mtllib libraries. A file without mtllib lines is left to the
+  // caller, which may give the mesh a material of its own.
+  void checkMaterialUses(const std::vector<std::string>& defined) const {
+    if (mtllibs_.empty()) return;
+    for (const MaterialUse& use : uses_) {
+      const SourceLocation at{file_, use.line, use.column};
+      if (use.name.empty()) throw Error(at, "usemtl needs a material name", use.raw);
+      if (!use.afterMtllib)
+        throw Error(at,
+                    "usemtl " + obj_syntax::quoted(use.name) +
+                        " comes before the first mtllib line, which is where the materials "
+                        "are read; move the mtllib line above it",
+                    use.raw);
+      if (std::find(defined.begin(), defined.end(), use.name) != defined.end()) continue;
+      std::string message =
+          "material " + obj_syntax::quoted(use.name) + " is not defined in the mtllib ";
+      message += mtllibs_.size() == 1 ? "file " : "files ";
+      for (size_t i = 0; i < mtllibs_.size(); ++i) {
+        if (i > 0) message += ", ";
+        message += obj_syntax::quoted(mtllibs_[i]);
+      }
+      if (const std::string* close = closestMatch(use.name, defined))
+        message += "; did you mean " + obj_syntax::quoted(*close) + "?";
+      throw Error(at, message, use.raw);
     }
   }
 
@@ -152,26 +164,29 @@ class ObjValidator {
                        " up to this line)");
   }
 
+  struct MaterialUse {
+    std::string name;
+    int line, column;
+    std::string raw;
+    bool afterMtllib;   // an mtllib line comes before it
+    bool governsFaces;  // a face follows it
+  };
+
   std::string file_;
   std::string_view raw_;
   int lineNo_ = 0;
   long counts_[3] = {0, 0, 0};  // v, vt, vn
   std::vector<uint32_t> faceCorners_;
+  std::vector<std::string> mtllibs_;  // as the mtllib lines name them
+  std::optional<MaterialUse> use_;    // the last usemtl
+  std::vector<MaterialUse> uses_;     // those that faces follow
 };
 
-std::vector<uint32_t> validateObj(const std::string& text, const std::string& file) {
+ObjValidator validateObj(const std::string& text, const std::string& file) {
   ObjValidator validator(file);
-  int lineNo = 1;
-  for (size_t start = 0; start <= text.size(); ++lineNo) {
-    size_t nl = text.find('\n', start);
-    std::string_view line(text.data() + start,
-                          (nl == std::string::npos ? text.size() : nl) - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    validator.line(line, lineNo);
-    if (nl == std::string::npos) break;
-    start = nl + 1;
-  }
-  return validator.faceCorners();
+  obj_syntax::forEachLine(text,
+                          [&](std::string_view line, int lineNo) { validator.line(line, lineNo); });
+  return validator;
 }
 
 struct CornerKey {
@@ -300,7 +315,7 @@ TriangleMesh buildMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyob
 }  // namespace
 
 TriangleMesh parseObj(const std::string& text, const std::string& fileName) {
-  std::vector<uint32_t> faceCorners = validateObj(text, fileName);
+  std::vector<uint32_t> faceCorners = validateObj(text, fileName).faceCorners();
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // buildMesh triangulates, correctly for non-convex faces
   config.vertex_color = false;
@@ -310,17 +325,23 @@ TriangleMesh parseObj(const std::string& text, const std::string& fileName) {
   return buildMesh(reader.GetAttrib(), reader.GetShapes(), faceCorners, fileName);
 }
 
-ObjFile parseObjWithMaterials(const std::string& text, const std::string& mtlText,
+ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibrary>& libraries,
                               const std::string& fileName) {
-  std::vector<uint32_t> faceCorners = validateObj(text, fileName);
+  std::string mtlText;
+  for (const MtlLibrary& library : libraries)
+    mtlText += obj_syntax::checkMtl(library.text, library.file);
+  const ObjValidator validator = validateObj(text, fileName);
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   if (!reader.ParseFromString(text, mtlText, config))
     throw Error(SourceLocation{fileName}, "tinyobjloader: " + reader.Error());
+  std::vector<std::string> defined;
+  for (const tinyobj::material_t& m : reader.GetMaterials()) defined.push_back(m.name);
+  validator.checkMaterialUses(defined);
   ObjFile out;
-  out.mesh = buildMesh(reader.GetAttrib(), reader.GetShapes(), faceCorners, fileName,
+  out.mesh = buildMesh(reader.GetAttrib(), reader.GetShapes(), validator.faceCorners(), fileName,
                        &out.triangleMaterial);
   for (const tinyobj::material_t& m : reader.GetMaterials()) {
     ObjMaterial o;

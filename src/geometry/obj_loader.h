@@ -44,8 +44,16 @@ struct ObjFile {
   bool namesMtllib = false;  // the OBJ has an mtllib line
 };
 
-// The OBJ with the materials of its mtllib files, read from `mtlText` (their contents).
-ObjFile parseObjWithMaterials(const std::string& text, const std::string& mtlText,
+// The contents of one file an mtllib line names; `file` is what diagnostics show.
+struct MtlLibrary {
+  std::string file;
+  std::string text;
+};
+
+// The OBJ with the materials of its mtllib files, read from `libraries`. A malformed number
+// in a library is an error at its line there; a usemtl that faces follow and that names a
+// material none of the libraries defines is an error at the usemtl line.
+ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibrary>& libraries,
                               const std::string& fileName);
 
 // Reads the file and every mtllib it names (relative to the OBJ's directory); a missing

@@ -51,13 +51,16 @@ std::string gouraudWarning(const SceneDescription& scene, const std::string& int
 }
 
 std::string darknessWarning(const SceneDescription& scene, const std::string& integrator) {
-  if (!scene.lights.empty()) return {};
+  // A light whose spectrum is zero everywhere ("scale": 0) gives none.
+  const auto emits = [](const CurvePtr& c) { return c && c->maxValue() > 0.0; };
+  for (const LightDescription& l : scene.lights)
+    if (emits(l.spectrum)) return {};
   for (const ShapeDescription& s : scene.shapes)
-    if (s.emission && s.emission->radiance) return {};
+    if (s.emission && emits(s.emission->radiance)) return {};
   const bool addsAmbient = integrator == "local" || integrator == "whitted";
-  if (scene.ambient && addsAmbient) return {};
-  return std::string("the scene has no light (no light source, no emitting shape") +
-         (scene.ambient
+  if (emits(scene.ambient) && addsAmbient) return {};
+  return std::string("the scene has no light (no light source or emitting shape that emits") +
+         (emits(scene.ambient)
               ? "; its ambient term is the local and Whitted models' only, not " + integrator + "'s"
               : ", no ambient term") +
          "): the image is black";
@@ -136,8 +139,9 @@ RenderPlan planRender(const SceneDescription& scene, const PlanOverrides& overri
                       ? depthFor(plan.integrator)
                       : (plan.integrator == "local" ? 0 : scene.render.maxDepth);
   plan.depthSource = plan.integrator == "local"               ? "the local model"
-                     : plan.maxDepth == scene.render.maxDepth ? "scene max_depth"
-                                                              : "the effects";
+                     : plan.maxDepth != scene.render.maxDepth ? "the effects"
+                     : scene.render.maxDepthGiven             ? "scene max_depth"
+                                                              : "default max_depth";
 
   RepresentationSpec spec = RepresentationSpec::parse(plan.representation);
   const bool full = spec.kind == RepresentationSpec::Kind::Full;

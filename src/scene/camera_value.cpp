@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -205,12 +206,17 @@ RenderSettings parseRender(const json::Value& value) {
   RenderSettings s;
   s.spp = r.integer("spp", s.spp, 1, 1 << 24);
   s.maxDepth = r.integer("max_depth", s.maxDepth, 0, 1024);
+  s.maxDepthGiven = value.find("max_depth") != nullptr;
   s.rouletteDepth = r.integer("roulette_depth", s.rouletteDepth, 0, 1024);
   if (const json::Value* seed = r.optional("seed")) {
     double x = seed->asNumber();
     // Doubles hold whole numbers exactly only up to 2^53.
-    if (x != std::floor(x) || x < 0.0 || x > 9007199254740992.0)
-      throw seed->error("seed " + formatNumber(x) + " must be a whole number in [0, 2^53]");
+    if (x != std::floor(x) || x < 0.0 || x > 9007199254740992.0) {
+      // Every digit: 9007199254740994 must not read as 9.0072e+15, which looks in range.
+      char digits[32];
+      std::snprintf(digits, sizeof digits, "%.17g", x);
+      throw seed->error("seed " + std::string(digits) + " must be a whole number in [0, 2^53]");
+    }
     s.seed = static_cast<uint64_t>(x);
   }
   if (const json::Value* sampler = r.optional("sampler")) {

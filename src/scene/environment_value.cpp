@@ -1,11 +1,13 @@
 #include "scene/environment_value.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "core/format.h"
 #include "core/memory_budget.h"
+#include "core/suggest.h"
 #include "image/exr_io.h"
 #include "lights/environment_map.h"
 #include "scene/spectrum_value.h"
@@ -134,12 +136,21 @@ void parseEnvironmentMap(json::ObjectReader& r, LightDescription& light) {
     else if (name != "lat_long")
       throw l->error("unknown environment layout '" + name +
                      "'; known: lat_long (2:1 latitude-longitude), equal_area (pbrt-v4's square "
-                     "octahedral map)");
+                     "octahedral map)" +
+                     didYouMean(name, {"lat_long", "equal_area"}));
   }
   light.kind = LightDescription::Kind::Environment;
   // The colour space's illuminant at the light's scale; the texels multiply it.
   light.spectrum = std::make_shared<RgbIlluminantCurve>(Vec3d(scale));
   light.map = loadMap(mapValue, file, rotation, layout);
+  float brightest = 0.0f;
+  for (int i = 0; i < light.map->width() * light.map->height(); ++i) {
+    const Vec3& t = light.map->rgb(i);
+    brightest = std::max({brightest, t.x, t.y, t.z});
+  }
+  const json::Value* scaleValue = r.object().find("scale");
+  checkEmissionFits(ScaledCurve(light.spectrum, brightest), scaleValue ? *scaleValue : mapValue,
+                    "the environment map's brightest texel times its scale");
 }
 
 }  // namespace prisme

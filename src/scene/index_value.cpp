@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/format.h"
+#include "core/suggest.h"
 #include "scene/index_texture_value.h"
 #include "scene/material_spectrum.h"
 #include "scene/spectrum_value.h"
@@ -196,9 +197,15 @@ void parseConductorIndex(json::ObjectReader& r, MaterialDescription& m) {
                           "give either 'metal' or 'eta' and 'k' for " + r.what() + ", not both");
   if (metal) {
     std::optional<MetalIndex> found = metalIndex(r.string("metal", ""));
-    if (!found)
+    if (!found) {
+      std::vector<std::string> names;
+      for (const Metal& known : kMetals)
+        for (const char* n : known.names)
+          if (n) names.emplace_back(n);
       throw metal->error("unknown metal '" + metal->asString() +
-                         "'; known metals: gold (au), silver (ag), copper (cu), aluminium (al)");
+                         "'; known metals: gold (au), silver (ag), copper (cu), aluminium (al)" +
+                         didYouMean(metal->asString(), names));
+    }
     m.eta = found->eta;
     m.k = found->k;
     return;

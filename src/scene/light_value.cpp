@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/format.h"
+#include "core/suggest.h"
 #include "scene/environment_value.h"
 #include "scene/json_reader.h"
 #include "scene/spectrum_value.h"
@@ -14,12 +15,16 @@ namespace prisme {
 namespace {
 
 // The spectrum under `key` times "scale".
-CurvePtr scaledSpectrum(json::ObjectReader& r, const char* key) {
+// `what` names the value in messages ("point light intensity").
+CurvePtr scaledSpectrum(json::ObjectReader& r, const char* key, const std::string& what) {
   CurvePtr curve = parseSpectrum(r.required(key), SpectrumRole::Emission);
   double scale = r.number("scale", 1.0);
+  const json::Value* scaleValue = r.object().find("scale");
   if (!(scale >= 0.0 && std::isfinite(scale)))
-    throw r.object().find("scale")->error("light scale " + formatNumber(scale) + " must be >= 0");
-  return scale == 1.0 ? curve : std::make_shared<ScaledCurve>(curve, scale);
+    throw scaleValue->error("light scale " + formatNumber(scale) + " must be >= 0");
+  if (scale != 1.0) curve = std::make_shared<ScaledCurve>(curve, scale);
+  checkEmissionFits(*curve, scaleValue ? *scaleValue : *r.object().find(key), what);
+  return curve;
 }
 
 // Normalised in double precision: a direction such as [1e38, 1e38, 0] is valid, and
@@ -86,19 +91,20 @@ LightDescription parseLight(const json::Value& value, size_t index) {
     declareKeys(r, {"radiance", "map", "scale", "rotation", "layout"});
   else
     throw typeValue.error("unknown light type '" + type +
-                          "'; known types: point, spot, directional, environment");
+                          "'; known types: point, spot, directional, environment" +
+                          didYouMean(type, {"point", "spot", "directional", "environment"}));
 
   if (type == "point" || type == "spot") {
     light.kind = type == "point" ? LightDescription::Kind::Point : LightDescription::Kind::Spot;
     r.required("position");
     light.position = r.point("position", Vec3(0.0f));
-    light.spectrum = scaledSpectrum(r, "intensity");
+    light.spectrum = scaledSpectrum(r, "intensity", type + " light intensity");
     if (light.kind == LightDescription::Kind::Spot) parseSpot(r, light);
   } else if (type == "directional") {
     light.kind = LightDescription::Kind::Directional;
     r.required("direction");
     light.direction = unitDirection(r, "direction");
-    light.spectrum = scaledSpectrum(r, "irradiance");
+    light.spectrum = scaledSpectrum(r, "irradiance", "directional light irradiance");
   } else {
     const json::Value* radiance = r.optional("radiance");
     const json::Value* map = r.optional("map");
@@ -122,7 +128,7 @@ LightDescription parseLight(const json::Value& value, size_t index) {
                              "'rotation' turns a 'map'; a constant environment looks the same in "
                              "every direction");
       light.kind = LightDescription::Kind::Environment;
-      light.spectrum = scaledSpectrum(r, "radiance");
+      light.spectrum = scaledSpectrum(r, "radiance", "environment light radiance");
     }
   }
   return light;

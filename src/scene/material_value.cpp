@@ -40,9 +40,12 @@ constexpr double kDefaultRoughness = 0.1;
 // (materials/material.h); refused here, at the mix, with its location.
 constexpr int kMaxMixNesting = 16;
 
-const char* const kTypes =
-    "lambert, phong, phong_classic, blinn_phong, mirror, dielectric, conductor, cook_torrance, "
-    "ward, mix, fluorescent";
+const std::vector<std::string>& typeNames() {
+  static const std::vector<std::string> names = {
+      "lambert",   "phong",         "phong_classic", "blinn_phong", "mirror",     "dielectric",
+      "conductor", "cook_torrance", "ward",          "mix",         "fluorescent"};
+  return names;
+}
 
 CurvePtr constant(double x) {
   return std::make_shared<ConstantCurve>(x);
@@ -217,12 +220,7 @@ void diffuseSpecular(json::ObjectReader& r, MaterialDescription& m, const std::s
   m.kd = reflectance(r, "kd", true, -1.0, &m.kdTexture);
   m.ks = reflectance(r, "ks", true, -1.0, &m.ksTexture);
   m.exponent = exponent(r, type, m.exponentTexture);
-  if (const json::Value* ka = r.optional("ka")) {
-    if (isTextureValue(*ka))
-      m.ka = reflectance(r, "ka", false, -1.0, &m.kaTexture);
-    else
-      m.ka = parameterSpectrum(*ka, SpectrumRole::Reflectance, "ka");
-  }
+  m.ka = reflectance(r, "ka", false, -1.0, &m.kaTexture);
   if (energyCheck) checkEnergy(type, m, energyLocation(r.object()));
 }
 
@@ -454,8 +452,10 @@ MaterialDescription parseMaterial(const std::string& name, const json::Value& va
     fluorescent(r, m, value);
     m.diagonalOnly = r.boolean("diagonal_only", false);
   } else {
+    std::string known;
+    for (const std::string& n : typeNames()) known += (known.empty() ? "" : ", ") + n;
     throw typeValue.error("unknown material type '" + type + "' for " + what +
-                          "; known types: " + kTypes);
+                          "; known types: " + known + didYouMean(type, typeNames()));
   }
   // The local (ambient) model needs some ka; the diffuse colour is the classic default.
   if (!m.ka && m.kd) {

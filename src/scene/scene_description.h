@@ -136,7 +136,7 @@ struct RenderSettings {
   // scene/scene_effects.h); unset: derived from its content.
   std::optional<unsigned> effects;
   // Whether the scene file names these (else the render plan may choose them).
-  bool representationGiven = false, integratorGiven = false;
+  bool representationGiven = false, integratorGiven = false, maxDepthGiven = false;
 };
 
 struct SceneDescription {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "core/suggest.h"
 #include "geometry/shapes.h"
 
 namespace prisme {
@@ -20,7 +22,8 @@ const json::Value* readShading(json::ObjectReader& r, ShadingMode& mode) {
   else if (name == "phong")
     mode = ShadingMode::Phong;
   else
-    throw v->error("unknown shading '" + name + "'; expected \"flat\", \"gouraud\" or \"phong\"");
+    throw v->error("unknown shading '" + name + "'; expected \"flat\", \"gouraud\" or \"phong\"" +
+                   didYouMean(name, {"flat", "gouraud", "phong"}));
   return v;
 }
 
@@ -76,11 +79,14 @@ void applyShading(json::ObjectReader& r, TriangleMesh& mesh, NormalSource source
     } else if (name == "analytic" && source == NormalSource::Analytic) {
       // Already there: the generator wrote the exact normals.
     } else {
+      std::vector<std::string> known = {"angle_weighted", "mean"};
+      if (source == NormalSource::Analytic) known.insert(known.begin(), "analytic");
       throw normalsValue->error(
           "unknown vertex_normals '" + name + "'; expected " +
           (source == NormalSource::Analytic ? "\"analytic\", " : std::string()) +
           "\"angle_weighted\" or \"mean\"" +
-          (name == "analytic" ? " (only a tessellated sphere knows analytic normals)" : ""));
+          (name == "analytic" ? " (only a tessellated sphere knows analytic normals)" : "") +
+          didYouMean(name, known));
     }
     return;
   }

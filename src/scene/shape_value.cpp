@@ -40,6 +40,15 @@ TriangleMesh parseQuad(json::ObjectReader& r) {
   // A zero-area quad would be an invisible material and an emitter that cannot be sampled.
   if (mesh.report.degenerateTriangles == mesh.triangleCount())
     throw v.error("the quad has zero area (its vertices are collinear or coincide)");
+  // Split along 0-2, a bow tie ([-1,-1], [-1,1], [1,-1], [1,1]) or a dart makes two triangles
+  // facing opposite ways: half of it would be seen from the back, and the shape is not the
+  // quad meant. Computed in double: the corners may lie far from the origin.
+  const glm::dvec3 a(p[0]), b(p[1]), c(p[2]), d(p[3]);
+  if (glm::dot(glm::cross(b - a, c - a), glm::cross(c - a, d - a)) < 0.0)
+    throw v.error(
+        "the quad's triangles (vertices 0, 1, 2 and 0, 2, 3) face opposite ways: its "
+        "edges cross (a bow tie) or it is not convex; list the vertices in order around "
+        "a convex quad");
   return mesh;
 }
 
@@ -80,7 +89,9 @@ TriangleMesh parseTriangles(json::ObjectReader& r) {
     for (int k = 0; k < 3; ++k) {
       const json::Value& e = tri[k];
       double x = e.asNumber();
-      if (x != std::floor(x) || x < 0.0 || x >= static_cast<double>(positions.size()))
+      if (x != std::floor(x))
+        throw e.error("vertex index " + formatNumber(x) + " is not a whole number");
+      if (x < 0.0 || x >= static_cast<double>(positions.size()))
         throw e.error("vertex index " + formatNumber(x) + " is out of range: there are " +
                       std::to_string(positions.size()) + " positions, indexed from 0");
       t[k] = static_cast<unsigned>(x);
@@ -247,6 +258,9 @@ EmissionDescription parseEmission(const json::Value& value) {
   if (!(scale >= 0.0 && std::isfinite(scale)))
     throw value.find("scale")->error("emission scale " + formatNumber(scale) + " must be >= 0");
   if (scale != 1.0) e.radiance = std::make_shared<ScaledCurve>(e.radiance, scale);
+  checkEmissionFits(*e.radiance,
+                    value.find("scale") ? *value.find("scale") : *value.find("spectrum"),
+                    "emission");
   e.twoSided = r.boolean("two_sided", false);
   return e;
 }

@@ -9,6 +9,7 @@
 
 #include "core/format.h"
 #include "core/input_files.h"
+#include "core/suggest.h"
 #include "scene/json_reader.h"
 #include "spectral/curve_checks.h"
 #include "spectral/rgb_upsampling.h"
@@ -123,10 +124,20 @@ CurvePtr fromFile(const json::Value& at, const std::string& file, const json::Va
   }
 }
 
+// The embedded tables a SPECTRUM may name: those of one value column (the metals' n, k pairs
+// and the observer's x, y, z are named otherwise: "metal", and never).
+std::vector<std::string> singleSpectrumNames() {
+  std::vector<std::string> names;
+  for (const std::string& n : namedSpectrumList())
+    if (embeddedTable(n).columns.size() == 1) names.push_back(n);
+  return names;
+}
+
 CurvePtr fromName(const json::Value& v) {
   const std::string& name = v.asString();
   if (!hasNamedSpectrum(name))
-    throw v.error("unknown spectrum '" + name + "'; known spectra: " + joined(namedSpectrumList()));
+    throw v.error("unknown spectrum '" + name + "'; known spectra: " +
+                  joined(singleSpectrumNames()) + didYouMean(name, singleSpectrumNames()));
   return namedSpectrum(name);
 }
 
@@ -142,7 +153,8 @@ CurvePtr fromString(const json::Value& v) {
       text.find('/') != std::string::npos || std::filesystem::path(text).has_extension();
   if (!looksLikePath && !std::filesystem::exists(path, ec))
     throw v.error("'" + text + "' is neither a known spectrum nor a spectrum file (resolved to " +
-                  displayPath(path) + "); known spectra: " + joined(namedSpectrumList()));
+                  displayPath(path) + "); known spectra: " + joined(singleSpectrumNames()) +
+                  didYouMean(text, singleSpectrumNames()));
   return fromFile(v, text, nullptr);
 }
 
@@ -250,6 +262,19 @@ CurvePtr parseSpectrum(const json::Value& value, SpectrumRole role) {
                         " at " + formatNumber(nm) + " nm (value " + formatNumber(x) + ")");
   }
   return curve;
+}
+
+void checkEmissionFits(const SpectralCurve& curve, const json::Value& at, const std::string& what,
+                       double largest) {
+  double peak = largest, peakNm = 0.0;
+  for (double nm = kLambdaMinUv; nm <= kLambdaMax; nm += 1.0)
+    if (double v = curve.eval(nm); !(v <= peak)) peak = v, peakNm = nm;
+  if (peak > kMaxEmission)
+    throw at.error(what + " reaches " + formatNumber(peak) +
+                   (peakNm > 0.0 ? " at " + formatNumber(peakNm) + " nm" : std::string()) +
+                   ", beyond " + formatNumber(kMaxEmission) +
+                   ": the renderer works in single precision (largest 3.4e38), where light this "
+                   "strong overflows; lower the scale or the values");
 }
 
 std::filesystem::path resolveScenePath(const json::Value& at, const std::string& relative) {

@@ -28,6 +28,16 @@ CurvePtr parseSpectrum(const json::Value& value, SpectrumRole role);
 
 // Shared by the other readers of scene values.
 
+// The largest emitted value a light, an emitting shape or an environment map may have, in
+// its unit. The renderer multiplies light by geometry and BSDF factors in single precision,
+// whose largest number is 3.4e38: 1e39 overflows at once and turned every sample into NaN
+// and the image black. The Sun's spectral radiance is about 2e7 W m^-2 sr^-1 nm^-1.
+inline constexpr double kMaxEmission = 1e20;
+// Throws, located at `at`, when `curve` (already scaled) exceeds kMaxEmission somewhere in
+// 300-830 nm, or `largest` when given (an environment map's largest texel times its scale).
+void checkEmissionFits(const SpectralCurve& curve, const json::Value& at, const std::string& what,
+                       double largest = 0.0);
+
 // `relative` resolved against the directory of the scene file holding `at` (absolute paths
 // are kept). Scenes parsed from a string without a path resolve against the working dir.
 std::filesystem::path resolveScenePath(const json::Value& at, const std::string& relative);

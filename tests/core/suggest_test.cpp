@@ -29,5 +29,22 @@ TEST(Suggest, ClosestMatchFindsANearNameAndNothingForAFarOne) {
   EXPECT_EQ(*closestMatch("kD", keys), "kd");
 }
 
+TEST(Suggest, CaseCostsNothingAndTheCandidateCloserAsTypedWinsATie) {
+  std::vector<std::string> distributions = {"beckmann", "ggx"};
+  ASSERT_NE(closestMatch("GGX", distributions), nullptr);
+  EXPECT_EQ(*closestMatch("GGX", distributions), "ggx");
+  std::vector<std::string> names = {"red", "Red"};
+  ASSERT_NE(closestMatch("RED", names), nullptr);
+  EXPECT_EQ(*closestMatch("RED", names), "Red");
+  EXPECT_EQ(*closestMatch("red", names), "red");
+  EXPECT_EQ(closestMatch("BLUE", names), nullptr);
+}
+
+TEST(Suggest, DidYouMeanIsEmptyWhenNothingIsClose) {
+  std::vector<std::string> types = {"point", "spot"};
+  EXPECT_EQ(didYouMean("Point", types), "; did you mean 'point'?");
+  EXPECT_EQ(didYouMean("environment", types), "");
+}
+
 }  // namespace
 }  // namespace prisme

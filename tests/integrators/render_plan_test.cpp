@@ -191,11 +191,27 @@ TEST(RenderPlan, MirrorLimitLobesNeedWhittedAndNearMirrorLobesUnderWideLightsThe
     EXPECT_EQ(planRender(scene(m, kSphere, sky)).integrator, "local") << m;
 }
 
+TEST(RenderPlan, TheDepthSaysWhetherTheSceneOrTheDefaultSetIt) {
+  const char* m = R"({"m": {"type": "lambert", "kd": 0.5}})";
+  RenderPlan unset = planRender(scene(m, kTwoSpheres, kPointLight), {"path", ""});
+  EXPECT_EQ(unset.depthSource, "default max_depth");
+  RenderPlan set =
+      planRender(scene(m, kTwoSpheres, kPointLight, R"({"max_depth": 8})"), {"path", ""});
+  EXPECT_EQ(set.depthSource, "scene max_depth");
+  EXPECT_EQ(set.maxDepth, unset.maxDepth);
+}
+
 TEST(RenderPlan, ASceneWithNothingThatGivesLightIsWarnedBlack) {
   const char* m = R"({"m": {"type": "lambert", "kd": 0.5}})";
   EXPECT_EQ(darknessWarning(scene(m, kSphere, "[]"), "path"),
-            "the scene has no light (no light source, no emitting shape, no ambient term): the "
-            "image is black");
+            "the scene has no light (no light source or emitting shape that emits, no ambient "
+            "term): the image is black");
+  // Lights of zero power are no light.
+  EXPECT_NE(darknessWarning(
+                scene(m, kSphere,
+                      R"([{"type": "point", "position": [0, 5, 0], "intensity": 10, "scale": 0}])"),
+                "path"),
+            "");
   EXPECT_EQ(darknessWarning(scene(m, kSphere, kPointLight), "path"), "");
   const char* glowing = R"([{"type": "sphere", "radius": 1, "material": "m",
                              "emission": {"spectrum": 1}}])";

@@ -186,5 +186,54 @@ TEST(HostileSemantics, NulByteInASpectrumPathIsRefused) {
   EXPECT_TRUE(contains(e, "after 'a.spd'")) << e;
 }
 
+// Light this strong overflows single precision in the first product: every sample turned NaN
+// and the image black. Refused at the value, for each kind of emitter.
+TEST(HostileFloats, EmissionBeyondWhatFloatsHoldIsRefusedAtItsScale) {
+  std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "quad",
+      "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
+      "emission": {"spectrum": 1, "scale": 1e39}}])"));
+  EXPECT_TRUE(contains(e, "inline.json:3:44: error: emission reaches 1e+39")) << e;
+  EXPECT_TRUE(contains(e, "beyond 1e+20")) << e;
+  e = error(withCamera(R"({"fov": 40})", R"("lights": [{"type": "point", "position": [0, 1, 0],
+      "intensity": 1e38, "scale": 100}])"));
+  EXPECT_TRUE(contains(e, "inline.json:2:35: error: point light intensity reaches 1e+40")) << e;
+  e = error(withCamera(R"({"fov": 40})",
+                       R"("lights": [{"type": "environment", "radiance": {"rgb": [1, 1, 1],
+      "scale": 1e39}}])"));
+  EXPECT_TRUE(contains(e, "environment light radiance reaches")) << e;
+  // 1e20 itself is allowed: the Sun is 2e7.
+  EXPECT_EQ(error(withCamera(R"({"fov": 40})", R"("lights": [{"type": "point",
+      "position": [0, 1, 0], "intensity": 1e20}])")),
+            "no error");
+}
+
+// Messages that say what is wrong: a fractional index is not "out of range", a seed beyond
+// 2^53 shows all its digits, and the spectra offered are those a SPECTRUM may name.
+TEST(HostileSemantics, MessagesNameTheActualFault) {
+  std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "triangles",
+      "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [[0, 1, 1.5]]}])"));
+  EXPECT_TRUE(contains(e, "vertex index 1.5 is not a whole number")) << e;
+  e = error(withCamera(R"({"fov": 40})", R"("render": {"seed": 9007199254740994})"));
+  EXPECT_TRUE(contains(e, "seed 9007199254740994 must be a whole number in [0, 2^53]")) << e;
+  e = error(
+      withCamera(R"({"fov": 40})", R"("materials": {"m": {"type": "lambert", "kd": "tcs16"}})"));
+  EXPECT_TRUE(contains(e, "'tcs16' is neither a known spectrum nor a spectrum file")) << e;
+  EXPECT_TRUE(contains(e, "tcs15")) << e;
+  EXPECT_FALSE(contains(e, "metal_au")) << e;
+  EXPECT_FALSE(contains(e, "cie1931_2deg")) << e;
+}
+
+// A bow tie's two triangles face opposite ways: half the quad would be seen from its back.
+TEST(HostileSemantics, BowTieQuadIsRefusedAtItsVertices) {
+  std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "quad",
+      "vertices": [[-1, -1, 0], [-1, 1, 0], [1, -1, 0], [1, 1, 0]]}])"));
+  EXPECT_TRUE(contains(e, "inline.json:2:19: error: the quad's triangles")) << e;
+  EXPECT_TRUE(contains(e, "face opposite ways")) << e;
+  EXPECT_EQ(error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "quad",
+      "vertices": [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]],
+      "emission": {"spectrum": 1}}])")),
+            "no error");
+}
+
 }  // namespace
 }  // namespace prisme

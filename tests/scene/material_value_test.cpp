@@ -301,6 +301,23 @@ TEST(MaterialValueErrors, EnergyBoundWhereTheModelNeedsIt) {
   EXPECT_ERROR_AT(classic, "1.2", "ks exceeds 1 at some wavelength");
 }
 
+TEST(MaterialValueErrors, AmbientCoefficientIsCappedAtOneLikeKdInEveryForm) {
+  for (const char* type : {"phong", "phong_classic", "blinn_phong"}) {
+    std::string head = std::string(R"({"type": ")") + type + R"(", "kd": 0.5, "ks": 0.2, )";
+    std::string number = head + R"("ka": 1.5})";
+    EXPECT_ERROR_AT(number, "1.5",
+                    "ka exceeds 1 at some wavelength (max 1.5): a surface cannot reflect more "
+                    "light than it receives");
+    // D65 is normalised to 1 at 560 nm and peaks above it in the blue.
+    std::string named = head + R"("ka": "d65"})";
+    EXPECT_ERROR_AT(named, "\"d65\"", "ka exceeds 1 at some wavelength (max 1.1");
+    std::string rgb = head + R"("ka": [1.5, 0, 0]})";
+    EXPECT_TRUE(contains(errorOfOne(rgb), "RGB reflectance component 1.5 exceeds 1"))
+        << errorOfOne(rgb);
+    EXPECT_DOUBLE_EQ(one(head + R"("ka": 1})").ka->eval(500.0), 1.0);
+  }
+}
+
 TEST(MaterialValueErrors, EtaMustBePositive) {
   std::string neg = R"({"type": "dielectric", "eta": -1})";
   EXPECT_ERROR_AT(neg, "-1", "eta must be positive; found -1");
@@ -388,6 +405,49 @@ TEST(MaterialValueErrors, DistributionNamesAndWhereTheyApply) {
   // Ward's Gaussian is Beckmann's by construction: no choice to make.
   std::string ward = R"({"type": "ward", "distribution": "ggx"})";
   EXPECT_ERROR_AT(ward, "\"distribution\"", "unknown key 'distribution' in material 'm'");
+}
+
+TEST(MaterialValueErrors, UnknownMaterialTypeSuggestsTheClosestKnownType) {
+  const char* known =
+      "known types: lambert, phong, phong_classic, blinn_phong, mirror, dielectric, conductor, "
+      "cook_torrance, ward, mix, fluorescent";
+  std::string typo = R"({"type": "lamber"})";
+  EXPECT_ERROR_AT(typo, "\"lamber\"",
+                  std::string("unknown material type 'lamber' for material 'm'; ") + known +
+                      "; did you mean 'lambert'?");
+  std::string capital = R"({"type": "Lambert"})";
+  EXPECT_ERROR_AT(capital, "\"Lambert\"",
+                  std::string("unknown material type 'Lambert' for material 'm'; ") + known +
+                      "; did you mean 'lambert'?");
+  EXPECT_TRUE(contains(errorOfOne(R"({"type": "CookTorrance"})"), "did you mean 'cook_torrance'?"))
+      << errorOfOne(R"({"type": "CookTorrance"})");
+  EXPECT_FALSE(contains(errorOfOne(R"({"type": "glass"})"), "did you mean"));
+}
+
+TEST(MaterialValueErrors, NamedOptionsInTheWrongCaseSuggestTheLowerCaseName) {
+  std::string distribution = R"({"type": "cook_torrance", "distribution": "GGX"})";
+  EXPECT_ERROR_AT(distribution, "\"GGX\"",
+                  "unknown distribution 'GGX' for material 'm'; known: beckmann, ggx; did you "
+                  "mean 'ggx'?");
+  std::string rough = R"({"type": "dielectric", "roughness": 0.1, "distribution": "BECKMANN"})";
+  EXPECT_ERROR_AT(rough, "\"BECKMANN\"", "unknown distribution 'BECKMANN'");
+  EXPECT_TRUE(contains(errorOfOne(rough), "; did you mean 'beckmann'?")) << errorOfOne(rough);
+  std::string fresnel = R"({"type": "cook_torrance", "fresnel": "NONE"})";
+  EXPECT_TRUE(contains(errorOfOne(fresnel), "; did you mean 'none'?")) << errorOfOne(fresnel);
+  std::string shadowing = R"({"type": "cook_torrance", "shadowing": "SMITH"})";
+  EXPECT_TRUE(contains(errorOfOne(shadowing), "; did you mean 'smith'?")) << errorOfOne(shadowing);
+  std::string form = R"({"type": "ward", "form": "WARD1992"})";
+  EXPECT_TRUE(contains(errorOfOne(form), "; did you mean 'ward1992'?")) << errorOfOne(form);
+}
+
+TEST(MaterialValueErrors, UnknownMetalSuggestsTheClosestMeasuredMetal) {
+  std::string typo = R"({"type": "conductor", "metal": "gld"})";
+  EXPECT_ERROR_AT(typo, "\"gld\"",
+                  "unknown metal 'gld'; known metals: gold (au), silver (ag), copper (cu), "
+                  "aluminium (al); did you mean 'gold'?");
+  std::string capital = R"({"type": "cook_torrance", "fresnel": "conductor", "metal": "Silvr"})";
+  EXPECT_TRUE(contains(errorOfOne(capital), "; did you mean 'silver'?")) << errorOfOne(capital);
+  EXPECT_FALSE(contains(errorOfOne(R"({"type": "conductor", "metal": "brass"})"), "did you mean"));
 }
 
 TEST(MaterialValueErrors, UnknownKeysListTheAllowedOnes) {

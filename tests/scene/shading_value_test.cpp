@@ -126,6 +126,26 @@ TEST(ShadingValue, TessellationOutOfBoundsIsALocatedError) {
                 "\"tessellation\": ", "expected a number of segments or");
 }
 
+TEST(ShadingValue, UnknownShadingAndVertexNormalsSuggestTheClosestName) {
+  const std::string sphere =
+      R"({"type": "sphere", "radius": 1, "tessellation": 8, "material": "white", )";
+  expectErrorAt(sphere + R"("shading": "gourad"})", "\"shading\": ",
+                "unknown shading 'gourad'; expected \"flat\", \"gouraud\" or \"phong\"; did "
+                "you mean 'gouraud'?");
+  expectErrorAt(sphere + R"("shading": "Phong"})", "\"shading\": ",
+                "unknown shading 'Phong'; expected \"flat\", \"gouraud\" or \"phong\"; did you "
+                "mean 'phong'?");
+  expectErrorAt(sphere + R"("shading": "phong", "vertex_normals": "analytc"})",
+                "\"vertex_normals\": ",
+                "unknown vertex_normals 'analytc'; expected \"analytic\", \"angle_weighted\" or "
+                "\"mean\"; did you mean 'analytic'?");
+  expectErrorAt(R"({"type": "quad", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
+                    "shading": "phong", "vertex_normals": "Mean", "material": "white"})",
+                "\"vertex_normals\": ",
+                "unknown vertex_normals 'Mean'; expected \"angle_weighted\" or \"mean\"; did "
+                "you mean 'mean'?");
+}
+
 TEST(ShadingValue, ContradictoryOrUnknownShadingKeysAreLocatedErrors) {
   expectErrorAt(R"({"type": "sphere", "radius": 1, "material": "white", "shading": "flat"})",
                 "\"shading\": ", "'shading' needs a tessellated sphere");
