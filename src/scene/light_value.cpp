@@ -36,8 +36,9 @@ Vec3 unitDirection(json::ObjectReader& r, const char* key) {
 double angle(json::ObjectReader& r, const char* key, double fallback, double max) {
   double a = r.number(key, fallback);
   if (!(a >= 0.0 && a <= max))
-    throw r.object().find(key)->error(std::string(key) + " " + formatNumber(a) +
-                                      " degrees must be in [0, " + formatNumber(max) + "]");
+    throw r.object().find(key)->error(
+        std::string(key) + " " + formatNumber(a) + " degrees must be in " +
+        (std::string(key) == "cone_angle" ? "(0, " : "[0, ") + formatNumber(max) + "]");
   return a;
 }
 

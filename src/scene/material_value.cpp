@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -77,10 +78,15 @@ CurvePtr reflectance(json::ObjectReader& r, const char* key, bool required, doub
     return rgbLike(t.a) ? t.b : t.a;
   }
   CurvePtr curve = parameterSpectrum(*v, SpectrumRole::Reflectance, key);
-  if (curve->maxValue() > 1.0)
+  if (curve->maxValue() > 1.0) {
+    // Enough digits to differ from 1: 1.0000001 must not read "max 1".
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.9g", curve->maxValue());
     throw v->error(std::string(key) + " exceeds 1 at some wavelength (max " +
-                   formatNumber(curve->maxValue()) +
+                   (formatNumber(curve->maxValue()) == "1" ? std::string(digits)
+                                                           : formatNumber(curve->maxValue())) +
                    "): a surface cannot reflect more light than it receives");
+  }
   return curve;
 }
 

@@ -213,6 +213,9 @@ TEST(HostileSemantics, MessagesNameTheActualFault) {
   std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "triangles",
       "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [[0, 1, 1.5]]}])"));
   EXPECT_TRUE(contains(e, "vertex index 1.5 is not a whole number")) << e;
+  e = error(
+      withCamera(R"({"fov": 40})", R"("materials": {"m": {"type": "lambert", "kd": 1.0000001}})"));
+  EXPECT_TRUE(contains(e, "kd exceeds 1 at some wavelength (max 1.0000001)")) << e;
   e = error(withCamera(R"({"fov": 40})", R"("render": {"seed": 9007199254740994})"));
   EXPECT_TRUE(contains(e, "seed 9007199254740994 must be a whole number in [0, 2^53]")) << e;
   e = error(
