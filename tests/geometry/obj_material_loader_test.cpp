@@ -1,12 +1,11 @@
 // MTL libraries read through loadObjWithMaterials: their numbers are checked where they are
 // written, and a usemtl is checked against the materials its mtllib files define.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
+#include "../support/temp_dir_test.h"
 #include "core/error.h"
 #include "geometry/obj_loader.h"
 
@@ -17,20 +16,9 @@ namespace fs = std::filesystem;
 
 const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
-class MtlLoader : public ::testing::Test {
+class MtlLoader : public prisme::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "prisme_mtl_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  MtlLoader() : TempDirTest("prisme_mtl") {}
 
   // Loads an OBJ whose one triangle uses material `red` of bad.mtl, holding `mtl`.
   ObjFile loadWithMtl(const std::string& mtl) {
@@ -57,8 +45,6 @@ class MtlLoader : public ::testing::Test {
     }
     return "";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(MtlLoader, NonNumericKdComponentIsALocatedErrorInTheMtlFile) {
