@@ -55,7 +55,10 @@ Mat4 parseStep(const json::Value& step, size_t index) {
     Vec3 axis = rot.direction("axis", Vec3(0.0f));
     double degrees = rot.requiredNumber("angle");
     if (!std::isfinite(degrees)) throw v.find("angle")->error("rotation angle must be finite");
-    return glm::rotate(Mat4(1.0f), static_cast<float>(glm::radians(degrees)), axis);
+    // Reduced exactly to one turn first: 1e300 degrees is a rotation like any other, while its
+    // radians as a float would be infinite.
+    return glm::rotate(Mat4(1.0f), static_cast<float>(glm::radians(std::fmod(degrees, 360.0))),
+                       axis);
   }
   if (k == "scale") {
     Vec3 s = v.isNumber() ? Vec3(finiteFloat(v, "scale")) : parseVec3(v, "scale");
@@ -95,6 +98,11 @@ Mat4 parseTransform(const json::Value& value) {
   Mat4 m(1.0f);
   for (size_t i = 0; i < value.size(); ++i) m = parseStep(value[i], i) * m;
   // Steps that are each fine can still cancel out numerically (scale 1e-30 then 1e-30).
+  if (!std::isfinite(glm::determinant(Mat3(m))))
+    throw value.error(
+        "the combined transform scales beyond what single precision holds (its determinant "
+        "overflows): shapes must stay within ±" +
+        formatNumber(json::kMaxCoordinate) + " of the origin");
   if (nearlySingular(Mat3(m))) throw value.error("the combined transform is singular");
   return m;
 }

@@ -226,6 +226,18 @@ TEST(HostileSemantics, MessagesNameTheActualFault) {
   EXPECT_FALSE(contains(e, "cie1931_2deg")) << e;
 }
 
+// A rotation by any finite angle is a rotation; scales whose product overflows say so.
+TEST(HostileFloats, HugeRotationAnglesRotateAndOverflowingScalesSaySo) {
+  const std::string sphere = R"("materials": {"m": {"type": "lambert", "kd": 0.5}},
+      "shapes": [{"type": "sphere", "radius": 1, "material": "m", "transform": )";
+  EXPECT_EQ(error(withCamera(R"({"fov": 40})",
+                             sphere + R"([{"rotate": {"axis": [0, 1, 0], "angle": 1e300}}]}])")),
+            "no error");
+  std::string e = error(withCamera(
+      R"({"fov": 40})", sphere + R"([{"scale": [1e10, 1e10, 1e10]}, {"scale": 1e10}]}])"));
+  EXPECT_TRUE(contains(e, "the combined transform scales beyond what single precision holds")) << e;
+}
+
 // A bow tie's two triangles face opposite ways: half the quad would be seen from its back.
 TEST(HostileSemantics, BowTieQuadIsRefusedAtItsVertices) {
   std::string e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "quad",
