@@ -135,7 +135,9 @@ __asm__(".pushsection .rodata.prisme_rgb2spec, \"a\", @progbits\n"
 ]=])
 # The compiler cannot see the .incbin dependency, hence OBJECT_DEPENDS; listing the .bin as
 # a source of prisme_lib attaches the custom command to it.
-set_source_files_properties(${PRISME_RGB2SPEC_EMBED} PROPERTIES OBJECT_DEPENDS ${PRISME_RGB2SPEC_BIN})
+# -fno-lto: a top-level asm block defines symbols that link-time optimisation would drop.
+set_source_files_properties(${PRISME_RGB2SPEC_EMBED} PROPERTIES OBJECT_DEPENDS ${PRISME_RGB2SPEC_BIN}
+                            COMPILE_OPTIONS -fno-lto)
 list(APPEND PRISME_SOURCES ${PRISME_RGB2SPEC_EMBED} ${PRISME_RGB2SPEC_BIN})
 # --- rgb2spec table (end)
 

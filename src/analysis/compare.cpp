@@ -10,6 +10,8 @@
 #include "analysis/compare_outputs.h"
 #include "analysis/compare_render.h"
 #include "core/error.h"
+#include "image/exr_io.h"
+#include "image/resume_data.h"
 #include "scene/pbrt/pbrt_import.h"
 #include "scene/scene_loader.h"
 
@@ -62,6 +64,28 @@ void obtainReference(const CompareOptions& o, const RenderContext& ctx,
   halves = std::move(ref->halves);
 }
 
+// A reference read from a file must be a finished render of this scene: a partial one is
+// noisier than the error it would measure, another scene's image measures nothing.
+void checkReferenceExr(const std::string& path, const std::string& scenePath) {
+  const ExrImage exr = readExr(path);
+  const auto attribute = [&](const char* name) {
+    auto it = exr.stringAttributes.find(name);
+    return it == exr.stringAttributes.end() ? std::string() : it->second;
+  };
+  const std::string where = "prisme: error: --reference-exr '" + path + "': ";
+  if (attribute("prisme:resumable") == "yes")
+    throw Error(where + "it is a partial render (" + attribute("prisme:spp") + " of " +
+                attribute("prisme:sppTarget") +
+                " spp); finish it with prisme render --resume first");
+  if (!attribute("prisme:part").empty())
+    throw Error(where + "it is one part of a sharded render; combine the parts with prisme merge");
+  const std::string stored = attribute("prisme:scene");
+  std::error_code ec;
+  if (!stored.empty() && fs::is_regular_file(stored, ec) &&
+      !fs::equivalent(stored, scenePath, ec) && fileDigest(stored) != fileDigest(scenePath))
+    throw Error(where + "it was rendered from '" + stored + "', not from '" + scenePath + "'");
+}
+
 SceneComparison compareScene(const CompareOptions& o, const std::string& scenePath,
                              const std::string& dir, std::ostream& log) {
   // A pbrt-v4 scene is compared through the JSON it converts to, which is also what keys
@@ -96,6 +120,7 @@ SceneComparison compareScene(const CompareOptions& o, const std::string& scenePa
   RenderContext ctx{scene, geometry, c.seed, o.threads};
   HalfPair refHalves;
   if (!o.referenceExr.empty()) {
+    checkReferenceExr(o.referenceExr, scenePath);
     c.referenceImage = readXyzExr(o.referenceExr);
     if (c.referenceImage.width != c.width || c.referenceImage.height != c.height)
       throw Error("reference '" + o.referenceExr + "' is " +

@@ -45,6 +45,20 @@ std::map<std::string, std::string> pngText(const SceneComparison& c) {
   return {{"Software", "prisme " PRISME_VERSION}, {"Source", c.scenePath}};
 }
 
+// What prisme diff and a reader need to know of a saved image: its scene (by absolute path,
+// for the white point) and what rendered it.
+ExrImage savedExr(const XyzImage& image, const SceneComparison& c, const std::string& what,
+                  int spp) {
+  ExrImage exr = toExr(image);
+  std::error_code ec;
+  exr.stringAttributes["prisme:scene"] = fs::absolute(c.scenePath, ec).lexically_normal().string();
+  exr.stringAttributes["prisme:representation"] = what;
+  if (spp > 0) exr.stringAttributes["prisme:spp"] = std::to_string(spp);
+  exr.stringAttributes["prisme:seed"] = std::to_string(c.seed);
+  exr.stringAttributes["prisme:labWhite"] = c.white.name;
+  return exr;
+}
+
 }  // namespace
 
 void writeSceneOutputs(SceneComparison& c, const std::string& dir, const CompareOptions& o) {
@@ -59,12 +73,16 @@ void writeSceneOutputs(SceneComparison& c, const std::string& dir, const Compare
     c.files["heatmap:" + r.name] = name;
     if (o.saveExr) {
       std::string exr = fileSafe(r.name) + ".exr";
-      writeExr(path(exr), toExr(r.image));
+      writeExr(path(exr), savedExr(r.image, c, r.name, r.last().spp));
       c.files["exr:" + r.name] = exr;
     }
   }
   if (o.saveExr) {
-    writeExr(path("reference.exr"), toExr(c.referenceImage));
+    writeExr(path("reference.exr"),
+             savedExr(c.referenceImage, c,
+                      c.reference.fromFile ? "file " + c.reference.representation
+                                           : c.reference.representation,
+                      c.reference.fromFile ? 0 : c.reference.spp));
     c.files["exr:reference"] = "reference.exr";
   }
 

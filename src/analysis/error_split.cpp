@@ -102,7 +102,9 @@ ErrorSplit splitError(const HalfPair& test, const SplitReference& ref, DeltaEMap
   s.biasResolved =
       s.biasSquaredStdErr == 0.0 || s.biasSquared > kResolvedSigmas * s.biasSquaredStdErr;
   s.biasRms = std::sqrt(std::max(0.0, s.biasSquared));
-  s.biasRmsUpper = std::sqrt(std::max(0.0, s.biasSquared + kResolvedSigmas * s.biasSquaredStdErr));
+  // The bias is real, so its square is at least 0: an estimate below 0 (chance, or noise
+  // estimated high) bounds it by what 3 standard errors above 0 allow, never by 0.
+  s.biasRmsUpper = std::sqrt(std::max(0.0, s.biasSquared) + kResolvedSigmas * s.biasSquaredStdErr);
   if (map) *map = std::move(m);
   return s;
 }

@@ -18,7 +18,7 @@
 // (pixels are independent renders; sd_p also contains the spread of bias_p^2 over the
 // image, so se errs on the large side). The estimate is a number only where it is resolved:
 // bias_rms^2 > kResolvedSigmas * se. Below that the noise hides any bias of that size and
-// the figure is "not resolved"; biasRmsUpper = sqrt(max(0, bias_rms^2 + kResolvedSigmas se))
+// the figure is "not resolved"; biasRmsUpper = sqrt(max(0, bias_rms^2) + kResolvedSigmas se)
 // bounds it.
 //
 // Where it holds. The expectations above are exact in the linearised metric; they are in
@@ -78,7 +78,7 @@ struct ErrorSplit {
   double biasSquaredStdErr = 0.0;  // its standard error
   bool biasResolved = false;       // biasSquared > kResolvedSigmas * stdErr, or no noise
   double biasRms = 0.0;            // sqrt(max(0, biasSquared)); report only if resolved
-  double biasRmsUpper = 0.0;       // sqrt(max(0, biasSquared + kResolvedSigmas * stdErr))
+  double biasRmsUpper = 0.0;       // sqrt(max(0, biasSquared) + kResolvedSigmas * stdErr)
 };
 
 // The error of test (given as halves) against the reference. Fills `map` if given.

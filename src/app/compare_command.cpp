@@ -40,6 +40,11 @@ void run(Options& o) {
                     o.compare.representations[i] + "' and '" + r + "')");
     canonical.push_back(name);
   }
+  // The same sampler twice would write its images twice under one name.
+  for (size_t i = 0; i < o.compare.samplers.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (o.compare.samplers[i] == o.compare.samplers[j])
+        throw Error("prisme: error: --sampler lists " + o.compare.samplers[i] + " twice");
   if (o.compare.referenceExr.empty()) RepresentationSpec::parse(o.compare.reference);
   if (o.sharedCache) o.compare.cacheDir = sharedCacheDir();
   // Output problems too: the renders take minutes.
@@ -75,14 +80,20 @@ void addCompareCommand(CLI::App& app) {
   cmd->add_option("-r,--repr", c.representations, "representations, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--reference", c.reference, "representation of the reference render")
-      ->capture_default_str();
-  cmd->add_option("--reference-exr", c.referenceExr, "use this EXR as the reference instead")
-      ->check(CLI::ExistingFile);
-  cmd->add_option(
-         "--reference-spp", c.referenceSpp,
-         "reference samples per pixel (default: 4x --spp, at least 64; 256 with --time-budget)")
-      ->check(intRange(2, 1 << 20));
+  CLI::Option* referenceRepr =
+      cmd->add_option("--reference", c.reference, "representation of the reference render")
+          ->capture_default_str();
+  CLI::Option* referenceSpp =
+      cmd->add_option(
+             "--reference-spp", c.referenceSpp,
+             "reference samples per pixel (default: 4x --spp, at least 64; 256 with --time-budget)")
+          ->check(intRange(2, 1 << 20));
+  // A reference read from a file is not rendered: options of the render would be ignored.
+  cmd->add_option("--reference-exr", c.referenceExr,
+                  "use this EXR (a finished render of the same scene) as the reference instead")
+      ->check(CLI::ExistingFile)
+      ->excludes(referenceRepr)
+      ->excludes(referenceSpp);
   CLI::Option* spp =
       cmd->add_option("--spp", c.spp,
                       "samples per pixel per representation, rounded to a power of two "

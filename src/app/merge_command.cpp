@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/cli_support.h"
 #include "app/output_paths.h"
 #include "core/error.h"
 #include "core/format.h"
@@ -167,7 +168,8 @@ void addMergeCommands(CLI::App& app) {
                   "OpenColorIO config (default: $OCIO, else built in)");
   cmd->add_option("--display", o->display, "OCIO display for the PNG");
   cmd->add_option("--view", o->view, "OCIO view for the PNG");
-  cmd->add_option("--exposure", o->exposure, "exposure in stops for the PNG");
+  cmd->add_option("--exposure", o->exposure, "exposure in stops for the PNG")
+      ->check(numberRange(-64.0, 64.0));
   cmd->callback([o] { runMerge(*o); });
 
   auto statusParts = std::make_shared<std::vector<std::string>>();

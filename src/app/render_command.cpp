@@ -13,6 +13,7 @@
 #include "image/render_output.h"
 #include "image/render_parts.h"
 #include "image/resume_data.h"
+#include "integrators/integrator_registry.h"
 #include "integrators/render_plan.h"
 #include "integrators/scene_geometry.h"
 #include "scene/pbrt/pbrt_import.h"
@@ -73,7 +74,8 @@ void checkShardOptions(Options& o) {
 
 // The reradiated layer needs something that reradiates and a representation that carries
 // it: anything else would be an all-zero layer that looks like a finding.
-void checkReradiatedLayer(const SceneDescription& scene, const RepresentationSpec& spec) {
+void checkReradiatedLayer(const SceneDescription& scene, const RepresentationSpec& spec,
+                          const std::string& integrator) {
   bool fluorescent = false;
   for (const MaterialDescription& m : scene.materials)
     fluorescent = fluorescent || (m.reradiation && !m.diagonalOnly);
@@ -83,13 +85,19 @@ void checkReradiatedLayer(const SceneDescription& scene, const RepresentationSpe
   if (spec.kind != RepresentationSpec::Kind::Full && spec.kind != RepresentationSpec::Kind::Hero)
     throw Error("prisme: error: --reradiated: " + spec.name() +
                 " cannot carry fluorescence (choose full:STEP or hero:N with --repr)");
+  const IntegratorInfo* info = findIntegrator(integrator);
+  if (info && !(info->simulates & integrator_effects::kFluorescence))
+    throw Error("prisme: error: --reradiated: the " + integrator +
+                " integrator renders fluorescent materials by their diagonal (no change of "
+                "wavelength), so nothing is reradiated (use --integrator path)");
 }
 
 // The partial render in `resumePath`, checked against this render: everything that decides
 // the samples must be the same, or the continuation would not be the render asked for.
 FilmSums loadResume(const std::string& resumePath, const SceneDescription& scene,
-                    const std::string& representation, uint64_t seed, SamplerKind sampler,
-                    const std::string& digest, int& sppTarget, bool sppGiven) {
+                    const std::string& representation, const std::string& integrator, uint64_t seed,
+                    SamplerKind sampler, const std::string& digest, int& sppTarget, bool sppGiven,
+                    bool reradiated) {
   ResumeHeader h;
   ExrImage image;
   FilmSums sums;
@@ -102,9 +110,23 @@ FilmSums loadResume(const std::string& resumePath, const SceneDescription& scene
   const std::string where = "prisme: error: --resume '" + resumePath + "': ";
   if (image.stringAttributes.count("prisme:part"))
     throw Error(where + "it is one part of a sharded render; combine the parts with prisme merge");
+  // The stored name may carry the wavelength range (full:5(300-830nm)); --repr takes the
+  // part before it, and the scene decides the range.
   if (h.representation != representation)
     throw Error(where + "it was rendered in " + h.representation + ", this render is in " +
-                representation + " (continue it with --repr " + h.representation + ")");
+                representation + " (continue it with --repr " +
+                h.representation.substr(0, h.representation.find('(')) + ")");
+  if (h.reradiated != reradiated)
+    throw Error(where + (h.reradiated ? "it holds a reradiated layer (continue it with "
+                                        "--reradiated)"
+                                      : "it holds no reradiated layer, so --reradiated cannot "
+                                        "continue it (resume without --reradiated)"));
+  // Samples of two integrators estimate different images (whitted has no indirect light):
+  // their sum would be neither.
+  if (!h.integrator.empty() && h.integrator != integrator)
+    throw Error(where + "it was rendered with the " + h.integrator +
+                " integrator, this render uses " + integrator + " (continue it with --integrator " +
+                h.integrator + ")");
   if (h.seed != std::to_string(seed))
     throw Error(where + "it was rendered with seed " + h.seed + ", this render uses seed " +
                 std::to_string(seed) + " (continue it with --seed " + h.seed + ")");
@@ -174,11 +196,7 @@ void run(Options o) {
   if (o.spectral && spec.kind != RepresentationSpec::Kind::Full)
     throw Error("prisme: error: --spectral needs a full:STEP representation; " + spec.name() +
                 " has no spectral channels (choose one with --repr full:5)");
-  if (o.reradiated) checkReradiatedLayer(scene, spec);
-  if (o.reradiated && !o.resume.empty())
-    throw Error(
-        "prisme: error: --reradiated cannot continue a render with --resume: the partial "
-        "render's file keeps the sums of the image, not of the reradiated layer");
+  if (o.reradiated) checkReradiatedLayer(scene, spec, plan.integrator);
   OutputOptions out;
   out.workingSpace = o.workingSpace == "acescg" ? WorkingSpace::AcesCg : WorkingSpace::Rec709;
   out.xyzChannels = o.xyz;
@@ -216,9 +234,10 @@ void run(Options o) {
   std::optional<FilmSums> resumed;
   if (!o.resume.empty()) {
     int target = o.spp.value_or(scene.render.spp);
-    resumed =
-        loadResume(o.resume, scene, spec.name(), o.seed.value_or(scene.render.seed),
-                   ro.sampler.value_or(scene.render.sampler), digest, target, o.spp.has_value());
+    resumed = loadResume(
+        o.resume, scene, withRepresentation(spec, [](const auto& r) { return r.name(); }),
+        plan.integrator, o.seed.value_or(scene.render.seed),
+        ro.sampler.value_or(scene.render.sampler), digest, target, o.spp.has_value(), o.reradiated);
     ro.spp = target;
     ro.resume = &*resumed;
   }
@@ -273,8 +292,14 @@ void run(Options o) {
                       "nothing written (render the shard again)");
   if (!r.complete()) {
     const int signo = interruptSignal().load();
-    const std::string resumeHint =
-        "prisme render " + o.scene + " --resume " + paths.exr + " -o " + paths.exr;
+    // The options that decide the samples, as given: the continuation must repeat them.
+    std::string resumeHint = "prisme render " + o.scene;
+    if (!o.representation.empty()) resumeHint += " --repr " + o.representation;
+    if (!o.integrator.empty()) resumeHint += " --integrator " + o.integrator;
+    if (o.seed) resumeHint += " --seed " + std::to_string(*o.seed);
+    if (!o.sampler.empty()) resumeHint += " --sampler " + o.sampler;
+    if (o.reradiated) resumeHint += " --reradiated";
+    resumeHint += " --resume " + paths.exr + " -o " + paths.exr;
     if (r.spp == (resumed ? resumed->sppDone : 0))
       throw ExitRequest(128 + signo,
                         "prisme: interrupted before a sample pass was complete; "

@@ -1,5 +1,8 @@
 #include "app/slurm_command.h"
 
+#include <unistd.h>
+
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -7,6 +10,8 @@
 #include "app/cli_support.h"
 #include "app/output_paths.h"
 #include "core/error.h"
+#include "integrators/render_plan.h"
+#include "integrators/render_shard.h"
 #include "scene/pbrt/pbrt_import.h"
 #include "scene/scene_loader.h"
 #include "spectral/representation_dispatch.h"
@@ -39,12 +44,24 @@ std::string absolute(const std::string& path) {
   return fs::absolute(path).lexically_normal();
 }
 
+// A job name from the output's stem: Slurm shows it in squeue, where only plain characters
+// read well.
+std::string jobName(const std::string& output) {
+  std::string name = fs::path(output).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  return name;
+}
+
+// The two job scripts are saved in the parts directory, so a failed task can be submitted
+// again as it was (sbatch --array=I PARTS/shards.sbatch).
 std::string script(const SlurmOptions& o) {
   const std::string n = std::to_string(o.shards);
-  const std::string name = fs::path(o.output).stem().string();
+  const std::string name = jobName(o.output);
   const std::string exe =
       shellQuoted(o.prisme.empty() ? fs::canonical("/proc/self/exe").string() : absolute(o.prisme));
   const std::string parts = absolute(o.partsDir.empty() ? o.output + ".parts" : o.partsDir);
+  const std::string output = absolute(o.output);
   std::string render = "render " + shellQuoted(absolute(o.scene)) +
                        " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --shard-by " + o.shardBy +
                        " -q";
@@ -62,39 +79,64 @@ std::string script(const SlurmOptions& o) {
     options += "#SBATCH --cpus-per-task=" + std::to_string(o.cpusPerTask) + "\n";
   if (!o.partition.empty()) options += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.timeLimit.empty()) options += "#SBATCH --time=" + o.timeLimit + "\n";
+  const std::string shardsFile = shellQuoted(parts + "/shards.sbatch");
+  const std::string mergeFile = shellQuoted(parts + "/merge.sbatch");
 
   std::ostringstream s;
   s << "#!/usr/bin/env bash\n"
     << "# A sharded prisme render on Slurm, written by `prisme slurm-script` (prisme "
     << PRISME_VERSION << ").\n"
-    << "# Run it with bash on a submit host (not with sbatch): it submits a job array of " << n
-    << "\n# tasks, each rendering one part (prisme render --shard I/" << n << " --shard-by "
-    << o.shardBy << "), and a merge\n"
-    << "# job that starts when every task has succeeded. A task that failed is rendered again\n"
-    << "# with `sbatch --array=I` of the same array script (or by hand), then the merge is\n"
-    << "# run: `prisme merge " << parts << "/part-*-of-" << n << ".exr -o " << absolute(o.output)
-    << "`.\n"
+    << "# Run it with bash on a submit host (not with sbatch): it saves two job scripts in\n"
+    << "# " << parts << "\n"
+    << "# and submits them: shards.sbatch, a job array of " << n
+    << " tasks, each rendering one part\n"
+    << "# (prisme render --shard I/" << n << " --shard-by " << o.shardBy
+    << "), and merge.sbatch, a merge job that starts when\n"
+    << "# every task has succeeded. A task that failed is rendered again with\n"
+    << "#   sbatch --array=I " << shardsFile << "\n"
+    << "# and the merge then run with `sbatch " << mergeFile << "` or by hand:\n"
+    << "#   prisme merge " << shellQuoted(parts) << "/part-*-of-" << n << ".exr -o "
+    << shellQuoted(output) << "\n"
     << "set -euo pipefail\n"
     << "mkdir -p " << shellQuoted(parts) << "\n"
-    << "shards=$(sbatch --parsable <<'PRISME_SHARDS'\n"
+    << "cat > " << shardsFile << " <<'PRISME_SHARDS'\n"
     << "#!/usr/bin/env bash\n"
     << "#SBATCH --job-name=prisme-" << name << "\n"
     << "#SBATCH --array=0-" << o.shards - 1 << "\n"
     << "#SBATCH --output=" << parts << "/shard-%a.log\n"
     << options << "exec " << exe << " " << render << "\n"
-    << "PRISME_SHARDS\n)\n"
-    << "shards=${shards%%;*}  # --parsable prints JOBID or JOBID;CLUSTER\n"
-    << "merge=$(sbatch --parsable --dependency=afterok:\"${shards}\" <<'PRISME_MERGE'\n"
+    << "PRISME_SHARDS\n"
+    << "cat > " << mergeFile << " <<'PRISME_MERGE'\n"
     << "#!/usr/bin/env bash\n"
     << "#SBATCH --job-name=prisme-" << name << "-merge\n"
     << "#SBATCH --output=" << parts << "/merge.log\n"
     << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n") << "exec " << exe
-    << " merge " << shellQuoted(parts) << "/part-*-of-" << n << ".exr -o "
-    << shellQuoted(absolute(o.output)) << "\n"
-    << "PRISME_MERGE\n)\n"
-    << "echo \"prisme: " << n << " shards: job ${shards}; merge: job ${merge%%;*} -> "
-    << absolute(o.output) << "\"\n";
+    << " merge " << shellQuoted(parts) << "/part-*-of-" << n << ".exr -o " << shellQuoted(output)
+    << "\n"
+    << "PRISME_MERGE\n"
+    << "shards=$(sbatch --parsable " << shardsFile << ")\n"
+    << "shards=${shards%%;*}  # --parsable prints JOBID or JOBID;CLUSTER\n"
+    << "merge=$(sbatch --parsable --dependency=afterok:\"${shards}\" " << mergeFile << ")\n"
+    << "echo \"prisme: " << n << " shards: job ${shards}; merge: job ${merge%%;*} -> \""
+    << shellQuoted(output) << "\n";
   return s.str();
+}
+
+// Text that goes on a #SBATCH line: sbatch splits those lines at white space and reads '%'
+// in file names as a pattern (%a, %j), and a line break would end the line.
+void checkSbatchText(const std::string& option, const std::string& value, bool path,
+                     const std::string& hint = "") {
+  for (char c : value) {
+    const bool bad = std::isspace(static_cast<unsigned char>(c)) ||
+                     std::iscntrl(static_cast<unsigned char>(c)) || c == '"' || c == '\'' ||
+                     c == '\\' || (path && c == '%');
+    if (bad)
+      throw Error("prisme: error: " + option + " '" + value + "': a #SBATCH line cannot hold " +
+                  (path ? "a path with spaces, quotes, backslashes or '%' (Slurm's file-name "
+                          "patterns)"
+                        : "spaces, quotes or backslashes") +
+                  hint);
+  }
 }
 
 void run(const SlurmOptions& o) {
@@ -103,17 +145,45 @@ void run(const SlurmOptions& o) {
       imageKind(o.output, "-o", {ImageKind::Exr}) != ImageKind::Exr)
     throw Error("prisme: error: -o '" + o.output + "': the merged image is an EXR");
   checkOutputFile(o.output, "-o", {o.scene});
+  checkSbatchText(o.partsDir.empty() ? "the parts directory (-o NAME.exr.parts)" : "--parts-dir",
+                  absolute(o.partsDir.empty() ? o.output + ".parts" : o.partsDir), true,
+                  "; choose a --parts-dir without them");
+  checkSbatchText("--partition", o.partition, false);
+  checkSbatchText("--time", o.timeLimit, false);
   // Each task renders the scene file itself (a .pbrt is converted on the task); it is read
   // here for its sample count and so that an error shows before anything is submitted.
   std::vector<std::string> imported;
   SceneDescription scene =
       pbrt::isPbrtPath(o.scene) ? pbrt::loadScene(o.scene, imported) : loadScene(o.scene);
-  if (!o.representation.empty()) RepresentationSpec::parse(o.representation);
+  // The representation and integrator the tasks will use, as prisme render decides them.
+  const RenderPlan plan = planRender(scene, {o.integrator, o.representation});
+  if (o.spectral &&
+      RepresentationSpec::parse(plan.representation).kind != RepresentationSpec::Kind::Full)
+    throw Error("prisme: error: --spectral needs a full:STEP representation; " +
+                plan.representation + " has no spectral channels (choose one with --repr full:5)");
   const int spp = o.spp.value_or(scene.render.spp);
   if (o.shardBy == "samples" && spp < o.shards)
     throw Error("prisme: error: --shards " + std::to_string(o.shards) + " --shard-by samples: " +
                 std::to_string(spp) + " samples per pixel cannot be cut into " +
                 std::to_string(o.shards) + " non-empty ranges");
+  const int tiles = RenderShard::tileCount(scene.camera.width, scene.camera.height);
+  if (o.shardBy == "tiles" && tiles < o.shards)
+    throw Error("prisme: error: --shards " + std::to_string(o.shards) + ": the " +
+                std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
+                " image has " + std::to_string(tiles) + " tiles of " + std::to_string(kRenderTile) +
+                "x" + std::to_string(kRenderTile) + ", so " + std::to_string(o.shards - tiles) +
+                " tasks would have nothing to render (use at most " + std::to_string(tiles) +
+                " shards, or --shard-by samples)");
+  if (!o.prisme.empty() && access(o.prisme.c_str(), X_OK) != 0)
+    std::cerr << "prisme: warning: --prisme '" << o.prisme
+              << "' is not an executable file on this host; the nodes must have it\n";
+  // Slurm's default MaxArraySize (slurm.conf) is 1001: larger arrays are refused by sbatch
+  // unless the cluster raised it.
+  if (o.shards > 1001)
+    std::cerr << "prisme: warning: --shards " << o.shards
+              << " exceeds Slurm's default MaxArraySize of 1001; sbatch will refuse the "
+                 "array unless the cluster raised it (scontrol show config | grep "
+                 "MaxArraySize)\n";
   std::cout << script(o);
 }
 

@@ -1,12 +1,15 @@
 #include "app/spectrum_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "core/error.h"
+#include "core/format.h"
 #include "spectral/cie.h"
 #include "spectral/colorimetry.h"
 #include "spectral/representation_dispatch.h"
@@ -49,9 +52,11 @@ CurvePtr resolve(const std::string& nameOrPath, const std::string& column = {}) 
   return curveFromTable(table, column, nameOrPath);
 }
 
+// Built-in spectra and files alike say what they are in a '# kind: illuminant' header.
 bool isEmitter(const std::string& nameOrPath) {
-  if (!hasNamedSpectrum(nameOrPath)) return false;
-  const auto& header = embeddedTable(nameOrPath).header;
+  const std::map<std::string, std::string> header = hasNamedSpectrum(nameOrPath)
+                                                        ? embeddedTable(nameOrPath).header
+                                                        : loadSpectrumTable(nameOrPath).header;
   auto it = header.find("kind");
   return it != header.end() && it->second == "illuminant";
 }
@@ -82,6 +87,21 @@ void printReradiation(const ReradiationMatrix& m) {
               << "   " << std::setw(13) << m.quantumYield(i) << "\n";
     std::cout.unsetf(std::ios::fixed);
   }
+  // The check a scene applies to the matrix (scene/material_value.cpp), so that a file
+  // checked here is one a scene accepts.
+  if (std::optional<size_t> worst = m.mostEnergeticColumn()) {
+    const double e = m.columnEnergy(*worst);
+    const std::string at = std::to_string(static_cast<int>(m.excitation()[*worst])) + " nm";
+    if (!std::isfinite(e) || e > kReradiationEnergyLimit)
+      throw Error("prisme: error: reradiation matrix " + m.name() + " returns " + formatNumber(e) +
+                  " times the energy it receives at " + at +
+                  " excitation: a passive surface returns at most 1 (2% over is tolerated "
+                  "as measurement noise), so a scene refuses it");
+    if (e > 1.0)
+      std::cout << "note: at " << at << " excitation it returns " << formatNumber(e)
+                << " times the energy it receives (above 1 by measurement noise; up to "
+                << kReradiationEnergyLimit << " is tolerated)\n";
+  }
 }
 
 void run(const SpectrumOptions& o) {
@@ -90,6 +110,11 @@ void run(const SpectrumOptions& o) {
   CurvePtr curve = resolve(o.name, o.column);
   CurvePtr light = resolve(o.illuminant);
   bool emitter = isEmitter(o.name);
+  // A file without a kind header is read as a reflectance; a lamp's file read so says so.
+  if (!emitter && curve->maxValue() > 1.0)
+    std::cerr << "prisme: warning: '" << o.name << "' reaches " << formatNumber(curve->maxValue())
+              << ", above the 1 a reflectance can reach; if it is a light, say so in its file "
+                 "with a '# kind: illuminant' line\n";
   RepresentationSpec spec = RepresentationSpec::parse(o.representation);
   // Through the representation: project the colour signal (reflectance x illuminant, or
   // the emitter itself), then back to XYZ, normalised so the illuminant has Y = 1.
@@ -117,6 +142,13 @@ void run(const SpectrumOptions& o) {
       return sum / white.y;
     }
   });
+  // Normalised by the light's luminance, which a representation's samples may all miss (a
+  // UV lamp seen through meyer's four wavelengths): a quotient of zeros would print NaN.
+  if (!std::isfinite(xyz.x) || !std::isfinite(xyz.y) || !std::isfinite(xyz.z))
+    throw Error("prisme: error: " + (emitter ? o.name : o.illuminant) +
+                " has no luminance through " + spec.name() +
+                " (no light at the wavelengths it samples, or none at all), so there is no "
+                "white to normalise by");
   color::Xyy xyy = color::xyzToXyy(xyz);
   Vec3d whiteXyz = emitter ? xyz / xyz.y : spectrumToXyz(*light) / spectrumToXyz(*light).y;
   Vec3d lab = color::xyzToLab(xyz, whiteXyz);

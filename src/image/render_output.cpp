@@ -109,7 +109,12 @@ ExrImage makeExr(const RenderResult& r, const SceneDescription& scene, const Out
   a["prisme:seed"] = std::to_string(r.seed);
   a["prisme:sampler"] = std::string(samplerName(r.sampler));
   a["prisme:renderSeconds"] = std::to_string(r.seconds);
-  a["prisme:scene"] = scene.file;
+  // By absolute path: tools that read the scene back (prisme diff's white point) run from
+  // other directories.
+  std::error_code ec;
+  a["prisme:scene"] = std::filesystem::is_regular_file(scene.file, ec)
+                          ? std::filesystem::absolute(scene.file, ec).lexically_normal().string()
+                          : scene.file;
   a["prisme:workingSpace"] = workingSpaceName(o.workingSpace);
   a["prisme:nonFiniteSamples"] = std::to_string(r.stats.nonFiniteSamples);
   a["prisme:droppedEffects"] = r.droppedEffects.empty() ? "none" : r.droppedEffects;

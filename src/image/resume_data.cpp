@@ -75,6 +75,12 @@ void addResumeData(ExrImage& image, const FilmSums& sums, int sppTarget,
     for (size_t i = 0; i < n; ++i) plane[i] = sums.spectral[i * sums.spectralChannels + c];
     addDoubles(image, spectralName(c), plane);
   }
+  if (!sums.reradiated.empty())
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> plane(n);
+      for (size_t i = 0; i < n; ++i) plane[i] = sums.reradiated[i][c];
+      addDoubles(image, std::string("reradiated.") + "XYZ"[c], plane);
+    }
   image.uintChannelNames.push_back(std::string(kPrefix) + "kept");
   image.uintChannels.push_back(sums.kept);
   auto& a = image.stringAttributes;
@@ -84,6 +90,7 @@ void addResumeData(ExrImage& image, const FilmSums& sums, int sppTarget,
   a["prisme:sppTarget"] = std::to_string(sppTarget);
   a["prisme:sceneDigest"] = sceneDigest;
   a["prisme:resumeSpectralChannels"] = std::to_string(sums.spectralChannels);
+  a["prisme:resumeReradiated"] = sums.reradiated.empty() ? "no" : "yes";
   a["prisme:nonFiniteSamples"] = std::to_string(sums.nonFiniteSamples);
 }
 
@@ -99,6 +106,7 @@ FilmSums readResumeData(const ExrImage& image, const std::string& path, ResumeHe
   header.representation = get("prisme:representation");
   header.seed = get("prisme:seed");
   header.sampler = get("prisme:sampler");
+  header.integrator = get("prisme:integrator");
   header.sceneDigest = get("prisme:sceneDigest");
   header.sppDone = intAttribute(image, "prisme:spp", path);
   header.sppTarget = intAttribute(image, "prisme:sppTarget", path);
@@ -120,6 +128,14 @@ FilmSums readResumeData(const ExrImage& image, const std::string& path, ResumeHe
     std::vector<double> plane = readDoubles(image, spectralName(c), path);
     for (size_t i = 0; i < plane.size(); ++i)
       sums.spectral[i * sums.spectralChannels + c] = plane[i];
+  }
+  header.reradiated = get("prisme:resumeReradiated") == "yes";
+  if (header.reradiated) {
+    sums.reradiated.assign(sums.xyz.size(), Vec3d(0.0));
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> plane = readDoubles(image, std::string("reradiated.") + "XYZ"[c], path);
+      for (size_t i = 0; i < plane.size(); ++i) sums.reradiated[i][c] = plane[i];
+    }
   }
   sums.kept = channel(image, "kept", path);
   return sums;

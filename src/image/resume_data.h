@@ -15,6 +15,8 @@ struct ResumeHeader {
   std::string representation;
   std::string seed;
   std::string sampler;  // empty in files of earlier versions
+  std::string integrator;
+  bool reradiated = false;  // the sums of the reradiated layer are stored too
   std::string sceneDigest;
   int sppDone = 0;
   int sppTarget = 0;

@@ -378,11 +378,13 @@ void fluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Valu
   // Measured matrices carry noise, so 2% over is tolerated and reported, more is refused.
   m.reradiation = matrix;
   const ReradiationMatrix& mat = *matrix;
-  for (size_t i = 0; i < mat.excitation().size(); ++i)
-    if (mat.columnEnergy(i) > 1.02)
-      throw v.error("reradiation matrix '" + name + "' returns " +
-                    formatNumber(mat.columnEnergy(i)) + " times the energy it receives at " +
-                    formatNumber(mat.excitation()[i]) + " nm excitation (at most 1)");
+  if (std::optional<size_t> i = mat.mostEnergeticColumn();
+      i && mat.columnEnergy(*i) > kReradiationEnergyLimit)
+    throw v.error("reradiation matrix '" + name + "' returns " +
+                  formatNumber(mat.columnEnergy(*i)) + " times the energy it receives at " +
+                  formatNumber(mat.excitation()[*i]) +
+                  " nm excitation (a passive surface returns at most 1; 2% over is "
+                  "tolerated as measurement noise)");
   std::vector<double> nm, diagonal;
   for (double o : mat.emission()) {
     nm.push_back(o);

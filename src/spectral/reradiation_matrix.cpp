@@ -256,6 +256,13 @@ double ReradiationMatrix::columnEnergy(size_t column) const {
   return (onGrid ? diag : 0.0) + rerad * emissionStep_ / excitationStep_;
 }
 
+std::optional<size_t> ReradiationMatrix::mostEnergeticColumn() const {
+  std::optional<size_t> best;
+  for (size_t i = 0; i < excitation_.size(); ++i)
+    if (!best || columnEnergy(i) > columnEnergy(*best)) best = i;
+  return best;
+}
+
 double ReradiationMatrix::quantumYield(size_t column) const {
   const double li = excitation_[column];
   double photons = 0.0;

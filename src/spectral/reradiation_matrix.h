@@ -13,6 +13,7 @@
 //
 // Measurements carry noise. Cleaning is explicit and counted: negative entries are
 // clamped to 0, anti-Stokes entries (λo < λi) are zeroed.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,10 @@ struct ReradiationCleaning {
   int antiStokesZeroed = 0;  // non-zero entries with λo < λi set to 0
   double antiStokesSum = 0.0;
 };
+
+// The most energy out per energy in that a scene's matrix may have: a passive surface
+// returns at most 1; the 2% over it is measurement noise, tolerated.
+inline constexpr double kReradiationEnergyLimit = 1.02;
 
 class ReradiationMatrix final : public BispectralFunction {
  public:
@@ -46,6 +51,8 @@ class ReradiationMatrix final : public BispectralFunction {
   // absorbed light (reradiated photons per absorbed photon).
   double columnEnergy(size_t column) const;
   double quantumYield(size_t column) const;
+  // The excitation column with the largest columnEnergy (none for an empty grid).
+  std::optional<size_t> mostEnergeticColumn() const;
   // True when some excitation below `nm` is reradiated.
   bool excitedBelow(double nm) const override;
 

@@ -113,8 +113,22 @@ TEST_F(CompareCli, ExrReferenceAndDiff) {
                       path("a"))
                 .exitCode,
             0);
-  CommandResult r = runPrisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny +
-                              " --reference-exr " + path("a/reference.exr") + " -o " + path("b"));
+  // A reference from a file is not rendered: --reference-spp would be ignored, so it is refused.
+  const std::string fromFile = " --width 32 --spp 4 -q --reference-exr " + path("a/reference.exr");
+  CommandResult ignored =
+      runPrisme("compare " + kScenes + "tcs_d65.json --repr rgb" + kTiny + " --reference-exr " +
+                path("a/reference.exr") + " -o " + path("c"));
+  EXPECT_NE(ignored.exitCode, 0);
+  EXPECT_NE(ignored.output.find("--reference-spp excludes --reference-exr"), std::string::npos)
+      << ignored.output;
+  // Another scene's image measures nothing.
+  CommandResult other =
+      runPrisme("compare " + kScenes + "tcs_a.json --repr rgb" + fromFile + " -o " + path("c"));
+  EXPECT_NE(other.exitCode, 0);
+  EXPECT_NE(other.output.find("it was rendered from"), std::string::npos) << other.output;
+  EXPECT_FALSE(fs::exists(path("c/compare.json")));
+  CommandResult r =
+      runPrisme("compare " + kScenes + "tcs_d65.json --repr rgb" + fromFile + " -o " + path("b"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   auto a = prisme::json::Document::load(path("a/compare.json"));
   auto b = prisme::json::Document::load(path("b/compare.json"));
@@ -234,6 +248,14 @@ TEST_F(CompareCli, ARepresentationListedTwiceFailsBeforeRendering) {
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--repr lists hero:4 twice ('hero' and 'hero:4')"), std::string::npos)
       << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+TEST_F(CompareCli, ASamplerListedTwiceFailsBeforeRendering) {
+  CommandResult r = runPrisme("compare " + kScenes +
+                              "tcs_a.json --repr rgb --sampler sobol,sobol -o " + path("x"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--sampler lists sobol twice"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 

@@ -138,6 +138,28 @@ TEST(ErrorSplit, ZeroBiasUnderLargeNoiseIsNotReportedAsBias) {
   }
 }
 
+// Halves that differ by +-d around the reference: the mean is exact, so the estimate of
+// bias^2 is minus the noise, far below 0. The bound on the bias must still be a bound
+// (3 standard errors above 0), never the 0 a negative estimate clamps to.
+TEST(ErrorSplit, ABiasEstimateFarBelowZeroStillGivesAPositiveUpperBound) {
+  const Vec3d white = labWhite(1.0);
+  Synthetic s = make(0.0, 0.0, white, 3);
+  SplitReference ref = makeSplitReference(s.reference, white);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 0.05);
+  HalfPair h{XyzImage(kW, kH), XyzImage(kW, kH), 4.0, 4.0};
+  for (size_t i = 0; i < s.reference.size(); ++i) {
+    Vec3d d(n(rng), n(rng), n(rng));
+    h.a.pixels[i] = s.reference.pixels[i] * (Vec3d(1.0) + d);
+    h.b.pixels[i] = s.reference.pixels[i] * (Vec3d(1.0) - d);
+  }
+  ErrorSplit e = splitError(h, ref);
+  ASSERT_LT(e.biasSquared, -3.0 * e.biasSquaredStdErr);
+  EXPECT_FALSE(e.biasResolved);
+  EXPECT_NEAR(e.biasRmsUpper, std::sqrt(3.0 * e.biasSquaredStdErr), 1e-12);
+  EXPECT_GT(e.biasRmsUpper, 0.0);
+}
+
 // A known bias under large noise: the estimate of bias^2 is unbiased and its standard
 // error is the spread it really has over independent repetitions.
 TEST(ErrorSplit, KnownBiasIsRecoveredWithinItsStandardError) {

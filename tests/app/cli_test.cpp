@@ -23,6 +23,7 @@ namespace {
 
 using prisme::testing::CommandResult;
 using prisme::testing::runPrisme;
+using prisme::testing::runShell;
 
 // How many Fichet spectral channels an EXR has, and the shortest wavelength among them.
 std::pair<int, double> spectralChannels(const prisme::ExrImage& img) {
@@ -431,6 +432,75 @@ TEST_F(Cli, SpectrumOfAFileWithSeveralColumnsAsksForOneAndReadsTheOneNamed) {
   EXPECT_NE(ramp.output, flat.output);
 }
 
+// A lamp's file says what it is, as the built-in lamps do: the same bytes give the same
+// colour whether they are d65 or a file.
+TEST_F(Cli, SpectrumReadsTheKindHeaderOfAFileAsOfABuiltInSpectrum) {
+  std::ifstream in(std::string(PRISME_SOURCE_DIR) + "/spectra/d65.spd");
+  std::string d65((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string lamp = write("lamp.spd", d65);
+  CommandResult a = runPrisme("spectrum d65"), b = runPrisme("spectrum " + lamp);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  const auto xyz = [](const std::string& text) {
+    std::smatch m;
+    return std::regex_search(text, m, std::regex(R"(XYZ\s+.*)")) ? m.str() : std::string("none");
+  };
+  EXPECT_EQ(xyz(a.output), xyz(b.output));
+  EXPECT_NE(b.output.find("(emitter)"), std::string::npos) << b.output;
+  // Without the header it is read as a reflectance, and one above 1 is named as such.
+  std::string headless = d65;
+  headless.erase(headless.find("# kind: illuminant\n"), std::string("# kind: illuminant\n").size());
+  CommandResult c = runPrisme("spectrum " + write("headless.spd", headless));
+  EXPECT_NE(c.output.find("above the 1 a reflectance can reach"), std::string::npos) << c.output;
+}
+
+// A light with nothing at the representation's wavelengths has no white to divide by.
+TEST_F(Cli, SpectrumOfALightInvisibleToTheRepresentationIsAnErrorNotNaN) {
+  CommandResult r = runPrisme("spectrum blacklight_365 -r meyer");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("blacklight_365 has no luminance through meyer"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("XYZ"), std::string::npos) << r.output;  // no figures of NaN
+}
+
+// prisme spectrum applies a scene's energy check to a BFC file, so a file it prints without
+// an error is one a scene accepts.
+TEST_F(Cli, SpectrumRefusesABfcMatrixThatCreatesEnergyAsASceneWould) {
+  std::ifstream in(std::string(PRISME_SOURCE_DIR) + "/spectra/bispectral/CIBA12.BFC");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CommandResult ok = runPrisme("spectrum " + write("ok.BFC", text));
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  // Every value of the 550 nm emission row times 40: far more out than in.
+  std::istringstream lines(text);
+  std::string line, scaled;
+  while (std::getline(lines, line)) {
+    if (line.rfind("550", 0) == 0) {
+      std::istringstream fields(line);
+      std::string field;
+      fields >> field;
+      std::string row = field;
+      while (fields >> field) {
+        row += ' ';
+        row += std::to_string(std::stod(field) * 40.0);
+      }
+      line = row + "\r";
+    }
+    scaled += line + "\n";
+  }
+  std::string bad = write("bad.BFC", scaled);
+  CommandResult r = runPrisme("spectrum " + bad);
+  EXPECT_NE(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("times the energy it receives"), std::string::npos) << r.output;
+  std::string scene = kTinyScene;
+  scene.replace(scene.find(R"({"type": "lambert", "kd": 0.5})"),
+                std::string(R"({"type": "lambert", "kd": 0.5})").size(),
+                R"({"type": "fluorescent", "matrix": "bad.BFC"})");
+  CommandResult render =
+      runPrisme("render " + write("bad.json", scene) + " -q -o " + (dir_ / "bad.exr").string());
+  EXPECT_NE(render.exitCode, 0);
+  EXPECT_NE(render.output.find("times the energy it receives"), std::string::npos) << render.output;
+}
+
 // A texture is an input like the scene file: a render named after it is refused before
 // anything is written, and the texture is untouched.
 TEST_F(Cli, AnOutputNamedAfterATextureTheSceneReadsIsRefused) {
@@ -473,6 +543,44 @@ TEST_F(Cli, SlurmScriptReadsAPbrtSceneForItsSampleCount) {
   EXPECT_NE(refused.exitCode, 0);
   EXPECT_NE(refused.output.find("6 samples per pixel cannot be cut into 8"), std::string::npos)
       << refused.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The script is bash run on a submit host: no part of a path may run as code there, and
+// what the tasks would refuse is refused before anything is submitted.
+TEST_F(Cli, SlurmScriptQuotesEveryPathAndRefusesWhatTheTasksWouldRefuse) {
+  std::string wide = kTinyScene;  // two 16x16 tiles, so two tile shards
+  wide.replace(wide.find("[16, 12]"), 8, "[32, 16]");
+  std::string scene = write("wide.json", wide);
+  const std::string hostile = (dir_ / "x$(touch INJECTED).exr").string();
+  CommandResult ok =
+      runPrisme("slurm-script " + scene + " --shards 2 --parts-dir " + (dir_ / "parts").string() +
+                " -o '" + hostile + "' > " + (dir_ / "submit.sh").string());
+  ASSERT_EQ(ok.exitCode, 0) << ok.output;
+  // sbatch stands in for Slurm: it runs each job script at once, as task 0 of 1.
+  fs::create_directories(dir_ / "bin");
+  write("bin/sbatch",
+        "#!/usr/bin/env bash\nfor a; do f=$a; done\n"
+        "SLURM_ARRAY_TASK_ID=0 bash \"$f\" >/dev/null 2>&1 || true\necho 7\n");
+  fs::permissions(dir_ / "bin/sbatch", fs::perms::owner_all);
+  CommandResult run = runShell("cd " + dir_.string() + " && PATH=" + (dir_ / "bin").string() +
+                               ":$PATH bash submit.sh");
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find(hostile), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir_ / "INJECTED")) << run.output;
+  EXPECT_TRUE(fs::exists(dir_ / "parts" / "shards.sbatch"));
+  EXPECT_TRUE(fs::exists(dir_ / "parts" / "merge.sbatch"));
+
+  const std::string out = (dir_ / "merged.exr").string();
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--spectral -r rgb", "--spectral needs a full:STEP representation"},
+           {"--shards 3", "image has 2 tiles of 16x16, so 1 tasks would have nothing to render"},
+           {"--parts-dir '" + (dir_ / "two words").string() + "'", "a #SBATCH line cannot hold"},
+           {"--partition 'a b'", "--partition 'a b': a #SBATCH line cannot hold"}}) {
+    CommandResult r = runPrisme("slurm-script " + scene + " " + args + " -o " + out);
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
+  }
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -33,6 +33,17 @@ const char* kSlowScene = R"({
   "lights": [{"type": "environment", "radiance": "d65"}]
 })";
 
+// Fluorescent under a UV lamp: full:STEP spans 300-830 nm, and a reradiated layer is kept.
+const char* kSlowFluorescentScene = R"({
+  "camera": {"position": [0, 0, -3], "look_at": [0, 0, 0], "fov": 40, "resolution": [32, 16]},
+  "render": {"spp": 1000000, "representation": "full:10", "seed": 3, "max_depth": 2},
+  "materials": {"brightener": {"type": "fluorescent", "matrix": "ciba12"}},
+  "shapes": [{"type": "quad", "material": "brightener",
+              "vertices": [[-2, -2, 0], [-2, 2, 0], [2, 2, 0], [2, -2, 0]]}],
+  "lights": [{"type": "directional", "direction": [0, 0, 1],
+              "irradiance": {"name": "blacklight_365", "scale": 300}}]
+})";
+
 struct Child {
   pid_t pid = -1;
   FILE* err = nullptr;  // the child's stderr
@@ -57,10 +68,19 @@ Child start(const std::vector<std::string>& args) {
 }
 
 // Reads the child's stderr until a line containing `text`; false at end of file.
+// The progress bar rewrites one line with \r, so a line can outgrow the buffer: the text is
+// looked for across the pieces fgets returns.
 bool waitForLine(Child& c, const std::string& text) {
-  char line[4096];
-  while (std::fgets(line, sizeof line, c.err))
-    if (std::string(line).find(text) != std::string::npos) return true;
+  char piece[4096];
+  std::string line;
+  while (std::fgets(piece, sizeof piece, c.err)) {
+    line += piece;
+    if (line.find(text) != std::string::npos) return true;
+    if (line.back() == '\n')
+      line.clear();
+    else if (line.size() > 2 * text.size())
+      line.erase(0, line.size() - text.size());
+  }
   return false;
 }
 
@@ -202,6 +222,59 @@ TEST_F(RenderInterrupt, ResumeWithAnotherSeedRepresentationOrSamplerIsRefused) {
                           "sampler (continue it with --sampler sobol)"));
   EXPECT_EQ(finish(sampler), 1);
   EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+}
+
+// Whitted's samples estimate another image than path's: added to them, they would be neither.
+TEST_F(RenderInterrupt, ResumeWithAnotherIntegratorIsRefusedAndTheHintRepeatsTheOptionsGiven) {
+  Child c = start({"render", path("slow.json"), "-o", path("out.exr"), "--no-png", "--integrator",
+                   "whitted", "--seed", "3"});
+  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(c.pid, SIGINT);
+  EXPECT_TRUE(waitForLine(c, "--integrator whitted --seed 3 --resume " + path("out.exr")));
+  ASSERT_EQ(finish(c), 130);
+  Child resume =
+      start({"render", path("slow.json"), "--resume", path("out.exr"), "-o", path("x.exr"), "-q"});
+  // The plan picks the cheapest integrator for this scene (local); the part was whitted.
+  EXPECT_TRUE(waitForLine(resume,
+                          "rendered with the whitted integrator, this render uses local (continue "
+                          "it with --integrator whitted)"));
+  EXPECT_EQ(finish(resume), 1);
+  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+}
+
+// The representation's stored name carries the UV range (full:10(300-830nm)); the layer of
+// reradiated light is resumed with the image, bit for bit.
+TEST_F(RenderInterrupt, AFluorescentRenderUnderUvResumesWithItsReradiatedLayerBitIdentically) {
+  std::ofstream(dir_ / "uv.json") << kSlowFluorescentScene;
+  Child c = start({"render", path("uv.json"), "-o", path("out.exr"), "--no-png", "--reradiated"});
+  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(c.pid, SIGINT);
+  ASSERT_EQ(finish(c), 130);
+  const prisme::ExrImage partial = prisme::readExr(path("out.exr"));
+  ASSERT_NE(partial.stringAttributes.at("prisme:representation").find("(300-"), std::string::npos);
+  const int done = std::stoi(partial.stringAttributes.at("prisme:spp"));
+  const std::string target = std::to_string(done + 2);
+
+  Child without = start({"render", path("uv.json"), "--resume", path("out.exr"), "--spp", target,
+                         "-o", path("x.exr"), "-q"});
+  EXPECT_TRUE(waitForLine(without, "it holds a reradiated layer (continue it with --reradiated)"));
+  EXPECT_EQ(finish(without), 1);
+  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+
+  Child resume = start({"render", path("uv.json"), "--resume", path("out.exr"), "--spp", target,
+                        "--reradiated", "-o", path("resumed.exr"), "--no-png", "-q"});
+  ASSERT_EQ(finish(resume), 0);
+  Child whole = start({"render", path("uv.json"), "--spp", target, "--reradiated", "-o",
+                       path("whole.exr"), "--no-png", "-q"});
+  ASSERT_EQ(finish(whole), 0);
+  const prisme::ExrImage a = prisme::readExr(path("resumed.exr"));
+  const prisme::ExrImage b = prisme::readExr(path("whole.exr"));
+  ASSERT_EQ(a.channelNames, b.channelNames);
+  EXPECT_NE(std::find(a.channelNames.begin(), a.channelNames.end(), "reradiated.R"),
+            a.channelNames.end());
+  EXPECT_EQ(a.channels, b.channels) << "resumed render differs from the uninterrupted one";
 }
 
 TEST_F(RenderInterrupt, CheckpointLeavesAResumableExrWhenTheProcessIsKilled) {

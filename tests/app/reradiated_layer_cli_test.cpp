@@ -68,6 +68,16 @@ TEST_F(ReradiatedLayerCli, IsRefusedBeforeRenderingWhereItWouldBeZero) {
       prisme::testing::runPrisme("render " + lambert + " -q --reradiated -o " + exr);
   EXPECT_NE(code2, 0);
   EXPECT_NE(out2.find("no fluorescent material"), std::string::npos) << out2;
+  // The local and Whitted integrators render a fluorescent material by its diagonal.
+  for (const char* integrator : {"local", "whitted"}) {
+    auto [code3, out3] = prisme::testing::runPrisme("render " + scene + " -q --integrator " +
+                                                    integrator + " --reradiated -o " + exr);
+    EXPECT_NE(code3, 0) << integrator;
+    EXPECT_NE(out3.find("the " + std::string(integrator) +
+                        " integrator renders fluorescent materials by their diagonal"),
+              std::string::npos)
+        << out3;
+  }
   EXPECT_FALSE(fs::exists(exr));
   EXPECT_FALSE(fs::exists(dir_ / "paper.png"));
 }

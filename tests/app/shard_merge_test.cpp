@@ -194,6 +194,18 @@ TEST_F(ShardMerge, AMissingPartIsNamedAndNothingIsWritten) {
   EXPECT_NE(r.output.find("samples 3-6"), std::string::npos) << r.output;
 }
 
+// As for render: a non-finite exposure would make a black PNG, a huge one a white one.
+TEST_F(ShardMerge, AnExposureThatIsNotAFiniteNumberOfStopsInRangeIsRefused) {
+  renderParts(2, "tiles");
+  for (const char* exposure : {"nan", "inf", "1000"}) {
+    CommandResult r = merge(" " + path("part-0.exr") + " " + path("part-1.exr"), "merged.exr",
+                            std::string("--exposure ") + exposure);
+    EXPECT_NE(r.exitCode, 0) << exposure;
+    EXPECT_NE(r.output.find("--exposure"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("merged.exr"))) << exposure;
+  }
+}
+
 TEST_F(ShardMerge, APartialMergeSaysSoInItsHeaderAndLeavesMissingTilesBlack) {
   renderParts(2, "tiles");
   CommandResult r = merge(" " + path("part-0.exr"), "merged.exr", "--partial");
