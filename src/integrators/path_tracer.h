@@ -203,10 +203,16 @@ class PathTracer {
       // Radiance is scaled by 1/η² through glass and back by η² on leaving: roulette
       // decides on the throughput without that factor (pbrt-v4's etaScale).
       etaScale *= sqr(bs->eta);
-      if (roulette) {
-        float q = std::max(0.05f, 1.0f - beta.maxValue() * prefix * etaScale);
+      // Only a path whose throughput bound fell below 1 may end, with probability 1 - bound
+      // (pbrt-v4's rule): the survivors' weight then never exceeds 1. A floor on the
+      // termination probability would end bright paths too and let each survivor's weight
+      // grow by 1/(1 - q) per bounce; above albedo sqrt(1 - q) the variance is infinite
+      // (fireflies and far too dark images in a white furnace).
+      const float bound = beta.maxValue() * prefix * etaScale;
+      if (roulette && bound < 1.0f) {
+        const float q = 1.0f - bound;
         if (uRoulette < q) break;
-        beta /= (1.0f - q);
+        beta /= bound;
       }
       ray = next;
       ++stats.extensionRays;

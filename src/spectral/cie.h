@@ -30,7 +30,8 @@ struct Observer {
 const Observer& cie1931();
 const Observer& cie1964();
 
-// ∫ S cmf dλ / ∫ ȳ dλ by the trapezoid rule on a `step` nm grid over 360-830 nm.
+// ∫ S cmf dλ / ∫ ȳ dλ by the trapezoid rule on a `step` nm grid over 360-830 nm, refined by
+// the knots of a tabulated S (so that narrow emission lines keep their area).
 Vec3d spectrumToXyz(const SpectralCurve& s, const Observer& obs = cie1931(), double step = 1.0);
 
 // Colourimetric XYZ of a reflectance under an illuminant, normalised so that the perfect

@@ -11,6 +11,9 @@
 // in a uniform environment against the albedo integrated numerically from its BRDF.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "geometry/shapes.h"
 #include "integrator_test_scenes.h"
 #include "integrators/render.h"
@@ -128,6 +131,34 @@ TEST_P(TransportFurnace, NearlyWhiteLambertEnclosureConvergesToLeOverOneMinusAlb
     s.render.maxDepth = 1024;
     s.render.rouletteDepth = 3;
     expectRadiance(s, repr, le / (1.0 - kd), "kd 0.9, roulette");
+  }
+}
+
+// Albedo 0.99: a path carries Le for about a hundred bounces. Roulette may end a path only
+// once its throughput has fallen below 1, so a survivor's weight stays at most 1 and every
+// pixel is a mean of bounded, light-tailed path lengths. (A floor of 5% on the termination
+// probability reweighted survivors by 1/0.95 per bounce: above albedo 0.975 the variance
+// was infinite, and this image came out about 25% dark with pixels at 6x the mean.)
+TEST_P(TransportFurnace, AlmostWhiteLambertEnclosureHasNoFirefliesUnderRoulette) {
+  const double le = 0.01, kd = 0.99;
+  for (const char* repr : {"rgb", "full:5"}) {
+    SceneDescription s = enclosure(GetParam(), lambert(kd), le);
+    s.render.spp = 32;
+    s.render.maxDepth = 1024;
+    s.render.rouletteDepth = 3;
+    const double expected = le / (1.0 - kd) * (1.0 - std::pow(kd, 1025));
+    RenderOptions o;
+    o.representation = repr;
+    RenderResult r = render(s, o);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << repr;
+    testing::MeanAndError m = testing::imageMeanY(r.film);
+    EXPECT_NEAR(m.mean, expected, 5.0 * m.stderror + 2e-3 * expected) << repr;
+    // A pixel is the mean of 32 path lengths of relative spread about 1: 0.18 relative,
+    // so over 256 pixels none should be 2.5x the mean (over 8 standard deviations).
+    double brightest = 0.0;
+    for (int y = 0; y < r.film.height(); ++y)
+      for (int x = 0; x < r.film.width(); ++x) brightest = std::max(brightest, r.film.xyz(x, y).y);
+    EXPECT_LT(brightest, 2.5 * expected) << repr;
   }
 }
 
