@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/format.h"
 #include "core/input_files.h"
 #include "geometry/obj_loader.h"
 #include "geometry/obj_syntax.h"
@@ -71,8 +72,14 @@ class MtlChecker {
       // "d -halo factor" (MTL specification) is a dissolve that depends on the angle.
       const size_t first = kw == "d" && tok.size() > 1 && tok[1].text == "-halo" ? 2 : 1;
       numbers(tok, first, false, kw, scalarName);
+      if (kw == "Ns") inRange(tok, first, kw, scalarName, 0.0, HUGE_VALF);
+      if (kw == "d" || kw == "Tr") inRange(tok, first, kw, scalarName, 0.0, 1.0);
     } else if (kw == "illum") {
-      integer(tok, 1, "illum (illumination model)");
+      // The MTL specification's illumination models are 0 to 10.
+      const long model = integer(tok, 1, "illum (illumination model)");
+      if (model < 0 || model > 10)
+        fail(tok[1].column, "illum (illumination model) " + std::to_string(model) +
+                                " is not one of the MTL specification's models 0 to 10");
     } else if (isTextureKeyword(kw)) {
       return texture(tok);
     }
@@ -115,7 +122,22 @@ class MtlChecker {
     return count;
   }
 
-  void integer(const std::vector<Token>& tok, size_t i, const std::string& what) const {
+  // Reflectances are fractions of the light (Ka, Kd, Ks), a dissolve a fraction of the
+  // surface; checked here, at their line, rather than after conversion under the OBJ's name.
+  void inRange(const std::vector<Token>& tok, size_t first, std::string_view kw,
+               const char* meaning, double lo, double hi) const {
+    for (size_t i = first; i < tok.size(); ++i) {
+      float value = 0.0f;
+      parseFloat(tok[i].text, value);
+      if (value < lo || value > hi)
+        fail(tok[i].column, what(kw, meaning) + " value " + quoted(tok[i].text) +
+                                (hi == HUGE_VALF ? " must be at least " + formatNumber(lo)
+                                                 : " must lie in [" + formatNumber(lo) + ", " +
+                                                       formatNumber(hi) + "]"));
+    }
+  }
+
+  long integer(const std::vector<Token>& tok, size_t i, const std::string& what) const {
     long value;
     if (i >= tok.size()) fail(endColumn(tok), quoted(tok[0].text) + " needs 1 integer, found 0");
     if (!parseInt(tok[i].text, value))
@@ -123,6 +145,7 @@ class MtlChecker {
     if (i + 1 < tok.size())
       fail(tok[i + 1].column,
            quoted(tok[0].text) + " needs 1 integer, found " + std::to_string(tok.size() - 1));
+    return value;
   }
 
   std::string colour(const std::vector<Token>& tok, const char* meaning) const {
@@ -130,7 +153,9 @@ class MtlChecker {
     if (tok.size() > 1 && (tok[1].text == "spectral" || tok[1].text == "xyz"))
       fail(tok[1].column, std::string(kw) + " " + std::string(tok[1].text) +
                               " is not supported; give " + std::string(kw) + " as r g b");
-    if (numbers(tok, 1, true, kw, meaning) == 3) return std::string(raw_);
+    const size_t count = numbers(tok, 1, true, kw, meaning);
+    if (kw == "Ka" || kw == "Kd" || kw == "Ks") inRange(tok, 1, kw, meaning, 0.0, 1.0);
+    if (count == 3) return std::string(raw_);
     const Token& grey = tok[1];
     std::string spelled(raw_.substr(0, grey.column - 1 + grey.text.size()));
     for (int k = 0; k < 2; ++k) (spelled += ' ') += grey.text;

@@ -45,11 +45,14 @@ bool signOk(double x, IndexSign sign) {
 
 // 1/η² is what a ray sees from inside; it must not underflow either, or a valid-looking index
 // (1e20) turns into NaN directions that reach Embree.
+// A tiny index is the mirror case: 1e-20 squares to nothing and its inverse square
+// overflows, and 1e-300 is 0 as a float (an eta that passed as positive).
 bool indexFitsFloat(double x) {
-  float f = static_cast<float>(x);
-  if (f == 0.0f) return true;  // k = 0; a zero eta is refused as non-positive
-  float inverse = 1.0f / f;
-  return std::isfinite(f * f) && inverse * inverse >= FLT_MIN;
+  if (x == 0.0) return true;  // k = 0; a zero eta is refused as non-positive
+  const float f = static_cast<float>(x);
+  const float inverse = 1.0f / f;
+  return f != 0.0f && std::isfinite(f * f) && std::isfinite(inverse * inverse) &&
+         inverse * inverse >= FLT_MIN && f * f >= FLT_MIN;
 }
 
 namespace {

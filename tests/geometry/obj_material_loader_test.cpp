@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "../support/temp_dir_test.h"
 #include "core/error.h"
@@ -80,6 +82,26 @@ TEST_F(MtlLoader, IllumMustBeAnInteger) {
               std::string::npos)
         << msg;
   }
+}
+
+// Reflectances and dissolves are fractions: out of range is an error at the number, in the
+// MTL file, not later under the OBJ's name.
+TEST_F(MtlLoader, ReflectancesDissolveExponentAndIllumOutOfRangeAreLocatedInTheMtlFile) {
+  for (const auto& [line, column, message] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"Kd 1.8 0.1 0.1", 4, "Kd (diffuse colour) value '1.8' must lie in [0, 1]"},
+           {"Ka 1 1.5 1", 6, "Ka (ambient colour) value '1.5' must lie in [0, 1]"},
+           {"Ks -0.5", 4, "Ks (specular colour) value '-0.5' must lie in [0, 1]"},
+           {"Ns -10", 4, "Ns (specular exponent) value '-10' must be at least 0"},
+           {"d 1.2", 3, "d (dissolve) value '1.2' must lie in [0, 1]"},
+           {"illum 99", 7,
+            "illum (illumination model) 99 is not one of the MTL specification's "
+            "models 0 to 10"}}) {
+    const std::string msg = mtlError("newmtl red\n" + line + "\n");
+    EXPECT_NE(msg.find("bad.mtl:2:" + std::to_string(column) + ": error: " + message),
+              std::string::npos)
+        << line << ": " << msg;
+  }
+  EXPECT_EQ(mtlError("newmtl red\nKd 1 0 0.5\nKa 0 0 0\nNs 1000\nd 1\nillum 2\n"), "");
 }
 
 TEST_F(MtlLoader, ColourWithTwoOrFourComponentsIsAnErrorAtTheMissingOrExtraOne) {

@@ -84,6 +84,23 @@ TEST(HostileFloats, IndexWhoseSquareOverflowsAFloatIsRefused) {
             "no error");
 }
 
+// The mirror case: an inverse square that overflows, and an index that is 0 as a float
+// although positive as written.
+TEST(HostileFloats, IndexWhoseInverseSquareOverflowsOrThatIsZeroAsAFloatIsRefused) {
+  for (const char* eta : {"1e-20", "1e-40", "1e-300"}) {
+    std::string e = error(withCamera(
+        R"({"fov": 40})",
+        std::string(R"("materials": {"g": {"type": "dielectric", "eta": )") + eta + "}}"));
+    EXPECT_TRUE(contains(e, "at 300 nm is out of range")) << eta << ": " << e;
+  }
+  std::string conductor = error(withCamera(
+      R"({"fov": 40})", R"("materials": {"g": {"type": "conductor", "eta": 1e-300, "k": 3}})"));
+  EXPECT_TRUE(contains(conductor, "out of range")) << conductor;
+  EXPECT_EQ(error(withCamera(R"({"fov": 40})",
+                             R"("materials": {"g": {"type": "dielectric", "eta": 1e-3}})")),
+            "no error");
+}
+
 TEST(HostileSpectra, TableNegativeBetweenWholeNanometresIsRefused) {
   // The conductor's k (an unbounded spectrum) is not checked entry by entry as a JSON table
   // would be, so the knot at 500.5 nm is found only by checking at the knots.
