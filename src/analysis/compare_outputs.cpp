@@ -9,6 +9,7 @@
 #include "analysis/report_writers.h"
 #include "core/error.h"
 #include "image/display.h"
+#include "scene/json.h"
 
 namespace fs = std::filesystem;
 
@@ -59,10 +60,31 @@ ExrImage savedExr(const XyzImage& image, const SceneComparison& c, const std::st
   return exr;
 }
 
+// The files an earlier compare recorded in DIR/compare.json, by plain name: what this run
+// does not write again would stay beside its outputs as if it belonged to them (the heat
+// map of a representation no longer compared).
+std::vector<std::string> earlierOutputs(const std::string& dir) {
+  std::vector<std::string> names;
+  const fs::path json = fs::path(dir) / "compare.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(json, ec)) return names;
+  try {
+    const auto doc = json::Document::load(json.string());
+    if (const json::Value* files = doc->root().find("files"); files && files->isObject())
+      for (const json::Member& m : files->members())
+        if (m.value.isString() && fs::path(m.value.asString()).filename() == m.value.asString())
+          names.push_back(m.value.asString());
+  } catch (const Error&) {
+    // Not a compare.json this program wrote: nothing in it is known to be an output.
+  }
+  return names;
+}
+
 }  // namespace
 
 void writeSceneOutputs(SceneComparison& c, const std::string& dir, const CompareOptions& o) {
   auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  const std::vector<std::string> earlier = earlierOutputs(dir);
   for (const ReprComparison& r : c.reprs) {
     std::string name = "heatmap_" + fileSafe(r.name) + ".png";
     HeatmapStyle style;
@@ -113,6 +135,12 @@ void writeSceneOutputs(SceneComparison& c, const std::string& dir, const Compare
   writeTextFile(path("table.csv"), csvTable(c));
   writeTextFile(path("sweep.csv"), sweepCsv(c));
   writeTextFile(path("compare.json"), comparisonJson(c));
+  for (const std::string& name : earlier) {
+    bool rewritten = false;
+    for (const auto& [role, file] : c.files) rewritten = rewritten || file == name;
+    std::error_code ec;
+    if (!rewritten) fs::remove(path(name), ec);
+  }
 }
 
 void writeSummaryOutputs(const std::vector<SceneComparison>& all, const std::string& dir) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/cli_support.h"
+#include "app/interrupt.h"
 #include "app/output_paths.h"
 #include "core/error.h"
 #include "core/format.h"
@@ -147,7 +148,10 @@ void runStatus(const std::vector<std::string>& paths) {
                       : "samples " + std::to_string(p.sppFirst) + "-" + std::to_string(p.sppEnd))
               << "\n";
   std::cout << coverageLine(parts, coverage) << "; "
-            << (coverage.complete() ? "complete" : "missing: " + listMissing(coverage)) << "\n";
+            << (coverage.complete() ? "complete" : "missing: " + listMissing(coverage)) << "\n"
+            << std::flush;
+  // Scripts test the status: 3 says a merge would be partial (1 stays for errors).
+  if (!coverage.complete()) throw ExitRequest(3, "prisme: status: incomplete (exit status 3)");
 }
 
 }  // namespace
@@ -174,7 +178,9 @@ void addMergeCommands(CLI::App& app) {
 
   auto statusParts = std::make_shared<std::vector<std::string>>();
   CLI::App* status = app.add_subcommand(
-      "status", "Say which parts of a sharded render are there and how much of it is done");
+      "status",
+      "Say which parts of a sharded render are there and how much of it is done (exit status 0 "
+      "when the set is complete, 3 when parts are missing)");
   status->add_option("parts", *statusParts, "part EXR files")->required()->check(CLI::ExistingFile);
   status->callback([statusParts] { runStatus(*statusParts); });
 }

@@ -344,8 +344,15 @@ void run(Options o) {
   }
   uint64_t samples =
       pixels * static_cast<uint64_t>(r.spp - (resumed ? resumed->sppDone : r.sppFirst));
+  // What this run added: a sample shard's range, a resumed render's new samples.
+  std::string sppText = std::to_string(r.spp) + " spp";
+  if (shard && shard->kind == ShardKind::Samples)
+    sppText = "samples " + std::to_string(r.sppFirst) + "-" + std::to_string(r.sppEnd) + " of " +
+              std::to_string(r.sppTarget) + " spp";
+  else if (resumed)
+    sppText += " (" + std::to_string(r.spp - resumed->sppDone) + " this run)";
   std::cout << "rendered " << scene.file << " (" << r.film.width() << "x" << r.film.height() << ", "
-            << r.spp << " spp, " << r.representation
+            << sppText << ", " << r.representation
             << (shard ? ", " + std::string(shardKindName(shard->kind)) + " shard " + o.shard : "")
             << ", " << r.integrator << ") in " << formatDuration(r.seconds) << ": "
             << formatRate(samples / r.seconds, "samples") << ", "

@@ -24,7 +24,8 @@ struct SpectrumOptions {
   std::string name;
   std::string illuminant = "d65";
   std::string representation = "full:5";
-  std::string column;  // of a spectrum file with several value columns
+  std::string column;             // of a spectrum file with several value columns
+  std::string ignoredByMatrices;  // the first of -i, -r, --column given, if any
 };
 
 std::string joined(const std::vector<std::string>& names) {
@@ -81,12 +82,17 @@ void printReradiation(const ReradiationMatrix& m) {
   for (size_t i = 0; i < m.excitation().size(); ++i) {
     double nm = m.excitation()[i];
     bool measured = nm >= m.emission().front();
+    // Below the measured emission range the renderer holds the first measured reflectance.
     std::cout << std::setw(13) << static_cast<int>(nm) << "   " << std::setw(11)
-              << (measured ? std::to_string(m.reflectance(nm)).substr(0, 6) : std::string("-"))
-              << "   " << std::setw(13) << std::fixed << std::setprecision(3) << m.columnEnergy(i)
-              << "   " << std::setw(13) << m.quantumYield(i) << "\n";
+              << std::to_string(m.reflectance(nm)).substr(0, 6) + (measured ? "" : "*") << "   "
+              << std::setw(13) << std::fixed << std::setprecision(3) << m.columnEnergy(i) << "   "
+              << std::setw(13) << m.quantumYield(i) << "\n";
     std::cout.unsetf(std::ios::fixed);
   }
+  if (m.excitation().front() < m.emission().front())
+    std::cout << "* not measured (excitation below the emission range, " << m.emission().front()
+              << " nm): the renderer holds the reflectance measured there; energy out/in "
+                 "counts the measured reradiation only\n";
   // The check a scene applies to the matrix (scene/material_value.cpp), so that a file
   // checked here is one a scene accepts.
   if (std::optional<size_t> worst = m.mostEnergeticColumn()) {
@@ -105,6 +111,13 @@ void printReradiation(const ReradiationMatrix& m) {
 }
 
 void run(const SpectrumOptions& o) {
+  const bool matrix = hasMeasuredReradiation(o.name) || isBfcPath(o.name);
+  // A matrix's table depends on no light and no representation: options that would not
+  // change it are refused rather than ignored.
+  if (matrix && !o.ignoredByMatrices.empty())
+    throw Error("prisme: error: " + o.ignoredByMatrices +
+                " does not apply to a reradiation "
+                "matrix: its table is the same under every light and representation");
   if (hasMeasuredReradiation(o.name)) return printReradiation(measuredReradiation(o.name));
   if (isBfcPath(o.name)) return printReradiation(loadBfc(o.name));
   CurvePtr curve = resolve(o.name, o.column);
@@ -179,13 +192,21 @@ void addSpectrumCommand(CLI::App& app) {
                   "spectrum name (d65, tcs01, cornell_red, ...) or file; a measured "
                   "reradiation matrix (ciba12, ...) or BFC file prints its cleaning and yields")
       ->required();
-  cmd->add_option("-i,--illuminant", options->illuminant, "illuminant for reflectances")
-      ->capture_default_str();
-  cmd->add_option("-r,--repr", options->representation, "rgb, meyer, hero:N or full:STEP")
-      ->capture_default_str();
-  cmd->add_option("--column", options->column,
-                  "the value column of a spectrum file that has several (its '# columns:' names)");
-  cmd->callback([options] { run(*options); });
+  CLI::Option* illuminant =
+      cmd->add_option("-i,--illuminant", options->illuminant, "illuminant for reflectances")
+          ->capture_default_str();
+  CLI::Option* repr =
+      cmd->add_option("-r,--repr", options->representation, "rgb, meyer, hero:N or full:STEP")
+          ->capture_default_str();
+  CLI::Option* column = cmd->add_option(
+      "--column", options->column,
+      "the value column of a spectrum file that has several (its '# columns:' names)");
+  cmd->callback([options, illuminant, repr, column] {
+    for (const CLI::Option* given : {illuminant, repr, column})
+      if (given->count() > 0 && options->ignoredByMatrices.empty())
+        options->ignoredByMatrices = given->get_name();
+    run(*options);
+  });
 }
 
 }  // namespace prisme::app

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "../support/run_command.h"
 #include "scene/json.h"
@@ -249,6 +250,23 @@ TEST_F(CompareCli, ARepresentationListedTwiceFailsBeforeRendering) {
   EXPECT_NE(r.output.find("--repr lists hero:4 twice ('hero' and 'hero:4')"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+// A second compare into the same directory leaves only its own outputs: the heat map of a
+// representation it no longer compares does not stay beside its table.
+TEST_F(CompareCli, ARunIntoAnEarlierRunsDirectoryRemovesTheOutputsItDoesNotWriteAgain) {
+  ASSERT_EQ(
+      runPrisme("compare " + kScenes + "tcs_a.json --repr rgb,meyer" + kTiny + " -o " + path("d"))
+          .exitCode,
+      0);
+  ASSERT_TRUE(fs::exists(path("d/heatmap_meyer.png")));
+  std::ofstream(path("d/notes.txt")) << "mine";
+  ASSERT_EQ(runPrisme("compare " + kScenes + "tcs_a.json --repr rgb" + kTiny + " -o " + path("d"))
+                .exitCode,
+            0);
+  EXPECT_TRUE(fs::exists(path("d/heatmap_rgb.png")));
+  EXPECT_FALSE(fs::exists(path("d/heatmap_meyer.png")));
+  EXPECT_TRUE(fs::exists(path("d/notes.txt"))) << "a file compare never wrote is kept";
 }
 
 TEST_F(CompareCli, ASamplerListedTwiceFailsBeforeRendering) {

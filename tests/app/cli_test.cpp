@@ -470,6 +470,12 @@ TEST_F(Cli, SpectrumRefusesABfcMatrixThatCreatesEnergyAsASceneWould) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CommandResult ok = runPrisme("spectrum " + write("ok.BFC", text));
   EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  // Its table depends on no light: an illuminant would be ignored, so it is refused.
+  CommandResult lit = runPrisme("spectrum ciba12 -i a");
+  EXPECT_NE(lit.exitCode, 0);
+  EXPECT_NE(lit.output.find("--illuminant does not apply to a reradiation matrix"),
+            std::string::npos)
+      << lit.output;
   // Every value of the 550 nm emission row times 40: far more out than in.
   std::istringstream lines(text);
   std::string line, scaled;

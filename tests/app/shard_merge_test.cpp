@@ -197,9 +197,11 @@ TEST_F(ShardMerge, AMissingPartIsNamedAndNothingIsWritten) {
 // As for render: a non-finite exposure would make a black PNG, a huge one a white one.
 TEST_F(ShardMerge, AnExposureThatIsNotAFiniteNumberOfStopsInRangeIsRefused) {
   renderParts(2, "tiles");
+  std::string parts = std::string(" ") + path("part-0.exr");
+  parts += ' ';
+  parts += path("part-1.exr");
   for (const char* exposure : {"nan", "inf", "1000"}) {
-    CommandResult r = merge(" " + path("part-0.exr") + " " + path("part-1.exr"), "merged.exr",
-                            std::string("--exposure ") + exposure);
+    CommandResult r = merge(parts, "merged.exr", std::string("--exposure ") + exposure);
     EXPECT_NE(r.exitCode, 0) << exposure;
     EXPECT_NE(r.output.find("--exposure"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("merged.exr"))) << exposure;
@@ -294,10 +296,15 @@ TEST_F(ShardMerge, CorruptAndForeignFilesAreRefusedNamingTheFile) {
 
 TEST_F(ShardMerge, StatusCountsTheSamplesDoneAndNamesWhatIsMissing) {
   renderParts(4, "samples", "--spp 8");
+  // Exit status 3: the set is readable but incomplete, so a script can wait for it.
   CommandResult r = runPrisme("status " + path("part-0.exr") + " " + path("part-3.exr"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("50.0 % of the samples"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("missing: samples 2-6"), std::string::npos) << r.output;
+  CommandResult all = runPrisme("status " + path("part-0.exr") + " " + path("part-1.exr") + " " +
+                                path("part-2.exr") + " " + path("part-3.exr"));
+  EXPECT_EQ(all.exitCode, 0) << all.output;
+  EXPECT_NE(all.output.find("complete"), std::string::npos) << all.output;
 }
 
 TEST_F(ShardMerge, ShardOptionsThatCannotWorkAreRefusedBeforeRendering) {
