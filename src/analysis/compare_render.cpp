@@ -136,6 +136,9 @@ ReprComparison renderSweep(const RenderContext& ctx, const std::string& represen
     int spp = 0;
   };
   Half a{ctx.seed, {}, {}, 0}, b{ctx.seed + 1, {}, {}, 0};
+  // A render of N samples prepares the scene once; the sweep's chunks each prepare it again
+  // (hero's fluorescence tables take tens of milliseconds), which is counted once only.
+  bool prepared = false;
   auto extend = [&](Half& h, int spp) {
     if (spp <= h.spp) return 0.0;
     RenderOptions ro;
@@ -151,7 +154,9 @@ ReprComparison renderSweep(const RenderContext& ctx, const std::string& represen
     h.image = fromFilm(r.film);
     h.sums = std::move(r.sums);
     h.spp = spp;
-    return r.seconds;
+    const double seconds = prepared ? r.seconds - r.preparationSeconds : r.seconds;
+    prepared = true;
+    return seconds;
   };
   auto render = [&](int spp, int, ChunkRole role) {
     switch (role) {

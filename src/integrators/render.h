@@ -56,6 +56,9 @@ struct RenderResult {
   uint64_t seed = 0;
   SamplerKind sampler = SamplerKind::Sobol;
   double seconds = 0.0;  // wall time of the render loop (not of scene loading)
+  // The part of `seconds` spent preparing the scene for the representation (light and
+  // material spectra, fluorescence tables) before the first sample: paid once per render.
+  double preparationSeconds = 0.0;
   // Effects the scene has that this representation or integrator cannot simulate, and why
   // ("" if none; several are separated by "; ").
   std::string droppedEffects;

@@ -239,9 +239,12 @@ RenderResult renderWith(const R& repr, const SceneDescription& scene, const Scen
       (findIntegrator(integrator)->simulates & integrator_effects::kFluorescence) != 0;
   PreparedScene<R> prepared(repr, scene, geometry, reradiation);
   prepared.spp = options.spp.value_or(scene.render.spp);
+  const double preparation =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RenderResult result = withIntegrator<R>(integrator, prepared, [&](const auto& tracer) {
     return renderImage(repr, scene, geometry, options, tracer, start);
   });
+  result.preparationSeconds = preparation;
   result.integrator = std::string(integrator);
   std::vector<std::string> dropped;
   for (const Material<R>& m : prepared.materials)
