@@ -155,7 +155,7 @@ uint32_t EmbreeScene::attachGeometry(RTCGeometry geom, const char* during) {
   return id;
 }
 
-uint32_t EmbreeScene::addSphere(Vec3 center, float radius) {
+uint32_t EmbreeScene::addSphere(Vec3 center, float radius, const Mat3& frame) {
   if (!isFinite(center) || !(radius > 0.0f) || !std::isfinite(radius))
     throw Error("sphere needs a finite center and a positive radius (got radius " +
                 std::to_string(radius) + ")");
@@ -169,7 +169,7 @@ uint32_t EmbreeScene::addSphere(Vec3 center, float radius) {
     v[3] = radius;
   }
   uint32_t id = attachGeometry(geom, "addSphere");
-  s_->shapes.push_back({ShapeKind::Sphere, nullptr, {center, radius}});
+  s_->shapes.push_back({ShapeKind::Sphere, nullptr, {center, radius, frame}});
   return id;
 }
 
@@ -286,14 +286,21 @@ SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
   // with the distance travelled; what is left is a few ULPs that ray offsetting covers.
   si.p = s.center + s.radius * n;
   si.ng = si.ns = n;
-  float phi = std::atan2(n.z, n.x);
+  // uv and their partials are measured in the sphere's own frame: a rotated globe turns.
+  const bool rotated = s.frame != Mat3(1.0f);
+  const Vec3 nl = rotated ? glm::transpose(s.frame) * n : n;
+  float phi = std::atan2(nl.z, nl.x);
   if (phi < 0.0f) phi += 2.0f * kPi;
   // pbrt-v4's sphere parameterisation with +Y as the pole: u = φ / 2π, v = 1 - θ / π, so v = 0
   // at the bottom (-Y) like an image's bottom row.
-  si.uv = Vec2(phi * kInv2Pi, 1.0f - std::acos(std::clamp(n.y, -1.0f, 1.0f)) * kInvPi);
-  SurfacePartials sp = spherePartials(n, s.radius, withTangents);
-  si.dpdu = sp.dpdu == Vec3(0.0f) ? fallbackTangent(n) : sp.dpdu;
+  si.uv = Vec2(phi * kInv2Pi, 1.0f - std::acos(std::clamp(nl.y, -1.0f, 1.0f)) * kInvPi);
+  SurfacePartials sp = spherePartials(nl, s.radius, withTangents);
+  si.dpdu = sp.dpdu == Vec3(0.0f) ? fallbackTangent(nl) : sp.dpdu;
   si.dpdv = sp.dpdv;
+  if (rotated) {
+    si.dpdu = s.frame * si.dpdu;
+    si.dpdv = s.frame * si.dpdv;
+  }
   si.t = hit.t;
   si.shapeId = hit.shapeId;
   si.primId = 0;

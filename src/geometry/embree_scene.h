@@ -25,6 +25,9 @@ struct Hit {
 struct Sphere {
   Vec3 center{0.0f};
   float radius = 1.0f;
+  // World from local: the orthonormal frame (a mirror allowed) in which the sphere's pole is
+  // +y and its uv are measured; the identity unless the sphere was rotated.
+  Mat3 frame{1.0f};
 };
 
 struct Bounds3 {
@@ -51,7 +54,7 @@ class EmbreeScene {
   // The mesh is validated (throws prisme::Error) and copied, or moved in.
   uint32_t addMesh(const TriangleMesh& mesh);
   uint32_t addMesh(TriangleMesh&& mesh);
-  uint32_t addSphere(Vec3 center, float radius);
+  uint32_t addSphere(Vec3 center, float radius, const Mat3& frame = Mat3(1.0f));
 
   // Builds the BVH (robust traversal, high build quality). Call again after adding shapes.
   void commit();

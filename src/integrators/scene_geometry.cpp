@@ -6,8 +6,9 @@ SceneGeometry::SceneGeometry(const SceneDescription& scene) {
   emitterSamplers.resize(scene.shapes.size());
   for (size_t i = 0; i < scene.shapes.size(); ++i) {
     const ShapeDescription& s = scene.shapes[i];
-    uint32_t id = s.kind == ShapeDescription::Kind::Sphere ? embree.addSphere(s.center, s.radius)
-                                                           : embree.addMesh(s.mesh);
+    uint32_t id = s.kind == ShapeDescription::Kind::Sphere
+                      ? embree.addSphere(s.center, s.radius, s.sphereFrame)
+                      : embree.addMesh(s.mesh);
     if (id != i) throw Error("internal: Embree shape ids out of step with the scene");
     if (s.kind == ShapeDescription::Kind::Mesh) {
       const MeshReport& r = s.mesh.report;

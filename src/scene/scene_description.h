@@ -99,7 +99,8 @@ struct ShapeDescription {
   TriangleMesh mesh;  // world space (Kind::Mesh; a sphere with "tessellation" is one too)
   Vec3 center{0.0f};  // Kind::Sphere, world space
   float radius = 1.0f;
-  int material = -1;  // index into SceneDescription::materials; -1 = black, emitter only
+  Mat3 sphereFrame{1.0f};  // Kind::Sphere: world from local, orthonormal (see geometry::Sphere)
+  int material = -1;       // index into SceneDescription::materials; -1 = black, emitter only
   std::optional<EmissionDescription> emission;
   SourceLocation where;
 };

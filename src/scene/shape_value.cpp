@@ -223,6 +223,7 @@ ShapeDescription parseOne(const json::Value& value, size_t index,
             "use an OBJ mesh for an ellipsoid");
       shape.center = Vec3(m * Vec4(shape.center, 1.0f));
       shape.radius *= s;
+      shape.sphereFrame = Mat3(m) / s * shape.sphereFrame;
     } else {
       try {
         transformMesh(shape.mesh, m);

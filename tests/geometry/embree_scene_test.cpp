@@ -86,6 +86,31 @@ TEST(EmbreeScene, RayHitsSphereAtAnalyticDistance) {
   EXPECT_EQ(scene.mesh(id), nullptr);
 }
 
+// A sphere's uv and tangents are measured in its own frame: turned so that its pole (local
+// +y) points along world +z, the point facing +z is its north pole (v = 1) and the point
+// facing +x keeps u = 0, where the unturned sphere has its equator.
+TEST(EmbreeScene, ARotatedSphereMeasuresItsUvAndTangentsInItsOwnFrame) {
+  const Mat3 poleToZ(Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3(0, -1, 0));  // columns: x, y, z images
+  for (bool rotated : {false, true}) {
+    EmbreeScene scene;
+    scene.addSphere({0, 0, 0}, 1.0f, rotated ? poleToZ : Mat3(1.0f));
+    scene.commit();
+    Hit hit;
+    Ray top = makeRay({0, 0, 5}, {0, 0, -1});
+    ASSERT_TRUE(scene.intersect(top, hit));
+    SurfaceInteraction si = scene.interaction(top, hit, true);
+    EXPECT_NEAR(si.uv.y, rotated ? 1.0f : 0.5f, 1e-3f) << rotated;
+    Ray side = makeRay({5, 0, 0.01f}, {-1, 0, 0});
+    ASSERT_TRUE(scene.intersect(side, hit));
+    si = scene.interaction(side, hit, true);
+    EXPECT_NEAR(si.uv.y, 0.5f, 1e-2f) << rotated;
+    // u grows towards local +z: world +z unturned, world -y turned.
+    const Vec3 towardsU = rotated ? Vec3(0, -1, 0) : Vec3(0, 0, 1);
+    EXPECT_GT(glm::dot(glm::normalize(si.dpdu), towardsU), 0.99f) << rotated;
+    EXPECT_NEAR(glm::dot(si.dpdu, si.ng), 0.0f, 1e-4f) << rotated;
+  }
+}
+
 TEST(EmbreeScene, OccludedRespectsTheRaySegment) {
   EmbreeScene scene;
   scene.addMesh(makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));

@@ -141,20 +141,36 @@ void Converter::shape(ShapeRecord r, const Mat4d& instance) {
     if (!(radius > 0.0)) throw params.find("radius")->loc.error("sphere radius must be positive");
     glm::dvec3 c(m * glm::dvec4(0.0, 0.0, 0.0, 1.0));
     double k = similarity(glm::dmat3(m));
+    // pbrt's sphere has its pole on z and u = atan2(y, x) / 2π; prisme's has its pole on y
+    // and u = atan2(z, x) / 2π. Exchanging y and z (a mirror) takes one parameterisation
+    // onto the other, so the sphere keeps pbrt's uv (textures) and tangents (anisotropy).
+    Mat4d pole(1.0);
+    pole[1] = glm::dvec4(0.0, 0.0, 1.0, 0.0);
+    pole[2] = glm::dvec4(0.0, 1.0, 0.0, 0.0);
     out.set("type", "sphere");
+    JsonOut steps = JsonOut::array();
     if (k > 0.0) {
+      // The centre stays readable; the orientation turns the sphere about it.
       out.set("center", JsonOut::numbers({c.x, c.y, c.z}));
       out.set("radius", radius * k);
+      Mat4d orientation(glm::dmat3(m) / k);
+      orientation = orientation * pole;
+      JsonOut toOrigin, turn, back;
+      toOrigin.set("translate", JsonOut::numbers({-c.x, -c.y, -c.z}));
+      turn.set("matrix", rowMajor(orientation));
+      back.set("translate", JsonOut::numbers({c.x, c.y, c.z}));
+      steps.push(toOrigin);
+      steps.push(turn);
+      steps.push(back);
     } else {
       // An ellipsoid: prisme's analytic sphere is round, so it is tessellated and transformed.
       out.set("radius", radius);
       out.set("tessellation", 64);
       JsonOut step;
-      step.set("matrix", rowMajor(m));
-      JsonOut steps = JsonOut::array();
+      step.set("matrix", rowMajor(m * pole));
       steps.push(step);
-      out.set("transform", steps);
     }
+    out.set("transform", steps);
     if (s.reverseOrientation && emits && !s.areaLight->twoSided)
       unsupported(r.loc, "reversed sphere emitter",
                   "a one-sided emitting sphere with ReverseOrientation (emitting inwards) is "

@@ -2,6 +2,9 @@
 // shape kind in one scene goes through parseScene, with its checks of keys and ranges.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "pbrt_test_support.h"
 #include "scene/scene_loader.h"
 
@@ -45,6 +48,35 @@ TEST(PbrtLoads, EveryTranslatedMaterialLightAndShapeLoads) {
   EXPECT_NEAR(side, 1.0f, 1e-2f);
   EXPECT_TRUE(s.shapes[2].emission.has_value());
   EXPECT_EQ(s.lights.size(), 3u);
+}
+
+// pbrt's sphere has its pole on z and u = 0 along its x: the loaded sphere keeps both, turned
+// with the sphere, and keeps its centre and radius.
+TEST(PbrtLoads, ASphereKeepsPbrtsPoleAndTurnsWithItsTransform) {
+  struct Case {
+    std::string transform;
+    Vec3 pole, uZero;
+    float radius;
+  };
+  for (const Case& k : std::vector<Case>{
+           {"Translate 1 2 3\n", Vec3(0, 0, 1), Vec3(1, 0, 0), 0.5f},
+           {"Translate 1 2 3\nRotate 90 1 0 0\n", Vec3(0, -1, 0), Vec3(1, 0, 0), 0.5f},
+           {"Translate 1 2 3\nRotate 90 0 1 0\nScale 2 2 2\n", Vec3(1, 0, 0), Vec3(0, 0, -1),
+            1.0f}}) {
+    Conversion c = convertText(
+        std::string(testing::kCamera) + k.transform + "Shape \"sphere\" \"float radius\" 0.5\n",
+        "test.pbrt", "test.json");
+    SceneDescription s = parseScene(c.json, "test.json");
+    ASSERT_EQ(s.shapes.size(), 1u);
+    const ShapeDescription& sphere = s.shapes[0];
+    ASSERT_EQ(sphere.kind, ShapeDescription::Kind::Sphere) << c.json;
+    EXPECT_NEAR(glm::length(sphere.center - Vec3(1, 2, 3)), 0.0f, 1e-5f) << k.transform;
+    EXPECT_NEAR(sphere.radius, k.radius, 1e-5f) << k.transform;
+    EXPECT_NEAR(glm::length(sphere.sphereFrame * Vec3(0, 1, 0) - k.pole), 0.0f, 1e-5f)
+        << k.transform << c.json;
+    EXPECT_NEAR(glm::length(sphere.sphereFrame * Vec3(1, 0, 0) - k.uZero), 0.0f, 1e-5f)
+        << k.transform << c.json;
+  }
 }
 
 }  // namespace
