@@ -83,6 +83,10 @@ void Converter::directive(const Token& word, Tokenizer& tokens, int depth) {
     return std::make_pair(type, parseParams(tokens));
   };
   auto concat = [&](const Mat4d& m) { gs_.ctm = gs_.ctm * m; };
+  // Rendering options belong before WorldBegin (pbrt-v4 refuses them after it); read there,
+  // a Film would reset what an earlier one set.
+  if (worldBegun_ && (d == "Film" || d == "Sampler" || d == "Integrator" || d == "PixelFilter"))
+    throw at.error(d + " after WorldBegin; pbrt places it before");
   if (d == "Translate") {
     std::vector<double> v = numbers(tokens, word, 3);
     concat(glm::translate(Mat4d(1.0), glm::dvec3(v[0], v[1], v[2])));
@@ -173,6 +177,7 @@ void Converter::directive(const Token& word, Tokenizer& tokens, int depth) {
     numbers(tokens, word, 2);
     unsupported(at, d, "TransformTimes (motion blur) is not supported; skipped");
   } else if (d == "WorldBegin") {
+    if (worldBegun_) throw at.error("a second WorldBegin; a pbrt scene has one");
     decideMirror();
     worldBegun_ = true;
     // pbrt-v4 resets the CTM and names the world and camera coordinate systems.

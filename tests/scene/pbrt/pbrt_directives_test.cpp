@@ -22,6 +22,18 @@ std::string world(const std::string& body) {
   return std::string(kCamera) + body;
 }
 
+// pbrt-v4 takes rendering options only before WorldBegin, and one WorldBegin.
+TEST(PbrtDirectives, RenderingOptionsAfterWorldBeginAndASecondWorldBeginAreLocatedErrors) {
+  for (const char* d : {"Film \"rgb\" \"integer xresolution\" 32", "Sampler \"halton\"",
+                        "Integrator \"path\"", "PixelFilter \"box\""}) {
+    const std::string e = errorOf(world(std::string(d) + "\n"));
+    EXPECT_NE(e.find("test.pbrt:5:1: error: "), std::string::npos) << d << ": " << e;
+    EXPECT_NE(e.find("after WorldBegin; pbrt places it before"), std::string::npos) << e;
+  }
+  const std::string twice = errorOf(world("WorldBegin\n"));
+  EXPECT_NE(twice.find("test.pbrt:5:1: error: a second WorldBegin"), std::string::npos) << twice;
+}
+
 TEST(PbrtDirectives, FilmSamplerIntegratorAndFilterBecomeRenderSettings) {
   Converted c = convert(
       "Film \"rgb\" \"integer xresolution\" 320 \"integer yresolution\" 240 "
