@@ -23,6 +23,7 @@
 #include "integrators/render.h"
 #include "integrators/whitted_integrator.h"
 #include "scene/camera.h"
+#include "scene/scene_effects.h"
 
 namespace prisme {
 
@@ -247,8 +248,11 @@ RenderResult renderWith(const R& repr, const SceneDescription& scene, const Scen
   result.preparationSeconds = preparation;
   result.integrator = std::string(integrator);
   std::vector<std::string> dropped;
+  // Only where fluorescence would show: a material no light excites (an excitation band of
+  // zero, a UV absorber under a lamp with no UV) loses nothing by its diagonal.
+  const bool fluorescenceShows = analyseEffects(scene).needed.has(Effect::Fluorescence);
   for (const Material<R>& m : prepared.materials)
-    if (!m.droppedFluorescence().empty()) {
+    if (fluorescenceShows && !m.droppedFluorescence().empty()) {
       dropped.push_back(
           "fluorescence (rendered as the diagonal reflectance: " + m.droppedFluorescence() + ")");
       break;

@@ -104,6 +104,14 @@ TEST(Fluorescence, RepresentationsWithoutReradiationRenderTheDiagonalAndSaySo) {
   }
   EXPECT_TRUE(renderIn(s, "full:5").droppedEffects.empty());
   EXPECT_TRUE(renderIn(s, "hero:4").droppedEffects.empty());
+  // Lit only outside its excitation band (red light on a UV absorber), nothing reradiates:
+  // its diagonal is the whole answer and nothing is said to be dropped.
+  SceneDescription red = litPlane(
+      R"({"type": "fluorescent", "excitation": {"gaussian": [360, 20]}, "emission": {"gaussian": [450, 30]}})",
+      R"({"gaussian": [650, 10]})");
+  for (const char* repr : {"rgb", "meyer", "full:5"})
+    EXPECT_TRUE(renderIn(red, repr).droppedEffects.empty())
+        << repr << ": " << renderIn(red, repr).droppedEffects;
 }
 
 TEST(Fluorescence, ADiagonalOnlyMatrixRendersAsTheSameLambertMaterial) {
