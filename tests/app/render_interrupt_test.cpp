@@ -112,14 +112,27 @@ class RenderInterrupt : public ::testing::Test {
     std::sort(out.begin(), out.end());
     return out;
   }
-  // Renders the slow scene and sends `signo` once at least a pass is surely done.
-  int interrupted(int signo, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args{"render", path("slow.json"), "-o", path("out.exr"), "--no-png"};
-    args.insert(args.end(), extra.begin(), extra.end());
+  // Starts prisme with `args` and sends SIGINT once at least a pass is surely done; the
+  // caller reads what it says next and finishes it.
+  static Child startAndInterrupt(const std::vector<std::string>& args, int signo = SIGINT) {
     Child c = start(args);
     EXPECT_TRUE(waitForLine(c, "prisme: rendering"));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     ::kill(c.pid, signo);
+    return c;
+  }
+  // prisme with `args` says `message` and exits with 1, writing nothing.
+  void expectRefused(const std::vector<std::string>& args, const std::string& message) {
+    Child c = start(args);
+    EXPECT_TRUE(waitForLine(c, message)) << message;
+    EXPECT_EQ(finish(c), 1) << message;
+    EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+  }
+  // Renders the slow scene, interrupted by `signo`; its exit status.
+  int interrupted(int signo, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args{"render", path("slow.json"), "-o", path("out.exr"), "--no-png"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Child c = startAndInterrupt(args, signo);
     return finish(c);
   }
   fs::path dir_;
@@ -148,10 +161,7 @@ TEST_F(RenderInterrupt, SigintWritesAValidResumableExrOfWholePassesAndExits130) 
 // beside an EXR that holds another image.
 TEST_F(RenderInterrupt, SigintReplacesAnEarlierPngWithThePartialRendersOwn) {
   std::ofstream(dir_ / "out.png") << "old render";
-  Child c = start({"render", path("slow.json"), "-o", path("out.exr")});
-  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ::kill(c.pid, SIGINT);
+  Child c = startAndInterrupt({"render", path("slow.json"), "-o", path("out.exr")});
   EXPECT_EQ(finish(c), 130);
   const prisme::ExrImage exr = prisme::readExr(path("out.exr"));
   int w = 0, h = 0;
@@ -207,61 +217,46 @@ TEST_F(RenderInterrupt, ResumeFinishesBitIdenticalToAnUninterruptedRender) {
 
 TEST_F(RenderInterrupt, ResumeWithAnotherSeedRepresentationOrSamplerIsRefused) {
   ASSERT_EQ(interrupted(SIGINT), 130);
-  Child seed = start({"render", path("slow.json"), "--resume", path("out.exr"), "--seed", "4", "-o",
-                      path("x.exr"), "-q"});
-  EXPECT_TRUE(waitForLine(seed, "rendered with seed 3, this render uses seed 4"));
-  EXPECT_EQ(finish(seed), 1);
-  Child repr = start({"render", path("slow.json"), "--resume", path("out.exr"), "--repr", "meyer",
-                      "-o", path("x.exr"), "-q"});
-  EXPECT_TRUE(waitForLine(repr, "it was rendered in rgb, this render is in meyer"));
-  EXPECT_EQ(finish(repr), 1);
-  Child sampler = start({"render", path("slow.json"), "--resume", path("out.exr"), "--sampler",
-                         "independent", "-o", path("x.exr"), "-q"});
-  EXPECT_TRUE(waitForLine(sampler,
-                          "rendered with the sobol sampler, this render uses the independent "
-                          "sampler (continue it with --sampler sobol)"));
-  EXPECT_EQ(finish(sampler), 1);
-  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+  expectRefused({"render", path("slow.json"), "--resume", path("out.exr"), "--seed", "4", "-o",
+                 path("x.exr"), "-q"},
+                "rendered with seed 3, this render uses seed 4");
+  expectRefused({"render", path("slow.json"), "--resume", path("out.exr"), "--repr", "meyer", "-o",
+                 path("x.exr"), "-q"},
+                "it was rendered in rgb, this render is in meyer");
+  expectRefused({"render", path("slow.json"), "--resume", path("out.exr"), "--sampler",
+                 "independent", "-o", path("x.exr"), "-q"},
+                "rendered with the sobol sampler, this render uses the independent sampler "
+                "(continue it with --sampler sobol)");
 }
 
 // Whitted's samples estimate another image than path's: added to them, they would be neither.
 TEST_F(RenderInterrupt, ResumeWithAnotherIntegratorIsRefusedAndTheHintRepeatsTheOptionsGiven) {
-  Child c = start({"render", path("slow.json"), "-o", path("out.exr"), "--no-png", "--integrator",
-                   "whitted", "--seed", "3"});
-  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ::kill(c.pid, SIGINT);
+  Child c = startAndInterrupt({"render", path("slow.json"), "-o", path("out.exr"), "--no-png",
+                               "--integrator", "whitted", "--seed", "3"});
   EXPECT_TRUE(waitForLine(c, "--integrator whitted --seed 3 --resume " + path("out.exr")));
   ASSERT_EQ(finish(c), 130);
-  Child resume =
-      start({"render", path("slow.json"), "--resume", path("out.exr"), "-o", path("x.exr"), "-q"});
   // The plan picks the cheapest integrator for this scene (local); the part was whitted.
-  EXPECT_TRUE(waitForLine(resume,
-                          "rendered with the whitted integrator, this render uses local (continue "
-                          "it with --integrator whitted)"));
-  EXPECT_EQ(finish(resume), 1);
-  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+  expectRefused(
+      {"render", path("slow.json"), "--resume", path("out.exr"), "-o", path("x.exr"), "-q"},
+      "rendered with the whitted integrator, this render uses local (continue it with "
+      "--integrator whitted)");
 }
 
 // The representation's stored name carries the UV range (full:10(300-830nm)); the layer of
 // reradiated light is resumed with the image, bit for bit.
 TEST_F(RenderInterrupt, AFluorescentRenderUnderUvResumesWithItsReradiatedLayerBitIdentically) {
   std::ofstream(dir_ / "uv.json") << kSlowFluorescentScene;
-  Child c = start({"render", path("uv.json"), "-o", path("out.exr"), "--no-png", "--reradiated"});
-  ASSERT_TRUE(waitForLine(c, "prisme: rendering"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ::kill(c.pid, SIGINT);
+  Child c = startAndInterrupt(
+      {"render", path("uv.json"), "-o", path("out.exr"), "--no-png", "--reradiated"});
   ASSERT_EQ(finish(c), 130);
   const prisme::ExrImage partial = prisme::readExr(path("out.exr"));
   ASSERT_NE(partial.stringAttributes.at("prisme:representation").find("(300-"), std::string::npos);
   const int done = std::stoi(partial.stringAttributes.at("prisme:spp"));
   const std::string target = std::to_string(done + 2);
 
-  Child without = start({"render", path("uv.json"), "--resume", path("out.exr"), "--spp", target,
-                         "-o", path("x.exr"), "-q"});
-  EXPECT_TRUE(waitForLine(without, "it holds a reradiated layer (continue it with --reradiated)"));
-  EXPECT_EQ(finish(without), 1);
-  EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
+  expectRefused({"render", path("uv.json"), "--resume", path("out.exr"), "--spp", target, "-o",
+                 path("x.exr"), "-q"},
+                "it holds a reradiated layer (continue it with --reradiated)");
 
   Child resume = start({"render", path("uv.json"), "--resume", path("out.exr"), "--spp", target,
                         "--reradiated", "-o", path("resumed.exr"), "--no-png", "-q"});
