@@ -65,6 +65,11 @@ void applyShading(json::ObjectReader& r, TriangleMesh& mesh, NormalSource source
   const json::Value* normalsValue = r.optional("vertex_normals");
   if (normalsValue) {
     std::string name = r.string("vertex_normals", "");
+    // A name no shape knows is the first thing to say, whatever the shading.
+    if (name == "analytic" && source != NormalSource::Analytic)
+      throw normalsValue->error(
+          "vertex_normals 'analytic': only a tessellated sphere knows analytic normals; this "
+          "shape takes \"angle_weighted\" or \"mean\"");
     if (mesh.shading == ShadingMode::Flat)
       throw normalsValue->error(
           "'vertex_normals' has no effect with flat shading; use \"shading\": \"gouraud\" or "
@@ -84,9 +89,7 @@ void applyShading(json::ObjectReader& r, TriangleMesh& mesh, NormalSource source
       throw normalsValue->error(
           "unknown vertex_normals '" + name + "'; expected " +
           (source == NormalSource::Analytic ? "\"analytic\", " : std::string()) +
-          "\"angle_weighted\" or \"mean\"" +
-          (name == "analytic" ? " (only a tessellated sphere knows analytic normals)" : "") +
-          didYouMean(name, known));
+          "\"angle_weighted\" or \"mean\"" + didYouMean(name, known));
     }
     return;
   }

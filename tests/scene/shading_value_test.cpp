@@ -156,10 +156,14 @@ TEST(ShadingValue, ContradictoryOrUnknownShadingKeysAreLocatedErrors) {
   expectErrorAt(R"({"type": "sphere", "radius": 1, "tessellation": 8, "material": "white",
                     "shading": "flat", "vertex_normals": "mean"})",
                 "\"vertex_normals\": ", "'vertex_normals' has no effect with flat shading");
-  expectErrorAt(R"({"type": "quad", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
-                    "shading": "phong", "vertex_normals": "analytic", "material": "white"})",
-                "\"vertex_normals\": ",
-                "unknown vertex_normals 'analytic'; expected \"angle_weighted\" or \"mean\"");
+  // 'analytic' on a shape that has none says so, with flat shading as with phong.
+  for (const char* shading : {"phong", "flat"})
+    expectErrorAt(
+        std::string(R"({"type": "quad", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
+                    "shading": ")") +
+            shading + R"(", "vertex_normals": "analytic", "material": "white"})",
+        "\"vertex_normals\": ",
+        "vertex_normals 'analytic': only a tessellated sphere knows analytic normals");
   expectErrorAt(R"({"type": "triangles", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
                     "indices": [[0, 1, 2]], "normals": [[0, 0, 1], [0, 0, 1], [0, 0, 1]],
                     "vertex_normals": "mean", "material": "white"})",

@@ -147,8 +147,13 @@ Conversion Converter::finish() {
         (repeats_[i] ? "\n  (and " + std::to_string(repeats_[i]) + " more like it)" : ""));
   c.notes = notes_;
   if (options_.strict && !c.warnings.empty()) {
+    // Under --strict each unsupported feature is an error at its place.
     std::string all;
-    for (const std::string& w : c.warnings) all += w + "\n";
+    for (std::string w : c.warnings) {
+      if (size_t at = w.find(": warning: "); at != std::string::npos)
+        w.replace(at, 11, ": error: ");
+      all += w + "\n";
+    }
     throw Error(all + "prisme: error: --strict: " + std::to_string(c.warnings.size()) +
                 " unsupported feature" + (c.warnings.size() == 1 ? "" : "s") +
                 " reported above; nothing converted");

@@ -309,9 +309,9 @@ TEST(PbrtDirectives, UnsupportedFeaturesAreReportedOnceWithTheirLocation) {
 
 TEST(PbrtDirectives, StrictRefusesAnyUnsupportedFeature) {
   std::string e = errorOf(world("Shape \"cylinder\"\n"), ConvertOptions{true});
-  EXPECT_NE(e.find("test.pbrt:5:1: warning: Shape \"cylinder\" is not supported"),
-            std::string::npos)
-      << e;
+  // Under --strict the feature is an error at its place (the message starts with it).
+  EXPECT_EQ(e.find("test.pbrt:5:1: error: Shape \"cylinder\" is not supported"), 0u) << e;
+  EXPECT_EQ(e.find("warning"), std::string::npos) << e;
   EXPECT_NE(e.find("--strict: 1 unsupported feature reported above; nothing converted"),
             std::string::npos)
       << e;
