@@ -80,6 +80,13 @@ std::optional<std::string> ParametricReradiation::problem() const {
            " nm, not above the excitation peak at " + number(peakA) +
            " nm: fluorescence emits at longer wavelengths than it absorbs (anti-Stokes emission is "
            "not physical here)";
+  // The band is normalised over the rendered range: one still strong at its end (an
+  // infrared band) would have its light beyond 830 nm put into the last visible bins.
+  if (e_->eval(kLambdaMax) > 0.1 * maxE)
+    return "the emission band is still " + number(e_->eval(kLambdaMax) / maxE) +
+           " of its peak at " + number(kLambdaMax) +
+           " nm, where the rendered spectrum ends: normalised over 300-830 nm, the light it "
+           "emits beyond would appear below 830 nm (give a band that falls off before 830 nm)";
   return std::nullopt;
 }
 

@@ -72,6 +72,14 @@ TEST(ParametricReradiation, UnphysicalModelsAreRefused) {
                 .value_or("")
                 .find("anti-Stokes"),
             std::string::npos);
+  // An infrared band would be normalised into the last visible bins; a band that has fallen
+  // to a few percent by 830 nm is fine.
+  EXPECT_NE(ParametricReradiation(r, gauss(350, 40, 0.5), gauss(900, 40, 1), 0.5)
+                .problem()
+                .value_or("")
+                .find("where the rendered spectrum ends"),
+            std::string::npos);
+  EXPECT_FALSE(ParametricReradiation(r, gauss(350, 40, 0.5), gauss(800, 30, 1), 0.5).problem());
 }
 
 std::string sceneWith(const std::string& material) {
