@@ -351,6 +351,8 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
     o.ns = m.shininess;
     o.ni = m.ior;
     o.illum = m.illum;
+    o.ke = Vec3(m.emission[0], m.emission[1], m.emission[2]);
+    o.dissolve = m.dissolve;
     auto map = [](const std::string& file, const tinyobj::texture_option_t& opt) {
       ObjMaterial::Map result;
       result.file = file;

@@ -26,6 +26,8 @@ struct ObjMaterial {
   Vec3 kd{0.0f}, ks{0.0f};     // Kd, Ks
   float ns = 0.0f, ni = 1.0f;  // Ns (specular exponent), Ni (index of refraction)
   int illum = 0;
+  Vec3 ke{0.0f};          // Ke (emission), which prisme does not render from a file
+  float dissolve = 1.0f;  // d (1 - Tr): opacity, which prisme does not render either
   // map_Kd and map_Ns as the file gives them (relative to the MTL; "" for none), with their
   // -s and -o (u, v) and -imfchan options.
   struct Map {

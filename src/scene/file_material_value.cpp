@@ -289,6 +289,15 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
   if (!m.mapNs.file.empty() && d.type != MaterialType::BlinnPhong)
     warnings.push_back("material '" + name + "': map_Ns '" + m.mapNs.file +
                        "' is not read: the model it maps to has no exponent");
+  // What the file asks for and the material cannot show is said, not dropped in silence.
+  if (m.ke.x > 0.0f || m.ke.y > 0.0f || m.ke.z > 0.0f)
+    warnings.push_back("material '" + name + "': Ke (emission) " + num(m.ke.x) + " " + num(m.ke.y) +
+                       " " + num(m.ke.z) +
+                       " is not rendered: a mesh file's materials do not emit; give the shape "
+                       "an \"emission\" in the scene");
+  if (m.dissolve < 1.0f)
+    warnings.push_back("material '" + name + "': d (dissolve) " + num(m.dissolve) +
+                       " is not rendered: the surface is opaque");
   if (d.kd) {
     d.ka = d.kd;
     d.kaTexture = d.kdTexture;

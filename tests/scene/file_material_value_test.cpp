@@ -67,5 +67,27 @@ TEST(FileMaterialValue, MtlGlassWithoutAnIndexIsEta15AndAMirrorWithoutKsIsWhite)
   EXPECT_EQ(warnings.size(), 1u);
 }
 
+// Emission and dissolve are read from the file but not rendered: each is said once.
+TEST(FileMaterialValue, MtlEmissionAndDissolveAreNamedAsNotRendered) {
+  std::vector<std::string> warnings;
+  ObjMaterial lamp;
+  lamp.kd = Vec3(0.5f);
+  lamp.ke = Vec3(5.0f, 5.0f, 4.0f);
+  lamp.dissolve = 0.25f;
+  EXPECT_EQ(mtlMaterial(lamp, "lamp", kWhere, warnings).type, MaterialType::Lambert);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("material 'lamp': Ke (emission) 5 5 4 is not rendered"),
+            std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[1].find("material 'lamp': d (dissolve) 0.25 is not rendered"),
+            std::string::npos)
+      << warnings[1];
+  ObjMaterial plain;
+  plain.kd = Vec3(0.5f);
+  warnings.clear();
+  mtlMaterial(plain, "plain", kWhere, warnings);
+  EXPECT_TRUE(warnings.empty());
+}
+
 }  // namespace
 }  // namespace prisme
