@@ -349,14 +349,20 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Vec
     si.dpdu = fallbackTangent(si.ng);
     return si;
   }
-  Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
-  Vec2 duv1(1.0f, 0.0f), duv2(0.0f, 1.0f);  // without uvs, uv = barycentrics
-  if (!m.uvs.empty()) {
-    const Vec2 &t0 = m.uvs[tri.x], &t1 = m.uvs[tri.y], &t2 = m.uvs[tri.z];
-    si.uv = b0 * t0 + b1 * t1 + b2 * t2;
-    duv1 = t1 - t0;
-    duv2 = t2 - t0;
+  if (m.uvs.empty()) {
+    // No parameterisation (uv = barycentrics): each triangle's own dp/du would turn an
+    // anisotropic highlight at every edge. The tangents are instead a frame of the shading
+    // normal, the same wherever the normal is (Mitsuba 3 does the same for meshes without
+    // uvs), so a flat mesh shades as one surface and a smooth one without seams.
+    Frame frame(si.ns);
+    si.dpdu = frame.s;
+    si.dpdv = frame.t;
+    return si;
   }
+  Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
+  const Vec2 &t0 = m.uvs[tri.x], &t1 = m.uvs[tri.y], &t2 = m.uvs[tri.z];
+  si.uv = b0 * t0 + b1 * t1 + b2 * t2;
+  const Vec2 duv1 = t1 - t0, duv2 = t2 - t0;
   SurfacePartials sp = trianglePartials(dp1, dp2, duv1, duv2, faceNormal != Vec3(0.0f));
   si.dpdu = sp.dpdu == Vec3(0.0f) ? fallbackTangent(si.ng) : sp.dpdu;
   si.dpdv = sp.dpdv;

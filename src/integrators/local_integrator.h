@@ -45,11 +45,12 @@ class LocalIntegrator {
       // Gouraud: the model at the triangle's corners, each with its own normal and its own
       // direction to the eye, interpolated per channel with the hit's barycentrics.
       const TriangleVertices& v = *si.vertices;
+      const Vec3 ng = si.ngFacing(wo);
       for (int k = 0; k < 3; ++k) {
         Vec3 toEye = ray.origin - v.p[k];
         float d = glm::length(toEye);
         Vec3 woVertex = d > 0.0f ? toEye / d : wo;
-        L += localRadianceAt(s_, v.p[k], v.n[k], woVertex, material, wl, sampler, k + 1,
+        L += localRadianceAt(s_, v.p[k], v.n[k], ng, woVertex, material, wl, sampler, k + 1,
                              si.uvFootprint()) *
              si.barycentric[k];
       }

@@ -62,21 +62,31 @@ typename R::Spectrum localRadianceWith(const PreparedScene<R>& s, const Vec3& p,
   return L;
 }
 
-// The local model at a point given only its shading normal, for callers that have no
-// surface hit (Gouraud shading evaluates it at a triangle's vertices): no visibility, the
-// shading normal as the only normal, and no tangent (anisotropic lobes get an arbitrary one).
+// The local model at a triangle's corner (Gouraud shading evaluates it at the corners of the
+// hit triangle): no visibility, the corner's normal `ns` as the only normal, turned to the
+// side of the hit triangle the viewer sees (`ngFacing`, the triangle's geometric normal on
+// that side), and no tangent (anisotropic lobes get an arbitrary one).
+// A corner just behind the outline faces away from the eye while its triangle is seen. It
+// keeps its own normal: the lecture's diffuse term does not depend on the eye, so such a
+// corner is lit as much as the light it faces gives, and a corner facing away from the light
+// stays dark. One-sided BSDFs see no light from below their horizon, so the direction to the
+// eye is mirrored into the corner's upper hemisphere (the diffuse term is unchanged, and the
+// highlight is continuous across the horizon).
 // `uv`: where textured parameters are read; Gouraud passes the hit's (with its footprint), so
 // a texture modulates the interpolated lighting instead of being sampled at three corners
 // only.
 template <class R>
 typename R::Spectrum localRadianceAt(const PreparedScene<R>& s, const Vec3& p, const Vec3& ns,
-                                     const Vec3& wo, const Material<R>& material,
+                                     const Vec3& ngFacing, const Vec3& wo,
+                                     const Material<R>& material,
                                      const Wavelengths<R::kCapacity>& wl, const Sampler& sampler,
                                      int corner, const UvFootprint& uv = {}) {
   auto bsdf = material.bsdf(s.repr, wl, wl.keptChannel, uv);
-  Frame frame = shadingFrame(bsdf, ns, glm::dot(ns, wo) < 0.0f ? -ns : ns);
-  return localRadianceWith(s, p, frame, frame.toLocal(wo), bsdf, material.ambient(s.repr, wl, uv),
-                           wl, sampler, 0, corner, [](const auto&) { return true; });
+  Frame frame = shadingFrame(bsdf, ns, ngFacing);
+  Vec3 woLocal = frame.toLocal(wo);
+  if (!bsdf.isTwoSided() && woLocal.z < 0.0f) woLocal.z = -woLocal.z;
+  return localRadianceWith(s, p, frame, woLocal, bsdf, material.ambient(s.repr, wl, uv), wl,
+                           sampler, 0, corner, [](const auto&) { return true; });
 }
 
 }  // namespace prisme

@@ -18,13 +18,16 @@ bool unoccluded(const EmbreeScene& embree, const Vec3& p, const Vec3& ng, const 
   if (std::isinf(ls.distance)) {
     shadow.direction = ls.wi;
   } else {
-    // Aim at the light point lifted off its own surface, and stop just short of it.
-    Vec3 target = ls.n == Vec3(0.0f) ? ls.p : offsetRayOrigin(ls.p, ls.n, -ls.wi);
+    // Aim at the light point lifted off its own surface, and stop just short of it. A point
+    // light has no surface: the ray stops only where rounding could reach the point, so an
+    // occluder a hair's breadth from the light still hides it.
+    const bool onSurface = ls.n != Vec3(0.0f);
+    Vec3 target = onSurface ? offsetRayOrigin(ls.p, ls.n, -ls.wi) : ls.p;
     Vec3 d = target - shadow.origin;
     float len = glm::length(d);
     if (!(len > 0.0f)) return true;
     shadow.direction = d / len;
-    shadow.tMax = len * (1.0f - 1e-4f);
+    shadow.tMax = len * (onSurface ? 1.0f - 1e-4f : 1.0f - 1e-6f);
   }
   return !embree.occluded(shadow);
 }

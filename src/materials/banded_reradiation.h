@@ -37,12 +37,8 @@ class BandedReradiation {
   // Emitted = M · incident: out[o] = sum over i of M[o][i] in[i].
   SampledSpectrum<N> apply(const SampledSpectrum<N>& in) const {
     SampledSpectrum<N> out(0.0f);
-    for (int o = 0; o < N; ++o) {
-      const float* row = values_.data() + first_[o];
-      float s = 0.0f;
-      for (int i = begin_[o]; i < end_[o]; ++i) s += row[i - begin_[o]] * in[i];
-      out[o] = s;
-    }
+    for (int o = 0; o < N; ++o)
+      out[o] = dot(values_.data() + first_[o], in.c.data() + begin_[o], end_[o] - begin_[o]);
     return out;
   }
 
@@ -71,6 +67,22 @@ class BandedReradiation {
   size_t storedEntries() const { return values_.size(); }
 
  private:
+  // sum of a[i] b[i] over n entries, in kLanes running sums: one sum in a row is a chain of
+  // dependent additions the compiler may not reorder, so it runs one product at a time;
+  // independent sums run as vector operations. full:1 rows hold hundreds of entries.
+  static float dot(const float* a, const float* b, int n) {
+    constexpr int kLanes = 8;
+    float sums[kLanes] = {};
+    int i = 0;
+    if constexpr (N >= kLanes)  // (a row is never longer than N)
+      for (; i + kLanes <= n; i += kLanes)
+        for (int k = 0; k < kLanes; ++k) sums[k] += a[i + k] * b[i + k];
+    float s =
+        ((sums[0] + sums[4]) + (sums[1] + sums[5])) + ((sums[2] + sums[6]) + (sums[3] + sums[7]));
+    for (; i < n; ++i) s += a[i] * b[i];
+    return s;
+  }
+
   std::vector<float> values_;
   std::array<int, N> first_{}, begin_{}, end_{};
   std::array<float, N> diagonal_{};

@@ -111,6 +111,25 @@ TEST(EmbreeScene, ARotatedSphereMeasuresItsUvAndTangentsInItsOwnFrame) {
   }
 }
 
+// Without uvs, each triangle's own dp/du would turn an anisotropic highlight at the diagonal
+// of a flat quad; the tangent is a frame of the normal instead, the same on both triangles.
+TEST(EmbreeScene, AMeshWithoutUvsHasOneTangentAcrossItsTriangles) {
+  TriangleMesh quad = makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  quad.uvs.clear();
+  EmbreeScene scene;
+  scene.addMesh(quad);
+  scene.commit();
+  Hit a, b;
+  const Ray ra = makeRay({-0.5f, 0.4f, 5}, {0, 0, -1}), rb = makeRay({0.5f, -0.4f, 5}, {0, 0, -1});
+  ASSERT_TRUE(scene.intersect(ra, a));
+  ASSERT_TRUE(scene.intersect(rb, b));
+  ASSERT_NE(a.primId, b.primId);
+  SurfaceInteraction sa = scene.interaction(ra, a, true), sb = scene.interaction(rb, b, true);
+  EXPECT_NEAR(glm::length(sa.dpdu - sb.dpdu), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::dot(sa.dpdu, sa.ng), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(sa.dpdu), 1.0f, 1e-6f);
+}
+
 TEST(EmbreeScene, OccludedRespectsTheRaySegment) {
   EmbreeScene scene;
   scene.addMesh(makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));

@@ -2,6 +2,8 @@
 // the lecture's formula evaluated at the hit triangle's three corners (each with its vertex
 // normal and its own direction to the eye) and interpolated with the hit's barycentrics,
 // all recomputed here in double from the mesh and the camera ray the render loop traced.
+// A corner just behind the outline (facing away from the eye) keeps its own normal: lit if
+// it faces the light, dark if not, whichever way the eye is.
 #include <gtest/gtest.h>
 
 #include "geometry/shapes.h"
@@ -16,11 +18,13 @@ using testing::channels;
 using testing::firstSample;
 using testing::flat;
 
-const Vec3 kLight(1.5f, 2.0f, -4.0f);
+// Near the eye, and to the side: with the light beside the view, the corners behind the
+// outline face towards the light on one side and away from it on the other.
+const Vec3 kLight(1.5f, 2.0f, -4.0f), kSideLight(4.0f, 0.0f, 0.0f);
 constexpr double kIntensity = 3.0, kKa = 0.2, kKd = 0.5, kKs = 0.4, kExponent = 20.0,
                  kAmbient = 0.3;
 
-SceneDescription gouraudSphere(ShadingMode mode) {
+SceneDescription gouraudSphere(ShadingMode mode, Vec3 lightPosition = kLight) {
   SceneDescription s;
   s.file = "<gouraud sphere>";
   s.camera.position = Vec3(0, 0, -4);
@@ -41,7 +45,7 @@ SceneDescription gouraudSphere(ShadingMode mode) {
   s.shapes.push_back(sphere);
   LightDescription light;
   light.kind = LightDescription::Kind::Point;
-  light.position = kLight;
+  light.position = lightPosition;
   light.spectrum = flat(kIntensity);
   s.lights.push_back(light);
   s.ambient = flat(kAmbient);
@@ -78,13 +82,16 @@ TriangleHit intersect(const TriangleMesh& mesh, const Ray& ray) {
 }
 
 // The lecture's formula at a corner: Ia ka + Ip/r² (kd cos θ + ks cos^n α), per channel.
+// `n` is the corner's normal on the side of the triangle the eye sees. At a corner facing
+// away from the eye, the direction to the eye is mirrored in its tangent plane (the diffuse
+// term does not depend on it).
 template <class R>
 typename R::Spectrum lectureAt(const R& repr, const Wavelengths<R::kCapacity>& wl, Vec3d p, Vec3d n,
-                               Vec3d eye) {
-  Vec3d wo = glm::normalize(eye - p), toLight = Vec3d(kLight) - p;
+                               Vec3d eye, Vec3d light) {
+  Vec3d wo = glm::normalize(eye - p), toLight = light - p;
   double r2 = glm::dot(toLight, toLight);
   Vec3d wi = toLight / std::sqrt(r2);
-  if (glm::dot(n, wo) < 0.0) n = -n;  // the side the viewer is on, as the renderer turns it
+  if (glm::dot(n, wo) < 0.0) wo -= 2.0 * glm::dot(n, wo) * n;
   double cosTheta = glm::dot(n, wi), cosAlpha = glm::dot(2.0 * glm::dot(n, wo) * n - wo, wi);
   auto ka = channels(repr, flat(kKa), CurveRole::Reflectance, wl);
   auto kd = channels(repr, flat(kKd), CurveRole::Reflectance, wl);
@@ -103,15 +110,17 @@ typename R::Spectrum lectureAt(const R& repr, const Wavelengths<R::kCapacity>& w
 
 class GouraudShading : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(GouraudShading, EveryPixelIsTheCornerValuesInterpolatedBarycentrically) {
-  SceneDescription s = gouraudSphere(ShadingMode::Gouraud);
+// Per-pixel comparison with the formula; returns the number of pixels on the sphere whose
+// three corners all face away from the light (their value is the ambient term alone).
+int expectCornerValuesInterpolated(const char* representation, Vec3 lightPosition) {
+  SceneDescription s = gouraudSphere(ShadingMode::Gouraud, lightPosition);
   RenderOptions o;
-  o.representation = GetParam();
+  o.representation = representation;
   RenderResult r = render(s, o);
   const TriangleMesh& mesh = s.shapes[0].mesh;
-  int compared = 0;
+  int compared = 0, unlit = 0;
   double worst = 0.0, peak = 0.0;
-  withRepresentation(RepresentationSpec::parse(GetParam()), [&](const auto& repr) {
+  withRepresentation(RepresentationSpec::parse(representation), [&](const auto& repr) {
     for (int y = 0; y < 32; ++y)
       for (int x = 0; x < 32; ++x) {
         auto sample = firstSample(repr, s, x, y);
@@ -122,12 +131,20 @@ TEST_P(GouraudShading, EveryPixelIsTheCornerValuesInterpolatedBarycentrically) {
         const glm::uvec3& tri = mesh.indices[hit.triangle];
         typename std::decay_t<decltype(repr)>::Spectrum I(0.0f);
         const unsigned corner[3] = {tri.x, tri.y, tri.z};
+        const Vec3d p0(mesh.positions[tri.x]), p1(mesh.positions[tri.y]), p2(mesh.positions[tri.z]);
+        Vec3d ng = glm::cross(p1 - p0, p2 - p0);
+        if (glm::dot(ng, Vec3d(sample.ray.direction)) > 0.0) ng = -ng;
+        bool facesLight = false;
         for (int k = 0; k < 3; ++k) {
-          auto c = lectureAt(repr, sample.wl, Vec3d(mesh.positions[corner[k]]),
-                             Vec3d(mesh.normals[corner[k]]), Vec3d(s.camera.position));
+          const Vec3d p(mesh.positions[corner[k]]);
+          Vec3d n(mesh.normals[corner[k]]);
+          if (glm::dot(n, ng) < 0.0) n = -n;
+          facesLight |= glm::dot(n, Vec3d(lightPosition) - p) > 0.0;
+          auto c = lectureAt(repr, sample.wl, p, n, Vec3d(s.camera.position), Vec3d(lightPosition));
           for (int ch = 0; ch < repr.kCapacity; ++ch) I[ch] += static_cast<float>(hit.b[k] * c[ch]);
         }
         double want = repr.toXyz(I, sample.wl).y, got = r.film.xyz(x, y).y;
+        unlit += facesLight ? 0 : 1;
         peak = std::max(peak, want);
         worst = std::max(worst, std::abs(got - want) / std::max(want, 1e-6));
         ++compared;
@@ -135,7 +152,19 @@ TEST_P(GouraudShading, EveryPixelIsTheCornerValuesInterpolatedBarycentrically) {
   });
   EXPECT_GT(compared, 300);
   EXPECT_GT(peak, 0.0);
-  EXPECT_LT(worst, 1e-4) << GetParam();
+  EXPECT_LT(worst, 1e-4) << representation;
+  return unlit;
+}
+
+TEST_P(GouraudShading, EveryPixelIsTheCornerValuesInterpolatedBarycentrically) {
+  expectCornerValuesInterpolated(GetParam(), kLight);
+}
+
+// Lit from the side, the outline has corners behind it on both sides of the terminator: the
+// unlit side's stay dark (they used to be lit as if turned towards the eye, a bright rim on
+// the dark side of the sphere).
+TEST_P(GouraudShading, CornersBehindTheOutlineAreLitByTheirOwnNormalsUnderASideLight) {
+  EXPECT_GT(expectCornerValuesInterpolated(GetParam(), kSideLight), 50);
 }
 
 // The artefact the lecture shows: a highlight inside a facet is lost when light is only

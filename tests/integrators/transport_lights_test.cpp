@@ -210,6 +210,29 @@ TEST(LightTransport, PointLightOverAPlaneFollowsInverseSquareCosineAndCastsAnExa
   pointLikeLight(LightDescription::Kind::Point, true);
 }
 
+// A point has no surface a shadow ray must stop short of: an occluder 2e-5 below the light
+// (a lampshade against its bulb) still casts its shadow. With the light 1e-5 inside the
+// square's edge, the plane is in shadow up to x = 0.75 and lit beyond. Shadow rays to points
+// used to stop 1e-4 of their length early, and the whole plane was lit.
+TEST(LightTransport, APointLightJustAboveAnOccluderIsHiddenByIt) {
+  SceneDescription s = planeScene(24);
+  addSquareOccluder(s);
+  LightDescription light;
+  light.kind = LightDescription::Kind::Point;
+  const Vec3d pos(0.5 - 1e-5, 0.5 + 2e-5, 0.0);
+  light.position = Vec3(pos);
+  light.spectrum = constant(5.0);
+  s.lights.push_back(light);
+  Radiance radiance = [&](const Vec3d& o, const Vec3d& d) {
+    auto p = planeHit(o, d, true);
+    if (!p || crossesSquare(*p, pos, false)) return 0.0;
+    Vec3d toLight = pos - *p;
+    double d2 = glm::dot(toLight, toLight);
+    return kKd / kPi * 5.0 * (toLight.y / std::sqrt(d2)) / d2;
+  };
+  expectMatchesExact(s, radiance, "point 2e-5 above the occluder");
+}
+
 TEST(LightTransport, SpotLightOverAPlaneFollowsItsFalloffAndCastsAnExactShadow) {
   pointLikeLight(LightDescription::Kind::Spot, false);
   pointLikeLight(LightDescription::Kind::Spot, true);
