@@ -26,10 +26,6 @@ float sampleVisibleWavelength(float u) {
   return sampleVisibleWarp(u).nm;
 }
 
-double visibleWarpExpFactor(double shiftNm) {
-  return std::exp(2.0 * 0.0072 * shiftNm);
-}
-
 float visibleWavelengthPdf(float nm) {
   if (nm < kLambdaMin || nm > kLambdaMax) return 0.0f;
   // 1/cosh²(x) = 4e/(e + 1)² with e = exp(2x): one exp instead of a cosh.

@@ -1,9 +1,15 @@
 #pragma once
 // hero:N: N stochastic wavelengths per path (Wilkie, Nawaz, Droske, Weidlich, Hanika,
-// "Hero Wavelength Spectral Sampling", EGSR 2014). The hero wavelength is importance
-// sampled with pbrt-v4's visible-range warp; the others are rotations of it by multiples
-// of Λ/N over [360, 830] nm. Every channel is weighted by the balance heuristic over the
-// N rotation techniques, which for rotations reduces to 1 / Σ_i p(λ_i) for every channel.
+// "Hero Wavelength Spectral Sampling", EGSR 2014). Every wavelength is importance sampled
+// with pbrt-v4's visible-range warp, at the hero's number rotated by j/N (u + j/N mod 1,
+// pbrt-v4's SampledWavelengths::SampleVisible): the N wavelengths are stratified in the
+// warp's distribution, one in each of its N equal-probability parts, and each is weighted by
+// its own pdf, 1 / (N p(λ_j)). Rotating the wavelength itself by Λ/N instead (the paper's
+// form) puts the rotations where the warp would not: with the hero near 550 nm, hero:2's
+// second wavelength falls past 780 nm, where the eye sees nothing, and hero:2 was noisier
+// than hero:1.
+#include <algorithm>
+
 #include "spectral/cie.h"
 #include "spectral/representation.h"
 
@@ -26,8 +32,6 @@ WarpSample sampleVisibleWarp(float u);
 inline double visibleWarpPdfFromExp(double e) {
   return 0.0039398042 * 4.0 * e / ((e + 1.0) * (e + 1.0));
 }
-// exp(2 · 0.0072 · shiftNm): how e scales when the wavelength moves by shiftNm.
-double visibleWarpExpFactor(double shiftNm);
 
 template <int N>
 class HeroRepresentation {
@@ -36,16 +40,7 @@ class HeroRepresentation {
   static constexpr bool kFixedWavelengths = false;
   using Spectrum = SampledSpectrum<N>;
 
-  explicit HeroRepresentation(int count = N) : count_(count) {
-    // Channel j is the hero moved by j Λ/N, or by j Λ/N - Λ where that leaves the range:
-    // its e is the hero's times one of these two constants (no exp per channel).
-    const double range = kLambdaMax - kLambdaMin;
-    for (int j = 0; j < count_; ++j) {
-      const double shift = range * j / count_;
-      rotationExp_[j] = visibleWarpExpFactor(shift);
-      wrappedExp_[j] = visibleWarpExpFactor(shift - range);
-    }
-  }
+  explicit HeroRepresentation(int count = N) : count_(count) {}
 
   std::string name() const { return "hero:" + std::to_string(count_); }
   int channelCount() const { return count_; }
@@ -53,18 +48,14 @@ class HeroRepresentation {
   Wavelengths<N> sampleWavelengths(float u) const {
     Wavelengths<N> wl;
     wl.count = count_;
-    const float range = static_cast<float>(kLambdaMax - kLambdaMin);
-    const WarpSample hero = sampleVisibleWarp(u);
-    double pdfSum = 0.0;
     for (int j = 0; j < count_; ++j) {
-      float nm = hero.nm + range * static_cast<float>(j) / static_cast<float>(count_);
-      const bool wrapped = nm > static_cast<float>(kLambdaMax);
-      if (wrapped) nm -= range;
-      wl.nm[j] = wl.observed[j] = nm;
-      pdfSum += visibleWarpPdfFromExp(hero.e * (wrapped ? wrappedExp_[j] : rotationExp_[j]));
+      // In double: u + j/N in float can round onto the next part (0.99999994 + 0.5 is 1.5).
+      double uj = u + static_cast<double>(j) / count_;
+      if (uj >= 1.0) uj -= 1.0;
+      const WarpSample w = sampleVisibleWarp(std::min(static_cast<float>(uj), 0x1.fffffep-1f));
+      wl.nm[j] = wl.observed[j] = w.nm;
+      wl.weight[j] = static_cast<float>(1.0 / (count_ * visibleWarpPdfFromExp(w.e)));
     }
-    const float weight = static_cast<float>(1.0 / pdfSum);
-    for (int j = 0; j < count_; ++j) wl.weight[j] = weight;
     return wl;
   }
 
@@ -102,7 +93,6 @@ class HeroRepresentation {
 
  private:
   int count_;
-  std::array<double, N> rotationExp_{}, wrappedExp_{};
 };
 
 }  // namespace prisme

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "core/rng.h"
 #include "core/sampler.h"
@@ -116,23 +117,61 @@ TEST(Hero, TerminatedSecondaryWavelengthsLeaveAnUnbiasedSingleWavelengthEstimato
   EXPECT_NEAR(sum.y / n, ref.y, 0.01 * ref.y);
 }
 
-TEST(Hero, RotatedWavelengthsStayInRangeAndAreEvenlySpaced) {
-  HeroRepresentation<4> hero(4);
-  for (float u : {0.0f, 0.3f, 0.9999f}) {
-    auto wl = hero.sampleWavelengths(u);
-    for (int j = 0; j < 4; ++j) {
-      EXPECT_GE(wl.nm[j], 360.0f);
-      EXPECT_LE(wl.nm[j], 830.0f);
+// Wavelength j is the warp of the hero's number rotated by j/N: one wavelength in each of
+// the warp's N equal-probability parts, all in range.
+TEST(Hero, RotatedNumbersPutOneWavelengthInEachEqualProbabilityPartOfTheWarp) {
+  for (int count : {2, 3, 4}) {
+    HeroRepresentation<4> hero(count);
+    for (float u : {0.0f, 0.3f, 0.7f, 0.99999994f}) {
+      auto wl = hero.sampleWavelengths(u);
+      std::vector<bool> part(count, false);
+      for (int j = 0; j < count; ++j) {
+        double uj = u + static_cast<double>(j) / count;
+        if (uj >= 1.0) uj -= 1.0;
+        EXPECT_EQ(wl.nm[j], sampleVisibleWavelength(static_cast<float>(uj)))
+            << "hero:" << count << " u = " << u;
+        EXPECT_GE(wl.nm[j], 360.0f);
+        EXPECT_LE(wl.nm[j], 830.0f);
+        part[std::min(count - 1, static_cast<int>(uj * count))] = true;
+      }
+      EXPECT_EQ(std::count(part.begin(), part.end(), true), count) << "hero:" << count;
     }
-    float d = std::fmod(wl.nm[1] - wl.nm[0] + 470.0f, 470.0f);
-    EXPECT_NEAR(d, 117.5f, 1e-2f);
   }
 }
 
-// sampleWavelengths takes the warp's pdf at the rotated wavelengths from the hero's
-// e = exp(2 · 0.0072 (λ - 538)) = (1 - x) / (1 + x) times a constant per channel, and atanh
-// from a double log: both must agree with the definitions (atanh, visibleWavelengthPdf) to
-// float rounding, at every u including the ends of [0, 1) and for other channel counts.
+// Each added wavelength lowers the estimator's variance: for the luminance of D65 and of a
+// saturated reflectance under it, hero:2 has at most 0.6 times hero:1's variance and hero:4 at
+// most 0.6 times hero:2's (exact variances over a fine grid of u). Rotating the wavelength
+// itself by Λ/N left hero:2's second wavelength mostly past 780 nm, where it sees nothing:
+// hero:2 was about as noisy as hero:1.
+TEST(Hero, EveryAddedWavelengthLowersTheVariance) {
+  const CurvePtr d65 = namedSpectrum("d65");
+  const auto blueish = [&](double nm) { return d65->eval(nm) * (nm < 500.0 ? 0.9 : 0.05); };
+  for (int which = 0; which < 2; ++which) {
+    const auto variance = [&](auto hero) {
+      constexpr int kGrid = 200000;
+      double sum = 0.0, sum2 = 0.0;
+      for (int i = 0; i < kGrid; ++i) {
+        auto wl = hero.sampleWavelengths((i + 0.5f) / kGrid);
+        decltype(hero.project(*d65, CurveRole::Emission, wl)) s;
+        for (int j = 0; j < wl.count; ++j)
+          s[j] = static_cast<float>(which == 0 ? d65->eval(wl.nm[j]) : blueish(wl.nm[j]));
+        const double y = hero.toXyz(s, wl).y;
+        sum += y;
+        sum2 += y * y;
+      }
+      return sum2 / kGrid - sqr(sum / kGrid);
+    };
+    const double v1 = variance(HeroRepresentation<1>(1)), v2 = variance(HeroRepresentation<2>(2)),
+                 v4 = variance(HeroRepresentation<4>(4));
+    EXPECT_LT(v2, 0.6 * v1) << (which == 0 ? "d65" : "blue under d65") << ": " << v1 << " " << v2;
+    EXPECT_LT(v4, 0.6 * v2) << (which == 0 ? "d65" : "blue under d65") << ": " << v2 << " " << v4;
+  }
+}
+
+// sampleWavelengths takes the warp's pdf from e = exp(2 · 0.0072 (λ - 538)) = (1 - x) / (1 + x)
+// and atanh from a double log: both must agree with the definitions (atanh,
+// visibleWavelengthPdf) to float rounding, at every u including the ends of [0, 1).
 TEST(Hero, WarpWavelengthIsTheAtanhFormToFloatRounding) {
   for (int i = 0; i <= 100000; ++i) {
     const float u = std::min(static_cast<float>(i) / 100000.0f, 0.99999994f);
@@ -143,16 +182,15 @@ TEST(Hero, WarpWavelengthIsTheAtanhFormToFloatRounding) {
   }
 }
 
-TEST(Hero, WeightsAreOneOverTheSummedWarpPdfOfTheRotations) {
+TEST(Hero, EachWeightIsOneOverNTimesItsWavelengthsPdf) {
   for (int count : {1, 3, 4}) {
     HeroRepresentation<4> hero(count);
     for (int i = 0; i <= 20000; ++i) {
       const float u = std::min(static_cast<float>(i) / 20000.0f, 0.99999994f);
       auto wl = hero.sampleWavelengths(u);
-      double pdfSum = 0.0;
-      for (int j = 0; j < count; ++j) pdfSum += visibleWavelengthPdf(wl.nm[j]);
       for (int j = 0; j < count; ++j)
-        ASSERT_NEAR(wl.weight[j] * pdfSum, 1.0, 2e-6) << "hero:" << count << " u = " << u;
+        ASSERT_NEAR(wl.weight[j] * count * visibleWavelengthPdf(wl.nm[j]), 1.0, 2e-6)
+            << "hero:" << count << " u = " << u;
       for (int j = count; j < 4; ++j) ASSERT_EQ(wl.weight[j], 0.0f);
     }
   }
