@@ -1,5 +1,6 @@
 #include "integrators/render_plan.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "core/format.h"
@@ -28,6 +29,21 @@ double representationCost(const RepresentationSpec& spec, bool uv) {
     }
   }
   return 1.0;
+}
+
+// What simulating fluorescence adds per sample, relative to an rgb sample: hero samples an
+// excitation wavelength per channel at a fluorescent hit, full:STEP applies the reradiation
+// matrix's band, whose size grows with the square of the bins. Measured on
+// scenes/fluorescence/ (under_d65, under_blacklight, cornell_fluorescent) against the same
+// scenes with the fluorescence made diagonal: hero:4 +0.15 to +0.38, full:5 +0.4 to +0.8,
+// full:1 +4.5 to +15. It depends on how much of what the camera sees fluoresces, which the
+// plan does not know: the figures are for scenes like those.
+double fluorescenceCost(const RepresentationSpec& spec, bool uv) {
+  using K = RepresentationSpec::Kind;
+  if (spec.kind == K::Hero) return 0.075 * spec.heroCount;
+  if (spec.kind != K::Full) return 0.0;
+  double bins = ((uv ? kLambdaMax - kLambdaMinUv : kLambdaMax - kLambdaMin) / spec.step) + 1;
+  return 0.65 * std::pow(bins / 95.0, 1.5);
 }
 
 const char* kSpectralWhy[] = {"",
@@ -170,8 +186,13 @@ RenderPlan planRender(const SceneDescription& scene, const PlanOverrides& overri
   auto cost = [&](const std::string& integrator, const std::string& representation) {
     const IntegratorInfo* info = findIntegrator(integrator);
     RepresentationSpec s = RepresentationSpec::parse(representation);
+    const bool uv = s.kind == RepresentationSpec::Kind::Full && scene.needsUvRange();
+    const bool fluoresces =
+        need.has(Effect::Fluorescence) &&
+        EffectSet{integratorSimulates(integrator) & representationSimulates(representation)}.has(
+            Effect::Fluorescence);
     return (info ? info->relativeCost : 1.0) *
-           representationCost(s, s.kind == RepresentationSpec::Kind::Full && scene.needsUvRange());
+           (representationCost(s, uv) + (fluoresces ? fluorescenceCost(s, uv) : 0.0));
   };
   plan.relativeCost = cost(plan.integrator, plan.representation);
   plan.cheapestCost = cost(plan.cheapestIntegrator, plan.cheapestRepresentation);
@@ -197,14 +218,14 @@ std::string planReport(const RenderPlan& p) {
   for (const EffectFinding& f : p.effects.findings)
     s << "  " << (f.present ? "+ " : "- ") << effectName(f.effect) << ": " << f.why << "\n";
   s << "integrator:     " << p.integrator << " (" << p.integratorSource
-    << "; cheapest: " << p.cheapestIntegrator << ")\n";
+    << "; automatic: " << p.cheapestIntegrator << ")\n";
   s << "representation: " << p.representation << " (" << p.representationSource
-    << "; cheapest: " << p.cheapestRepresentation << ")\n";
+    << "; automatic: " << p.cheapestRepresentation << ")\n";
   s << "wavelengths:    " << formatSignificant(p.lambdaMin, 3) << "-"
     << formatSignificant(p.lambdaMax, 3) << " nm\n";
   s << "depth:          " << p.maxDepth << " (" << p.depthSource << ")\n";
   s << "estimated cost: " << formatSignificant(p.relativeCost, 2)
-    << "x an rgb path-traced sample (cheapest plan: " << formatSignificant(p.cheapestCost, 2)
+    << "x an rgb path-traced sample (automatic plan: " << formatSignificant(p.cheapestCost, 2)
     << "x)\n";
   s << "dropped:        " << (p.dropped.empty() ? "none" : p.droppedWhy) << "\n";
   return s.str();

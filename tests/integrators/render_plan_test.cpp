@@ -249,6 +249,24 @@ TEST(RenderPlan, SpectralInputDispersionAndFluorescenceNeedASpectralRepresentati
   EXPECT_FALSE(red.effects.found.has(Effect::Fluorescence)) << planReport(red);
 }
 
+// A fluorescent hit costs hero an excitation sample per channel and full:STEP the matrix's
+// band (growing with the square of the bins): the estimate counts it where fluorescence is
+// simulated, and not for rgb, which drops it. Measured: full:1 costs 7-20x an rgb sample on
+// the shipped fluorescent scenes, where the estimate once said 4.7x.
+TEST(RenderPlan, TheCostEstimateCountsFluorescenceWhereItIsSimulated) {
+  const std::string d65 = R"([{"type": "point", "position": [0, 5, 0], "intensity": "d65"}])";
+  const SceneDescription fluorescent =
+      scene(R"({"m": {"type": "fluorescent", "preset": "optical_brightener"}})", kSphere, d65);
+  const SceneDescription grey = scene(R"({"m": {"type": "lambert", "kd": "tcs01"}})", kSphere, d65);
+  for (const char* r : {"hero:4", "full:5", "full:1"}) {
+    const RenderPlan f = planRender(fluorescent, {"path", r}), g = planRender(grey, {"path", r});
+    EXPECT_GT(f.relativeCost, 1.1 * g.relativeCost) << r << ": " << planSummary(f);
+  }
+  EXPECT_GT(planRender(fluorescent, {"path", "full:1"}).relativeCost, 8.0);
+  EXPECT_EQ(planRender(fluorescent, {"path", "rgb"}).relativeCost,
+            planRender(grey, {"path", "rgb"}).relativeCost);
+}
+
 TEST(RenderPlan, NamedChoicesAreKeptAndWhatTheyCannotSimulateIsDropped) {
   SceneDescription s =
       scene(R"({"m": {"type": "lambert", "kd": "tcs01"}})", kTwoSpheres, kPointLight);
