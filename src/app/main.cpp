@@ -34,13 +34,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // CLI11 says only "The following argument was not expected"; name the closest match.
+    // Every command-line error exits with 2 (CLI11's own codes, 105-115, are its internals),
+    // other errors with 1, as most Unix tools do.
+    constexpr int kUsageError = 2;
     if (e.get_exit_code() != 0) {
       if (std::string unknown = prisme::app::unknownArgumentMessage(app); !unknown.empty()) {
         std::cerr << unknown << "\n";
-        return e.get_exit_code();
+        return kUsageError;
       }
     }
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : kUsageError;
   } catch (const prisme::app::ExitRequest& e) {
     std::cerr << e.what() << "\n";
     return e.exitStatus;

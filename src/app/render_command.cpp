@@ -428,7 +428,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
   cmd->add_option("--resume", o->resume,
                   "continue the interrupted or checkpointed render in this EXR (same scene, "
-                  "representation and seed) to --spp or its original target")
+                  "resolution, representation, integrator, sampler and seed) to --spp or its "
+                  "original target")
       ->check(CLI::ExistingFile);
   cmd->add_option("--checkpoint", o->checkpointMinutes,
                   "write a resumable EXR of the render so far every MINUTES")

@@ -259,12 +259,14 @@ TEST_F(Cli, ZeroSppNamesReadableBounds) {
 TEST_F(Cli, MistypedFlagAndSubcommandGetASuggestion) {
   std::string scene = write("tiny.json", kTinyScene);
   CommandResult flag = runPrisme("render " + scene + " -q --sp 4");
-  EXPECT_NE(flag.exitCode, 0);
+  EXPECT_EQ(flag.exitCode, 2) << "a command-line error";
   EXPECT_NE(flag.output.find("unknown option '--sp' for 'prisme render'; did you mean '--spp'?"),
             std::string::npos)
       << flag.output;
   CommandResult command = runPrisme("rendr " + scene);
-  EXPECT_NE(command.exitCode, 0);
+  EXPECT_EQ(command.exitCode, 2);
+  // A value out of range is a command-line error too (CLI11's own code was 105).
+  EXPECT_EQ(runPrisme("render " + scene + " -q --exposure nan").exitCode, 2);
   EXPECT_NE(command.output.find("unknown command 'rendr'; did you mean 'render'?"),
             std::string::npos)
       << command.output;
