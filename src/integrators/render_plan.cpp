@@ -183,6 +183,12 @@ RenderPlan planRender(const SceneDescription& scene, const PlanOverrides& overri
         (plan.droppedWhy.empty() ? "" : "; ") + std::string(effectName(e)) + " (" + why + ")";
   }
 
+  // The lecture's Gouraud shading is a step of the local model; other integrators shade such
+  // a mesh per hit (like phong): the shading the scene asks for is not what renders.
+  if (!gouraudWarning(scene, plan.integrator).empty())
+    plan.droppedWhy += (plan.droppedWhy.empty() ? "" : "; ") + std::string("gouraud shading (") +
+                       plan.integrator + ": shaded per hit, like phong)";
+
   auto cost = [&](const std::string& integrator, const std::string& representation) {
     const IntegratorInfo* info = findIntegrator(integrator);
     RepresentationSpec s = RepresentationSpec::parse(representation);
@@ -206,7 +212,7 @@ std::string planSummary(const RenderPlan& p) {
     << " nm), depth " << p.maxDepth << "; effects: " << describeEffects(p.effects.needed)
     << (p.effects.listed ? " (listed)" : "") << "; est. cost "
     << formatSignificant(p.relativeCost, 2) << "x rgb path";
-  if (!p.dropped.empty()) s << "; drops " << p.droppedWhy;
+  if (!p.droppedWhy.empty()) s << "; drops " << p.droppedWhy;
   return s.str();
 }
 
@@ -227,7 +233,7 @@ std::string planReport(const RenderPlan& p) {
   s << "estimated cost: " << formatSignificant(p.relativeCost, 2)
     << "x an rgb path-traced sample (automatic plan: " << formatSignificant(p.cheapestCost, 2)
     << "x)\n";
-  s << "dropped:        " << (p.dropped.empty() ? "none" : p.droppedWhy) << "\n";
+  s << "dropped:        " << (p.droppedWhy.empty() ? "none" : p.droppedWhy) << "\n";
   return s.str();
 }
 

@@ -23,7 +23,7 @@ struct RenderPlan {
   int maxDepth = 0;  // bounces the integrator follows (local: 0)
   double lambdaMin = 0.0, lambdaMax = 0.0;
   EffectSet dropped;          // needed, but not simulated by what will render
-  std::string droppedWhy;     // one clause per dropped effect
+  std::string droppedWhy;     // one clause per dropped effect, and Gouraud shading shaded per hit
   double relativeCost = 1.0;  // per sample, against rgb path tracing
   double cheapestCost = 1.0;
 };

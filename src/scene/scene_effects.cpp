@@ -1,7 +1,11 @@
 #include "scene/scene_effects.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "core/format.h"
 #include "scene/scene_description.h"
@@ -155,6 +159,65 @@ bool isPlanar(const TriangleMesh& mesh) {
   return true;
 }
 
+// Whether a mesh bounds a convex solid that every viewpoint of the scene (the camera, the
+// point-like lights) is outside of: then no point of it can hide or light another point of
+// it, like an analytic sphere seen from outside. Closed: every edge of a non-degenerate
+// triangle shared by exactly two of them, matched by position (a UV sphere's seam repeats its
+// vertices); convex: every vertex on or behind every face plane, the faces turned away from
+// the centroid. Meshes above kMaxTriangles count as not convex (the test is quadratic; the
+// answer only lets the plan leave effects out).
+bool isClosedConvexSeenFromOutside(const TriangleMesh& mesh, const SceneDescription& s) {
+  constexpr size_t kMaxTriangles = 20000;
+  if (mesh.indices.size() < 4 || mesh.indices.size() > kMaxTriangles) return false;
+  Vec3d centroid(0.0);
+  std::vector<std::pair<Vec3d, Vec3d>> planes;  // (point, unit normal)
+  double extent = 0.0;
+  for (const Vec3& p : mesh.positions) centroid += Vec3d(p);
+  centroid /= double(mesh.positions.size());
+  for (const Vec3& p : mesh.positions) extent = std::max(extent, glm::length(Vec3d(p) - centroid));
+  if (!(extent > 0.0)) return false;
+  // Vertices match on a grid of 1e-6 of the size: a seam's repeated vertices come from
+  // cos(0) and cos(2 pi), equal only to rounding.
+  using Key = std::array<long long, 3>;
+  const auto key = [&](const Vec3& p) {
+    const Vec3d q = (Vec3d(p) - centroid) / (1e-6 * extent);
+    return Key{std::llround(q.x), std::llround(q.y), std::llround(q.z)};
+  };
+  std::map<std::pair<Key, Key>, int> edges;
+  for (const glm::uvec3& t : mesh.indices) {
+    const Vec3 &a = mesh.positions[t.x], &b = mesh.positions[t.y], &c = mesh.positions[t.z];
+    const Vec3d n = glm::cross(Vec3d(b) - Vec3d(a), Vec3d(c) - Vec3d(a));
+    const double area2 = glm::length(n);
+    if (!(area2 > 1e-12 * extent * extent)) continue;
+    const Vec3d unit = n / area2;
+    planes.push_back({Vec3d(a), glm::dot(unit, Vec3d(a) - centroid) < 0.0 ? -unit : unit});
+    for (auto [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+      const Key ku = key(u), kv = key(v);
+      if (ku == kv) continue;  // shorter than the grid
+      ++edges[ku < kv ? std::pair{ku, kv} : std::pair{kv, ku}];
+    }
+  }
+  if (planes.size() < 4) return false;
+  for (const auto& [edge, count] : edges)
+    if (count != 2) return false;
+  const double tolerance = 1e-5 * extent;
+  for (const auto& [p0, n] : planes)
+    for (const Vec3& p : mesh.positions)
+      if (glm::dot(Vec3d(p) - p0, n) > tolerance) return false;
+  // Outside: in front of some face plane.
+  const auto outside = [&](const Vec3& q) {
+    for (const auto& [p0, n] : planes)
+      if (glm::dot(Vec3d(q) - p0, n) > tolerance) return true;
+    return false;
+  };
+  if (!outside(s.camera.position)) return false;
+  for (const LightDescription& l : s.lights)
+    if ((l.kind == LightDescription::Kind::Point || l.kind == LightDescription::Kind::Spot) &&
+        !outside(l.position))
+      return false;
+  return true;
+}
+
 // Every shape a planar mesh in one common plane: such surfaces cannot see each other, so
 // they neither shade nor light one another (a strip of flat steps, a split quad).
 bool allInOnePlane(const SceneDescription& s) {
@@ -223,7 +286,7 @@ SceneEffects analyseEffects(const SceneDescription& s) {
     if (shape.material >= 0) ++receivers;
     if (shape.kind == ShapeDescription::Kind::Mesh) {
       ++meshes;
-      if (!isPlanar(shape.mesh)) ++curved;
+      if (!isPlanar(shape.mesh) && !isClosedConvexSeenFromOutside(shape.mesh, s)) ++curved;
     }
   }
   const bool anyLight = !lights.empty();

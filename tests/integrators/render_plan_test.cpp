@@ -87,7 +87,7 @@ constexpr Row kScenes[] = {
     {"textures/spectral_patches.json", "shadows, indirect, spectral", "path", "full:5"},
     {"tests/bad_obj_index.json", nullptr, nullptr, nullptr},
     {"tests/missing_obj.json", nullptr, nullptr, nullptr},
-    {"tests/obj_mesh.json", "shadows, indirect", "path", "rgb"},
+    {"tests/obj_mesh.json", "none", "local", "rgb"},
 };
 
 TEST(RenderPlan, EveryShippedSceneHasTheExpectedEffectsIntegratorAndRepresentation) {
@@ -137,6 +137,48 @@ TEST(RenderPlan, ASingleConvexShapeNeedsOnlyTheLocalModelInRgb) {
   EXPECT_EQ(p.representation, "rgb");
   EXPECT_EQ(p.maxDepth, 0);
   EXPECT_TRUE(p.dropped.empty());
+}
+
+// A tessellated sphere bounds a convex solid as the analytic one does: seen from outside it
+// can neither shade nor light itself, and the lecture's Gouraud shading keeps the local model.
+// From inside (the camera or a point light within it), it sees itself. An open convex cap
+// (a hemisphere bowl) is not closed: its inside can light itself.
+TEST(RenderPlan, AClosedConvexMeshSeenFromOutsideNeedsOnlyTheLocalModel) {
+  const char* material = R"({"m": {"type": "lambert", "kd": [0.8, 0.2, 0.1]}})";
+  const char* tessellated = R"([{"type": "sphere", "radius": 1, "tessellation": 12,
+                                  "shading": "gouraud", "material": "m"}])";
+  const auto withCamera = [](SceneDescription s) {
+    s.camera.position = Vec3(0, 0, -5);  // the default, the origin, is inside them
+    return s;
+  };
+  RenderPlan outside = planRender(withCamera(scene(material, tessellated, kPointLight)));
+  EXPECT_TRUE(outside.effects.found.empty()) << planReport(outside);
+  EXPECT_EQ(outside.integrator, "local");
+  RenderPlan lit = planRender(withCamera(scene(
+      material, tessellated, R"([{"type": "point", "position": [0, 0.2, 0], "intensity": 10}])")));
+  EXPECT_TRUE(lit.effects.found.has(Effect::IndirectLight)) << planReport(lit);
+  EXPECT_EQ(lit.integrator, "path");
+  // The path tracer shades the Gouraud mesh per hit: the plan says so under "dropped".
+  EXPECT_NE(planReport(lit).find("dropped:        gouraud shading (path: shaded per hit"),
+            std::string::npos)
+      << planReport(lit);
+  EXPECT_EQ(planReport(outside).find("gouraud"), std::string::npos) << planReport(outside);
+  TriangleMesh cap;  // four faces of a square pyramid, the base left open
+  cap.positions = {Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3(-1, 0, 0), Vec3(0, 0, -1), Vec3(0, -1, 0)};
+  cap.indices = {glm::uvec3(0, 1, 4), glm::uvec3(1, 2, 4), glm::uvec3(2, 3, 4),
+                 glm::uvec3(3, 0, 4)};
+  SceneDescription open = withCamera(scene(material, "[]", kPointLight));
+  ShapeDescription shape;
+  shape.mesh = cap;
+  shape.material = 0;
+  open.shapes.push_back(shape);
+  EXPECT_TRUE(planRender(open).effects.found.has(Effect::IndirectLight))
+      << planReport(planRender(open));
+  // Closed with a fifth face over the opening (a square pyramid): convex again.
+  SceneDescription closed = open;
+  closed.shapes[0].mesh.indices.push_back(glm::uvec3(0, 2, 1));
+  closed.shapes[0].mesh.indices.push_back(glm::uvec3(0, 3, 2));
+  EXPECT_EQ(planRender(closed).integrator, "local") << planReport(planRender(closed));
 }
 
 TEST(RenderPlan, ShadowsAndSpecularChainsNeedWhittedAndInterreflectionThePathTracer) {
