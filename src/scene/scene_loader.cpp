@@ -1,6 +1,8 @@
 #include "scene/scene_loader.h"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "scene/camera_value.h"
 #include "scene/json_reader.h"
@@ -17,6 +19,37 @@ namespace {
 // a black light's 365 nm line does. Whether the range is extended is decided with the
 // materials (SceneDescription::needsUvRange).
 constexpr double kUvPowerFraction = 1e-6;
+
+// A material no shape uses, directly or as a part of a mix a shape uses, is most likely a
+// typo in a shape's "material" or a leftover: said at its key, as a compiler notes an unused
+// variable. (A name a shape gives that no material has is an error already.)
+void warnUnusedMaterials(const json::Value& materials, const std::string& file,
+                         SceneDescription& scene) {
+  std::vector<char> used(scene.materials.size(), 0);
+  std::vector<int> stack;
+  for (const ShapeDescription& shape : scene.shapes)
+    if (shape.material >= 0) stack.push_back(shape.material);
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    if (i < 0 || static_cast<size_t>(i) >= used.size() || used[i]) continue;
+    used[i] = 1;
+    if (scene.materials[i].type == MaterialType::Mix) {
+      stack.push_back(scene.materials[i].mixA);
+      stack.push_back(scene.materials[i].mixB);
+    }
+  }
+  if (materials.type() != json::Type::Object) return;
+  for (const json::Member& m : materials.members())
+    for (size_t i = 0; i < scene.materials.size(); ++i)
+      if (scene.materials[i].name == m.key) {
+        if (!used[i])
+          scene.warnings.push_back(file + ":" + std::to_string(m.keyLine) + ":" +
+                                   std::to_string(m.keyColumn) + ": material '" + m.key +
+                                   "' is defined but no shape uses it");
+        break;
+      }
+}
 
 SceneDescription build(const json::Document& doc) {
   const json::Value& root = doc.root();
@@ -60,6 +93,8 @@ SceneDescription build(const json::Document& doc) {
       environment = &(*lights)[i];
     }
   }
+
+  if (materials) warnUnusedMaterials(*materials, doc.fileName(), scene);
 
   for (const ShapeDescription& s : scene.shapes)
     if (s.emission && hasUvPower(*s.emission->radiance)) scene.hasUvLight = true;

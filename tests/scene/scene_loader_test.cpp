@@ -381,5 +381,18 @@ TEST(SceneUvLight, AnyPowerBelow360nmSetsTheFlagButWithoutAResponseTheRangeStays
   EXPECT_TRUE(area.hasUvLight);
 }
 
+// A material no shape uses (directly or through a mix a shape uses) is named at its key: most
+// often a typo in a shape's "material". The mix's parts count as used.
+TEST(SceneWarnings, AMaterialNoShapeUsesIsNamedAtItsKey) {
+  SceneDescription s = parseScene(R"({"camera": {},
+  "materials": {"a": {"type": "lambert", "kd": 0.2}, "b": {"type": "lambert", "kd": 0.9},
+    "m": {"type": "mix", "materials": ["a", "b"], "weight": 0.5},
+    "spare": {"type": "lambert", "kd": 0.5}},
+  "shapes": [{"type": "sphere", "radius": 1, "material": "m"}]})",
+                                  "unused.json");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0], "unused.json:4:5: material 'spare' is defined but no shape uses it");
+}
+
 }  // namespace
 }  // namespace prisme
