@@ -5,6 +5,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <exception>
+#include <memory>
+#include <string>
 
 #include "textures/image_codec.h"
 
@@ -27,11 +29,20 @@ ImageHeader headerOf(const OIIO::ImageSpec& spec) {
   return h;
 }
 
+// OpenImageIO multiplies a PNG's colour by its alpha by default, on the encoded (sRGB)
+// values: a texel of alpha 0 reads as black. prisme reads colour only (alpha is unused), so
+// it asks for the colour as stored.
+std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  return OIIO::ImageInput::open(path, &config);
+}
+
 class OiioCodec final : public ImageCodec {
  public:
   bool probe(const std::string& path, ImageHeader& header, std::string& error) const override {
     try {
-      auto in = OIIO::ImageInput::open(path);
+      auto in = openInput(path);
       if (!in) return fail(error, OIIO::geterror());
       header = headerOf(in->spec());
       return true;
@@ -43,7 +54,7 @@ class OiioCodec final : public ImageCodec {
   bool read(const std::string& path, long long maxTexels, ImageHeader& header,
             std::vector<float>& pixels, std::string& error) const override {
     try {
-      auto in = OIIO::ImageInput::open(path);
+      auto in = openInput(path);
       if (!in) return fail(error, OIIO::geterror());
       header = headerOf(in->spec());
       const long long texels = static_cast<long long>(header.width) * header.height;
@@ -110,6 +121,8 @@ class OiioCodec final : public ImageCodec {
       c->attribute("autotile", 64);
       // Full-width strips: a PNG or JPEG decodes a row once, not once per 64-column tile.
       c->attribute("autoscanline", 1);
+      // Colour as stored, never multiplied by alpha (see openInput).
+      c->attribute("unassociatedalpha", 1);
       return c;
     }();
     return *cache;

@@ -90,6 +90,19 @@ TEST(TextureImage, SrgbDecodeOfHalfAndOfAnEightBitFile) {
   EXPECT_NEAR(linear.rgb[0].x, 128.0f / 255.0f, 1e-6f);
 }
 
+// Alpha is unused: a PNG texel keeps its colour whatever its alpha. (OpenImageIO multiplies
+// colour by alpha by default, on the encoded values: alpha 0 read as black, 128 as 0.112.)
+TEST(TextureImage, APngsAlphaLeavesItsColourAsStored) {
+  auto dir = testing::textureTestDir();
+  // (Alpha 0 and 1 only: OpenImageIO's writer divides colour by a partial alpha.)
+  testing::writeImage(dir / "alpha.png", 2, 1, 4, {188, 188, 188, 0, 188, 188, 188, 255},
+                      StoredAs::Uint8);
+  DecodedImage d = readTextureFile((dir / "alpha.png").string(), TextureEncoding::Auto);
+  ASSERT_EQ(d.rgb.size(), 2u);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(d.rgb[i].x, srgbToLinear(188.0f / 255.0f), 1e-6f) << "texel " << i;
+}
+
 TEST(TextureImage, FileRowsAreFlippedSoThatVZeroIsTheBottomRow) {
   auto dir = testing::textureTestDir();
   // Top row 1.0, bottom row 0.25 (linear float file).
