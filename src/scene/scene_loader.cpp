@@ -1,5 +1,6 @@
 #include "scene/scene_loader.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +52,37 @@ void warnUnusedMaterials(const json::Value& materials, const std::string& file,
       }
 }
 
+// Whether material i, or a part of it if it is a mix, reads a texture (at uv).
+bool readsTexture(const SceneDescription& scene, int i, int depth = 0) {
+  if (i < 0 || static_cast<size_t>(i) >= scene.materials.size() || depth > 64) return false;
+  const MaterialDescription& m = scene.materials[i];
+  if (m.type == MaterialType::Mix)
+    return m.mixWeightTexture || readsTexture(scene, m.mixA, depth + 1) ||
+           readsTexture(scene, m.mixB, depth + 1);
+  return m.kdTexture || m.ksTexture || m.reflectanceTexture || m.kaTexture || m.etaTexture ||
+         m.kTexture || m.alphaXTexture || m.alphaYTexture || m.exponentTexture;
+}
+
+// A textured material on a mesh without uvs reads its texture at the triangles' barycentric
+// coordinates, a pattern repeated on every triangle: rarely what the scene means (an OBJ
+// whose faces have no vt, a glTF without TEXCOORD_0). Said at the shape, once per material.
+void warnTexturesWithoutUvs(const json::Value& value, size_t firstShape, SceneDescription& scene) {
+  std::vector<int> warned;
+  for (size_t k = firstShape; k < scene.shapes.size(); ++k) {
+    const ShapeDescription& shape = scene.shapes[k];
+    if (shape.kind != ShapeDescription::Kind::Mesh || !shape.mesh.uvs.empty()) continue;
+    if (!readsTexture(scene, shape.material)) continue;
+    if (std::find(warned.begin(), warned.end(), shape.material) != warned.end()) continue;
+    warned.push_back(shape.material);
+    const SourceLocation at = value.location();
+    scene.warnings.push_back(at.file + ":" + std::to_string(at.line) + ":" +
+                             std::to_string(at.column) + ": material '" +
+                             scene.materials[shape.material].name +
+                             "' reads a texture, but this mesh has no uvs: every triangle "
+                             "repeats the texture over its barycentric coordinates");
+  }
+}
+
 SceneDescription build(const json::Document& doc) {
   const json::Value& root = doc.root();
   json::ObjectReader r(root, "the scene");
@@ -75,8 +107,11 @@ SceneDescription build(const json::Document& doc) {
   if (materials) scene.materials = parseMaterials(*materials);
   if (shapes) {
     MaterialLookup lookup = materialLookup(scene.materials);
-    for (size_t i = 0; i < shapes->items().size(); ++i)
+    for (size_t i = 0; i < shapes->items().size(); ++i) {
+      const size_t before = scene.shapes.size();
       appendShapes((*shapes)[i], i, scene, lookup);
+      warnTexturesWithoutUvs((*shapes)[i], before, scene);
+    }
   }
   if (lights) {
     const json::Value* environment = nullptr;

@@ -271,7 +271,14 @@ TEST(MeshShapeValue, GltfBaseColourAndRoughnessTexturesAreReadAndOthersWarnedAbo
   EXPECT_NEAR(gold->alphaXTexture->eval(Vec2(0.5f)), std::pow(0.4f * 128.0f / 255.0f, 2.0f), 1e-6f);
   std::string all;
   for (const std::string& w : s.warnings) all += w + "\n";
-  ASSERT_EQ(s.warnings.size(), 2u) << all;
+  // The blocks carry no TEXCOORD_0: both textured materials are also named for that.
+  ASSERT_EQ(s.warnings.size(), 4u) << all;
+  EXPECT_NE(all.find("material 'textured.gltf:gold' reads a texture, but this mesh has no uvs"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("material 'textured.gltf:blue' reads a texture, but this mesh has no uvs"),
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("the metallic (B) channel of 'tex/mr.png' is not read"), std::string::npos)
       << all;
   EXPECT_NE(all.find("textured.gltf: some of the file's textures are not read"), std::string::npos)

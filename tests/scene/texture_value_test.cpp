@@ -45,6 +45,29 @@ TEST(TextureValue, ImageAndCheckerboardParseWithTheirKeys) {
   EXPECT_EQ(c.materials[0].reflectanceTexture->kind, SpectrumTexture::Kind::Checkerboard);
 }
 
+// A texture on a mesh without uvs repeats over every triangle's barycentrics: said at the
+// shape. With uvs, or on a sphere (which has its own), nothing is said.
+TEST(TextureValue, ATextureOnAMeshWithoutUvsIsNamedAtTheShape) {
+  const auto warningsOf = [](const std::string& shape) {
+    return parseScene(R"({"camera": {}, "materials": {"m": {"type": "lambert",
+        "kd": {"checkerboard": [0.2, 0.8]}}},
+      "shapes": [)" + shape +
+                          "]}",
+                      "uv.json")
+        .warnings;
+  };
+  const std::string triangle =
+      R"({"type": "triangles", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+          "indices": [[0, 1, 2]], "material": "m")";
+  const auto bare = warningsOf(triangle + "}");
+  ASSERT_EQ(bare.size(), 1u);
+  EXPECT_EQ(bare[0],
+            "uv.json:3:18: material 'm' reads a texture, but this mesh has no uvs: every "
+            "triangle repeats the texture over its barycentric coordinates");
+  EXPECT_TRUE(warningsOf(triangle + R"(, "uvs": [[0, 0], [1, 0], [0, 1]]})").empty());
+  EXPECT_TRUE(warningsOf(R"({"type": "sphere", "radius": 1, "material": "m"})").empty());
+}
+
 TEST(TextureValue, MissingFileIsNamedAndLocatedAtTheValue) {
   auto dir = testing::textureTestDir();
   std::string e = materialErrorOf(R"({"type": "lambert", "kd": {"texture": "nothere.png"}})", dir);
