@@ -128,12 +128,15 @@ uint32_t EmbreeScene::attachMesh(std::unique_ptr<TriangleMesh> mesh) {
   }
   rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
   uint32_t id = attachGeometry(geom, "addMesh");
+  // In double: the cross product of edges longer than ~4e9 overflows a float, and such a
+  // triangle shaded as degenerate (its normal facing each ray).
   std::vector<Vec3> normals(mesh->indices.size());
   for (size_t f = 0; f < normals.size(); ++f) {
     const glm::uvec3 t = mesh->indices[f];
-    Vec3 cr = faceCross(mesh->positions[t.x], mesh->positions[t.y], mesh->positions[t.z]);
-    float len = glm::length(cr);
-    normals[f] = (len > 0.0f && std::isfinite(len)) ? cr / len : Vec3(0.0f);
+    const Vec3d a(mesh->positions[t.x]), b(mesh->positions[t.y]), c(mesh->positions[t.z]);
+    const Vec3d cr = glm::cross(b - a, c - a);
+    const double len = glm::length(cr);
+    normals[f] = (len > 0.0 && std::isfinite(len)) ? Vec3(cr / len) : Vec3(0.0f);
   }
   s_->shapes.push_back({ShapeKind::Mesh, std::move(mesh), {}, std::move(normals)});
   return id;

@@ -4,9 +4,12 @@
 //
 // The error of a computed hit point grows with the magnitude of its coordinates, so the
 // offset is made in units of the coordinates' own float spacing (ULPs): a fixed number
-// of representable steps along the normal, which works the same at scene scale 1e-3 and
-// 1e5. Near zero, where ULPs become meaninglessly small compared to the error coming
-// from the other terms of the computation, a small fixed offset is used instead.
+// of representable steps along the normal, which works the same at any scene scale above
+// about 1e-2 (1e5 and 1e8 render as scale 1). Near zero, where ULPs become meaninglessly
+// small compared to the error coming from the other terms of the computation, a small fixed
+// offset is used instead; in a scene of size 1e-3 or below that offset is large against the
+// geometry and contact shadows thin out (measured against scale 1: mean dE2000 0.08 at
+// 1e-3, 0.8 at 1e-4, 6 at 1e-5, where they vanish). Model such scenes in larger units.
 // Because the origin is already outside the error region, spawned rays use tMin = 0.
 #include <bit>
 #include <cstdint>

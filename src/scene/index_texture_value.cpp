@@ -69,7 +69,7 @@ std::shared_ptr<const IndexImage> readIndexImage(const json::Value& file, const 
   if (!indexFitsFloat(divisor))
     throw file.error(std::string(key) + ": texture '" + file.asString() + "' reaches " +
                      formatNumber(largest) +
-                     ", out of range: its square does not fit a float (indices of real "
+                     ", out of range: its fourth power does not fit a float (indices of real "
                      "materials are below 100)");
   for (Vec3& c : d.rgb) c = c * static_cast<float>(scale) / divisor;
   auto image = std::make_shared<const TextureImage>(d.width, d.height, std::move(d.rgb), pyramid);

@@ -47,11 +47,13 @@ bool signOk(double x, IndexSign sign) {
 // (1e20) turns into NaN directions that reach Embree.
 // A tiny index is the mirror case: 1e-20 squares to nothing and its inverse square
 // overflows, and 1e-300 is 0 as a float (an eta that passed as positive).
+// A conductor's Fresnel term squares n² - k² and takes 4 n² k² (fresnel.cpp): an index whose
+// fourth power, times 4, overflows (above ~9.6e9) made NaN samples and a black object.
 bool indexFitsFloat(double x) {
   if (x == 0.0) return true;  // k = 0; a zero eta is refused as non-positive
   const float f = static_cast<float>(x);
   const float inverse = 1.0f / f;
-  return f != 0.0f && std::isfinite(f * f) && std::isfinite(inverse * inverse) &&
+  return f != 0.0f && std::isfinite(4.0f * (f * f) * (f * f)) && std::isfinite(inverse * inverse) &&
          inverse * inverse >= FLT_MIN && f * f >= FLT_MIN;
 }
 
@@ -66,7 +68,7 @@ void checkSign(const SpectralCurve& curve, const json::Value& at, const char* ke
     if (!signOk(x, sign)) throw signError(at, key, sign, x, nm);
     if (!indexFitsFloat(x))
       throw at.error(std::string(key) + " " + formatNumber(x) + " at " + formatNumber(nm) +
-                     " nm is out of range: its square or inverse square does not fit a float "
+                     " nm is out of range: its fourth power or inverse square does not fit a float "
                      "(indices of real materials are below 100)");
   }
 }

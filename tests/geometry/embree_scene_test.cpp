@@ -130,6 +130,19 @@ TEST(EmbreeScene, AMeshWithoutUvsHasOneTangentAcrossItsTriangles) {
   EXPECT_NEAR(glm::length(sa.dpdu), 1.0f, 1e-6f);
 }
 
+// Edges of 6e9 (within the coordinates a scene may use, 1e12): their cross product overflows
+// a float, and the quad was shaded as degenerate, its normal facing each ray.
+TEST(EmbreeScene, AHugeTriangleKeepsItsNormal) {
+  EmbreeScene scene;
+  scene.addMesh(makeQuad({-3e9f, 0, -3e9f}, {-3e9f, 0, 3e9f}, {3e9f, 0, 3e9f}, {3e9f, 0, -3e9f}));
+  scene.commit();
+  Hit hit;
+  const Ray slanted = makeRay({1, 10, 2}, glm::normalize(Vec3(0.3f, -1.0f, 0.2f)));
+  ASSERT_TRUE(scene.intersect(slanted, hit));
+  SurfaceInteraction si = scene.interaction(slanted, hit, false);
+  EXPECT_NEAR(std::abs(si.ng.y), 1.0f, 1e-6f) << si.ng.x << " " << si.ng.y << " " << si.ng.z;
+}
+
 TEST(EmbreeScene, OccludedRespectsTheRaySegment) {
   EmbreeScene scene;
   scene.addMesh(makeQuad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));

@@ -202,6 +202,26 @@ TEST(RoughDielectric, IsTheSmoothModelBelowTheThresholdAndWhenIndexMatched) {
   }
 }
 
+// Near an index of 1 the rough lobes' half vector wo + η wi cancels to rounding: within
+// 1e-3 of 1 the surface is the smooth interface and loses no light. It used to lose 11-23% at
+// 1 ± 1e-7 and 7% at 1 + 1e-5, where no sample came back. Just outside the tolerance the
+// rough lobes still lose about 2% to that rounding (at 1 ± 1.1e-3; less further out).
+TEST(RoughDielectric, AnIndexWithinRoundingOfOneLosesNoLight) {
+  const Vec3 wo = testcases::incident(0.7f);
+  for (MicrofacetDistribution ndf : kDistributions) {
+    for (float eta : {1.0000001f, 0.9999999f, 1.00001f, 0.9995f}) {
+      Split s = albedo(glass(eta, 0.3f, ndf, TransportMode::Importance), wo, 20000);
+      EXPECT_NEAR(s.total(), 1.0, 1e-5)
+          << "eta " << eta << ": " << s.reflected << " + " << s.transmitted;
+    }
+    for (float eta : {1.0011f, 0.9989f}) {
+      Split s = albedo(glass(eta, 0.3f, ndf, TransportMode::Importance), wo, 40000);
+      EXPECT_GT(s.total(), 0.97) << "eta " << eta;
+      EXPECT_LT(s.total(), 1.0 + 5.0 * s.stderror + 1e-6) << "eta " << eta;
+    }
+  }
+}
+
 TEST(RoughDielectric, ContinuousAcrossTheSpecularThreshold) {
   for (MicrofacetDistribution ndf : kDistributions)
     for (float c : {0.9f, 0.3f, -0.8f}) {

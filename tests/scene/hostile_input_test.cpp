@@ -78,6 +78,12 @@ TEST(HostileFloats, IndexWhoseSquareOverflowsAFloatIsRefused) {
   std::string e = error(
       withCamera(R"({"fov": 40})", R"("materials": {"g": {"type": "dielectric", "eta": 1e20}})"));
   EXPECT_TRUE(contains(e, "eta 1e+20 at 300 nm is out of range")) << e;
+  // A conductor's Fresnel term takes the fourth power: 1e10 overflowed into NaN samples.
+  for (const char* nk : {R"("eta": 1e10, "k": 1)", R"("eta": 2, "k": 1e10)"}) {
+    std::string c = error(withCamera(
+        R"({"fov": 40})", std::string(R"("materials": {"g": {"type": "conductor", )") + nk + "}}"));
+    EXPECT_TRUE(contains(c, "its fourth power or inverse square does not fit a float")) << c;
+  }
   // 1e3 is extreme but fine in float arithmetic.
   EXPECT_EQ(error(withCamera(R"({"fov": 40})",
                              R"("materials": {"g": {"type": "dielectric", "eta": 1e3}})")),

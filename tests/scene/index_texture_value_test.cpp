@@ -88,7 +88,7 @@ TEST(IndexTextureValue, ValuesAFresnelTermCannotTakeAreRefusedWhereTheyAre) {
       materialErrorOf(R"({"type": "conductor", "eta": 1.5, "k": {"texture": "zero.exr"}})", dir),
       "");
   e = materialErrorOf(R"({"type": "conductor", "eta": {"texture": "huge.exr"}, "k": 1})", dir);
-  EXPECT_NE(e.find("out of range: its square does not fit a float"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range: its fourth power does not fit a float"), std::string::npos) << e;
   e = materialErrorOf(R"({"type": "conductor", "eta": {"checkerboard": [1.5, -0.5]}, "k": 1})",
                       dir);
   EXPECT_NE(e.find("eta must be positive; found -0.5"), std::string::npos) << e;

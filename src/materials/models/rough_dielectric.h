@@ -39,8 +39,14 @@ struct RoughDielectric {
   MicrofacetDistribution ndf = MicrofacetDistribution::Beckmann;
   TransportMode mode = TransportMode::Radiance;
 
+  // Within 1e-3 of an index of 1 the surface is all but invisible (it reflects
+  // ((η - 1) / (η + 1))² < 2.5e-7 and bends light by under a milliradian): it is the smooth
+  // interface. The rough lobes' generalised half vector wo + η wi cancels there to rounding,
+  // and their density and samples were lost (23% of the light at 1 + 1e-7, 7% at 1 + 1e-5).
+  static constexpr float kIndexMatchedTolerance = 1e-3f;
   bool isSpecular() const {
-    return std::max(alphaX, alphaY) < kSpecularRoughnessThreshold || eta == 1.0f;
+    return std::max(alphaX, alphaY) < kSpecularRoughnessThreshold ||
+           std::abs(eta - 1.0f) < kIndexMatchedTolerance;
   }
   Dielectric<N> smooth() const { return {eta, mode}; }
 
