@@ -93,6 +93,17 @@ double GaussianCurve::eval(double nm) const {
   return std::exp(-4.0 * std::log(2.0) * t * t);
 }
 
+std::optional<std::vector<double>> GaussianCurve::linearKnots() const {
+  if (!(fwhm_ < kNarrowFwhmNm)) return std::nullopt;
+  constexpr int kPerFwhm = 16, kHalfWidthFwhm = 4;
+  std::vector<double> knots;
+  for (int i = -kPerFwhm * kHalfWidthFwhm; i <= kPerFwhm * kHalfWidthFwhm; ++i) {
+    const double nm = peak_ + fwhm_ * i / kPerFwhm;
+    if (knots.empty() || nm > knots.back()) knots.push_back(nm);  // a needle's collapse
+  }
+  return knots;
+}
+
 std::string GaussianCurve::describe() const {
   std::ostringstream s;
   s << "gaussian(" << peak_ << " nm, FWHM " << fwhm_ << " nm)";

@@ -111,6 +111,12 @@ class GaussianCurve final : public SpectralCurve {
   double eval(double nm) const override;
   std::string describe() const override;
   double maxValue() const override { return 1.0; }
+  // A band narrower than kNarrowFwhmNm is a line to the integrals and bins: it gives the
+  // points of a fine table over its ±4 FWHM (1/16 FWHM apart), so that they integrate its
+  // shape (trapezoids, within 0.1% of its area) instead of reading it at grid points that
+  // fall on its peak or miss it (a 1 nm band read 5x too bright or as nothing in full:5).
+  static constexpr double kNarrowFwhmNm = 20.0;
+  std::optional<std::vector<double>> linearKnots() const override;
 
  private:
   double peak_, fwhm_, k_;

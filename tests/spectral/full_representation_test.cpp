@@ -54,6 +54,25 @@ TEST(FullRepresentation, PerfectWhiteUnderD65IsTheD65WhitePoint) {
   EXPECT_NEAR(w.z, 1.08897, 1e-4);
 }
 
+// A Gaussian band narrower than the bins keeps its area wherever its peak falls: its bins
+// average it instead of reading it at their centres (a 1 nm band at a bin centre read 5x
+// too bright, between centres as nothing). Its XYZ is that of the band integrated finely.
+TEST(FullRepresentation, ANarrowGaussianBandKeepsItsAreaWhereverItsPeakFalls) {
+  BinsRepresentation<96> full(5.0);
+  const auto wl = full.sampleWavelengths(0.5f);
+  for (double peak : {550.0, 550.5, 552.5})
+    for (double fwhm : {1.0, 0.01}) {
+      GaussianCurve band(peak, fwhm);
+      const auto s = full.project(band, CurveRole::Emission, wl);
+      double area = 0.0;
+      for (int i = 0; i < full.channelCount(); ++i) area += s[i] * 5.0;
+      const double exact = fwhm * std::sqrt(kPi / (4.0 * std::log(2.0)));  // 1.0645 FWHM
+      EXPECT_NEAR(area, exact, 2e-3 * exact) << peak << " nm, FWHM " << fwhm;
+      const Vec3d fine = spectrumToXyz(band, cie1931(), 1.0);
+      EXPECT_NEAR(spectrumToXyz(band, cie1931(), 5.0).y, fine.y, 2e-3 * fine.y) << peak;
+    }
+}
+
 TEST(FullRepresentation, PerfectWhiteUnderAIsTheAWhitePoint) {
   BinsRepresentation<96> full(5.0);
   Vec3d w = throughRepresentation(full, ConstantCurve(1.0), *namedSpectrum("a"));
