@@ -19,19 +19,13 @@ namespace prisme {
 float sampleVisibleWavelength(float u);
 float visibleWavelengthPdf(float nm);
 
-// The warp's sample for u with e = exp(2 · 0.0072 (λ - 538)) at it, the quantity its pdf is
-// made of (pdf = c 4e / (e + 1)²), obtained without an exp: λ = 538 - atanh(x) / 0.0072
-// with x linear in u, and exp(-2 atanh(x)) = (1 - x) / (1 + x).
+// The warp's sample for u and its pdf there. With λ = 538 - atanh(x) / 0.0072 and x linear
+// in u, the pdf c / cosh²(0.0072 (λ - 538)) is c (1 - x²): no exp, no division.
 struct WarpSample {
   float nm;
-  double e;
+  double pdf;
 };
 WarpSample sampleVisibleWarp(float u);
-// c 4e / (e + 1)², the pdf at the wavelength whose e is given (0 outside [360, 830] is the
-// caller's to decide).
-inline double visibleWarpPdfFromExp(double e) {
-  return 0.0039398042 * 4.0 * e / ((e + 1.0) * (e + 1.0));
-}
 
 template <int N>
 class HeroRepresentation {
@@ -54,7 +48,7 @@ class HeroRepresentation {
       if (uj >= 1.0) uj -= 1.0;
       const WarpSample w = sampleVisibleWarp(std::min(static_cast<float>(uj), 0x1.fffffep-1f));
       wl.nm[j] = wl.observed[j] = w.nm;
-      wl.weight[j] = static_cast<float>(1.0 / (count_ * visibleWarpPdfFromExp(w.e)));
+      wl.weight[j] = static_cast<float>(1.0 / (count_ * w.pdf));
     }
     return wl;
   }
