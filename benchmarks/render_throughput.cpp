@@ -8,6 +8,7 @@
 //
 //   render_throughput           full run (< 3 min on 2 cores)
 //   render_throughput --quick   smoke run (< 20 s)
+//   render_throughput --only box|mesh   one scene's renderer / raw ratio alone
 //
 // Always exits 0: a MISS is a finding to report, not a failure.
 #include <embree3/rtcore.h>
@@ -44,6 +45,7 @@ using namespace bench;
 
 struct Config {
   bool quick = false;
+  std::string only;  // "box" or "mesh": that scene's throughput alone, no other table
   int rounds = 5;
   int width = 256, height = 256;
   double renderSeconds = 1.5;  // aimed-for length of one rgb render (spp is calibrated)
@@ -522,6 +524,14 @@ int run(const Config& c) {
                c.quick ? "quick" : "full", c.rounds, threads);
 
   SceneDescription cornell = cornellBox(c);
+  if (!c.only.empty()) {
+    const bool box = c.only == "box";
+    ThroughputResult t = box ? measureThroughput("Cornell box", cornell, c)
+                             : measureThroughput("UV sphere", meshScene(c), c);
+    std::printf("%s: renderer / raw %.3f %s (target %.1f), %d rounds\n", t.scene.c_str(),
+                median(t.ratio), spread(t.ratio, "%.3f").c_str(), box ? 0.6 : 0.7, c.rounds);
+    return 0;
+  }
   std::fprintf(stderr, "  Cornell box throughput...\n");
   ThroughputResult tc = measureThroughput("Cornell box", cornell, c);
   std::fprintf(stderr, "  mesh throughput (%d-triangle UV sphere)...\n", c.meshTriangles);
@@ -680,20 +690,26 @@ int run(const Config& c) {
 int main(int argc, char** argv) {
   bool quick = false;
   int rounds = 0;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
     } else if (std::strcmp(argv[i], "--rounds") == 0 && i + 1 < argc) {
       rounds = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc &&
+               (std::strcmp(argv[i + 1], "box") == 0 || std::strcmp(argv[i + 1], "mesh") == 0)) {
+      only = argv[++i];
     } else if (std::strcmp(argv[i], "--sampler") == 0 && i + 1 < argc &&
                prisme::parseSamplerKind(argv[i + 1])) {
       prisme::gSampler = *prisme::parseSamplerKind(argv[++i]);
     } else {
-      std::fprintf(stderr,
-                   "usage: %s [--quick] [--rounds N] [--sampler sobol|independent]\n"
-                   "  Renderer rays/s against raw Embree, and each representation's time per\n"
-                   "  sample relative to rgb. Prints a Markdown table; always exits 0.\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--quick] [--rounds N] [--sampler sobol|independent] [--only box|mesh]\n"
+          "  Renderer rays/s against raw Embree, and each representation's time per\n"
+          "  sample relative to rgb. Prints a Markdown table; always exits 0.\n"
+          "  --only: one scene's renderer / raw ratio, on one line.\n",
+          argv[0]);
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
@@ -709,6 +725,7 @@ int main(int argc, char** argv) {
     c.rawRays = 1u << 16;
   }
   if (rounds > 0) c.rounds = rounds;
+  c.only = only;
   try {
     return prisme::run(c);
   } catch (const std::exception& e) {
