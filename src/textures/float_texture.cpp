@@ -4,12 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "textures/pyramid_filter.h"
 #include "textures/texture_image.h"
 
 namespace prisme {
 namespace {
 
-// The box mean of each (up to) 2 x 2 block, as TextureImage's levels.
+// The next level, filtered as TextureImage's levels (textures/pyramid_filter.h), in double.
 ScalarImage::Level halve(const ScalarImage::Level& fine) {
   ScalarImage::Level coarse;
   coarse.width = std::max(1, (fine.width + 1) / 2);
@@ -18,15 +19,11 @@ ScalarImage::Level halve(const ScalarImage::Level& fine) {
   for (int y = 0; y < coarse.height; ++y)
     for (int x = 0; x < coarse.width; ++x) {
       double sum = 0.0;
-      int n = 0;
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          int fx = 2 * x + dx, fy = 2 * y + dy;
-          if (fx >= fine.width || fy >= fine.height) continue;
-          sum += fine.values[static_cast<size_t>(fy) * fine.width + fx];
-          ++n;
-        }
-      coarse.values[static_cast<size_t>(y) * coarse.width + x] = static_cast<float>(sum / n);
+      const int total = forEachPyramidTap(
+          pyramidTaps(fine.width, x), pyramidTaps(fine.height, y), [&](int fx, int fy, int w) {
+            sum += w * double(fine.values[static_cast<size_t>(fy) * fine.width + fx]);
+          });
+      coarse.values[static_cast<size_t>(y) * coarse.width + x] = static_cast<float>(sum / total);
     }
   return coarse;
 }

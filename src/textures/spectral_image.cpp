@@ -6,12 +6,12 @@
 #include <stdexcept>
 
 #include "core/memory_budget.h"
+#include "textures/pyramid_filter.h"
 
 namespace prisme {
 namespace {
 
-// The next level: each texel the box mean of the (up to) 2 x 2 block above it, as
-// TextureImage's levels; an odd last row or column is averaged over the texels it has.
+// The next level, filtered as TextureImage's levels (textures/pyramid_filter.h), in double.
 SpectralImage::Level halve(const SpectralImage::Level& fine, size_t k) {
   SpectralImage::Level coarse;
   coarse.width = std::max(1, (fine.width + 1) / 2);
@@ -21,17 +21,15 @@ SpectralImage::Level halve(const SpectralImage::Level& fine, size_t k) {
   for (int y = 0; y < coarse.height; ++y)
     for (int x = 0; x < coarse.width; ++x) {
       std::fill(sum.begin(), sum.end(), 0.0);
-      int n = 0;
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          int fx = 2 * x + dx, fy = 2 * y + dy;
-          if (fx >= fine.width || fy >= fine.height) continue;
-          const float* t = fine.values.data() + (static_cast<size_t>(fy) * fine.width + fx) * k;
-          for (size_t i = 0; i < k; ++i) sum[i] += t[i];
-          ++n;
-        }
+      const int total = forEachPyramidTap(
+          pyramidTaps(fine.width, x), pyramidTaps(fine.height, y), [&](int fx, int fy, int w) {
+            const float* t = fine.values.data() + (static_cast<size_t>(fy) * fine.width + fx) * k;
+            for (size_t i = 0; i < k; ++i) sum[i] += w * double(t[i]);
+          });
+      // Rounding is monotonic and the weights are exact: a mean of samples in [0, 1] stays
+      // in [0, 1].
       float* out = coarse.values.data() + (static_cast<size_t>(y) * coarse.width + x) * k;
-      for (size_t i = 0; i < k; ++i) out[i] = static_cast<float>(sum[i] / n);
+      for (size_t i = 0; i < k; ++i) out[i] = static_cast<float>(sum[i] / total);
     }
   return coarse;
 }

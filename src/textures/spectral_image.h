@@ -10,9 +10,10 @@
 // representation's value is a fixed linear map of the K samples, see spectral_texel_param.h),
 // times 4/3 for the pyramid when one is built.
 //
-// Filtering and MIP levels are exact: a level's texel is the box mean of the block above it,
-// and a filtered lookup the weighted mean of its texels, both sample by sample, which is the
-// mean of the texels' curves since the curves share their knots.
+// Filtering and MIP levels are exact: a level's texel is the box mean of the texels under it
+// (textures/pyramid_filter.h), and a filtered lookup the weighted mean of its texels, both
+// sample by sample, which is the mean of the texels' curves since the curves share their
+// knots.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -9,6 +9,7 @@
 
 #include "spectral/rgb_upsampling.h"
 #include "spectral/spectral_curve.h"
+#include "textures/pyramid_filter.h"
 
 namespace prisme {
 namespace {
@@ -23,8 +24,8 @@ void fillSpectra(TextureImage::Level& level) {
                     [&](size_t i) { level.spectra[i] = albedoTexel(level.rgb[i]); });
 }
 
-// The next level: each texel the box mean of the (up to) 2 x 2 block above it; an odd last
-// row or column is averaged over the texels it has.
+// The next level: each texel the box filter of the finer texels under it
+// (textures/pyramid_filter.h), in float.
 TextureImage::Level halve(const TextureImage::Level& fine) {
   TextureImage::Level coarse;
   coarse.width = std::max(1, (fine.width + 1) / 2);
@@ -33,15 +34,11 @@ TextureImage::Level halve(const TextureImage::Level& fine) {
   for (int y = 0; y < coarse.height; ++y)
     for (int x = 0; x < coarse.width; ++x) {
       Vec3 sum(0.0f);
-      int n = 0;
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          int fx = 2 * x + dx, fy = 2 * y + dy;
-          if (fx >= fine.width || fy >= fine.height) continue;
-          sum += fine.rgb[static_cast<size_t>(fy) * fine.width + fx];
-          ++n;
-        }
-      coarse.rgb[static_cast<size_t>(y) * coarse.width + x] = sum / static_cast<float>(n);
+      const int total = forEachPyramidTap(
+          pyramidTaps(fine.width, x), pyramidTaps(fine.height, y), [&](int fx, int fy, int w) {
+            sum += static_cast<float>(w) * fine.rgb[static_cast<size_t>(fy) * fine.width + fx];
+          });
+      coarse.rgb[static_cast<size_t>(y) * coarse.width + x] = sum / static_cast<float>(total);
     }
   return coarse;
 }

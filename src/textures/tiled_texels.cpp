@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "textures/pyramid_filter.h"
 #include "textures/texture_image.h"
 
 namespace prisme {
@@ -23,25 +24,28 @@ constexpr int kRecent = 4;
 thread_local std::array<Recent, kRecent> recent;
 thread_local int recentNext = 0;
 
-// The mean of the (up to) 2 x 2 block at (bx, by) of a finer tile's texels `fine`, fw x fh
-// of them: the same sums in the same order as the resident pyramid (texture_image.cpp,
-// float_texture.cpp), a colour's in float, a scalar's in double; an odd last row or column
-// averaged over the texels it has.
+// Coarser texel (x, y) of a level over a finer one of `size`, from the finer tile whose
+// texels `fine` (fw wide) start at (fx0, fy0): the same sums in the same order as the
+// resident pyramid (texture_image.cpp, float_texture.cpp), a colour's in float, a scalar's
+// in double. Every finer texel it reads lies in that tile (textures/pyramid_filter.h).
+static_assert(kExactUpTo == TiledTexels::kTile, "an exactly filtered axis fits in one tile");
 template <class T>
-T blockMean(const std::vector<T>& fine, int fw, int fh, int bx, int by) {
+T filteredTexel(const std::vector<T>& fine, int fw, int fx0, int fy0, LevelSize size, int x,
+                int y) {
   constexpr bool scalar = std::is_same_v<T, float>;
   std::conditional_t<scalar, double, Vec3> sum(0.0f);
-  int count = 0;
-  for (int dy = 0; dy < 2; ++dy)
-    for (int dx = 0; dx < 2; ++dx) {
-      if (bx + dx >= fw || by + dy >= fh) continue;
-      sum += fine[static_cast<size_t>(by + dy) * fw + (bx + dx)];
-      ++count;
-    }
+  const int total = forEachPyramidTap(
+      pyramidTaps(size.width, x), pyramidTaps(size.height, y), [&](int fx, int fy, int w) {
+        const T& v = fine[static_cast<size_t>(fy - fy0) * fw + (fx - fx0)];
+        if constexpr (scalar)
+          sum += w * double(v);
+        else
+          sum += static_cast<float>(w) * v;
+      });
   if constexpr (scalar)
-    return static_cast<float>(sum / count);
+    return static_cast<float>(sum / total);
   else
-    return sum / static_cast<float>(count);
+    return sum / static_cast<float>(total);
 }
 
 template <class T>
@@ -163,11 +167,11 @@ void TiledTexels::halve(int level, int tx, int ty, Scratch<T>& scratch, std::vec
       const int fx0 = (2 * tx + i) * kTile, fy0 = (2 * ty + j) * kTile;
       if (fx0 >= fine.width || fy0 >= fine.height) continue;
       texels(level - 1, 2 * tx + i, 2 * ty + j, scratch, under);
-      const int fw = std::min(kTile, fine.width - fx0), fh = std::min(kTile, fine.height - fy0);
+      const int fw = std::min(kTile, fine.width - fx0);
       for (int y = j * kHalf; y < std::min(h, (j + 1) * kHalf); ++y)
         for (int x = i * kHalf; x < std::min(w, (i + 1) * kHalf); ++x)
           out[static_cast<size_t>(y) * w + x] =
-              blockMean(under, fw, fh, 2 * (x - i * kHalf), 2 * (y - j * kHalf));
+              filteredTexel(under, fw, fx0, fy0, fine, tx * kTile + x, ty * kTile + y);
     }
 }
 
@@ -185,7 +189,7 @@ std::vector<T> TiledTexels::nextLevel() const {
     for (int y = ty * kHalf; y < std::min(height, (ty + 1) * kHalf); ++y)
       for (int x = tx * kHalf; x < std::min(width, (tx + 1) * kHalf); ++x)
         out[static_cast<size_t>(y) * width + x] =
-            blockMean(texelsOf<T>(*t), t->width, t->height, 2 * x - tx * kTile, 2 * y - ty * kTile);
+            filteredTexel(texelsOf<T>(*t), t->width, tx * kTile, ty * kTile, fine, x, y);
   });
   return out;
 }

@@ -3,11 +3,12 @@
 // made on demand and kept in TileCache::textures(): level 0's tiles are read from the file
 // (TexelFile) and decoded as the resident image decodes its texels; a coarser level's tile is
 // the box filter of the (up to) four finer tiles under it, with the same arithmetic as the
-// resident pyramid (odd last rows and columns averaged over the texels they have), so that a
-// tiled texel is bit-identical to the resident one.
+// resident pyramid (textures/pyramid_filter.h), so that a tiled texel is bit-identical to
+// the resident one.
 //
-// A tile's 2 x 2 blocks never straddle two finer tiles: kTile is even, so block (2x, 2x + 1)
-// lies in one finer tile.
+// A coarser texel never reads two finer tiles: along an axis longer than kTile the filter
+// takes blocks of two, and kTile is even, so block (2x, 2x + 1) lies in one finer tile; an
+// axis of at most kTile texels is one tile.
 //
 // A coarser tile is made without caching the finer tiles under it: their texels (the RGB or
 // the scalar, not the sigmoids) are streamed through one scratch buffer per level, from the

@@ -122,16 +122,18 @@ TEST(SpectralTexture, FullAveragesTexelsWithKnotsFinerThanABinOverEachBin) {
   EXPECT_NEAR(total, 1.0, 1e-5);  // the line keeps its energy
 }
 
-TEST(SpectralTexture, MipLevelIsTheBoxMeanOfTheTexelSpectra) {
-  // 3 x 1: the odd last column is a level-1 texel of its own.
+TEST(SpectralTexture, MipLevelIsTheBoxOverItsFootprintAndKeepsTheMean) {
+  // 3 x 1 texels r, f, h under 2 x 1: each coarser texel covers 1.5 finer ones, (2r + f) / 3
+  // and (f + 2h) / 3, and the 1 x 1 level is the mean of all three (a 2 x 2 block mean gave
+  // h, alone in its block, half of it).
   std::vector<float> v = concat(concat(kRising, kFalling), std::vector<float>(4, 0.5f));
   SpectralImage image(3, 1, kNm, v, true);
   ASSERT_EQ(image.levels(), 3);
   EXPECT_EQ(image.level(1).width, 2);
   for (int i = 0; i < 4; ++i) {
-    EXPECT_FLOAT_EQ(image.texel(1, 0)[i], 0.5f * (kRising[i] + kFalling[i])) << i;
-    EXPECT_FLOAT_EQ(image.texel(1, 1)[i], 0.5f) << i;
-    EXPECT_FLOAT_EQ(image.texel(2, 0)[i], 0.5f * (0.5f * (kRising[i] + kFalling[i]) + 0.5f)) << i;
+    EXPECT_FLOAT_EQ(image.texel(1, 0)[i], (2.0f * kRising[i] + kFalling[i]) / 3.0f) << i;
+    EXPECT_FLOAT_EQ(image.texel(1, 1)[i], (kFalling[i] + 2.0f * 0.5f) / 3.0f) << i;
+    EXPECT_FLOAT_EQ(image.texel(2, 0)[i], (kRising[i] + kFalling[i] + 0.5f) / 3.0f) << i;
   }
   EXPECT_EQ(image.bytes(), SpectralImage::bytesFor(3, 1, 4, true));
   EXPECT_EQ(image.bytes(), (3u + 2u + 1u) * 4u * sizeof(float));
