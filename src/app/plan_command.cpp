@@ -19,6 +19,9 @@ void run(const Options& o) {
   SceneDescription scene =
       pbrt::isPbrtPath(o.scene) ? pbrt::loadScene(o.scene, imported) : loadScene(o.scene);
   for (const std::string& message : imported) std::cerr << message << "\n";
+  // The scene's own warnings as a render prints them: a plan is where a user checks a scene.
+  for (const std::string& warning : scene.warnings)
+    std::cerr << "prisme: warning: " << warning << "\n";
   RenderPlan plan = planRender(scene, {o.integrator, o.representation});
   for (const std::string& w :
        {gouraudWarning(scene, plan.integrator), darknessWarning(scene, plan.integrator)})

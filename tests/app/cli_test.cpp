@@ -397,6 +397,22 @@ TEST_F(Cli, ProfileWritesOneSvgPointPerPixelAndRefusesBadRowsAndExtensions) {
   EXPECT_FALSE(fs::exists(dir_ / "b.png"));
 }
 
+TEST_F(Cli, PlanPrintsTheScenesWarningsAsARenderDoes) {
+  std::string text = kTinyScene;
+  std::string materials = R"("grey": {"type": "lambert", "kd": 0.5})";
+  text.replace(text.find(materials), materials.size(),
+               materials + R"(, "unused": {"type": "lambert", "kd": 0.2})");
+  std::string scene = write("unused.json", text);
+  CommandResult plan = runPrisme("plan " + scene);
+  ASSERT_EQ(plan.exitCode, 0) << plan.output;
+  const std::string warning = "material 'unused' is defined but no shape uses it";
+  EXPECT_NE(plan.output.find("unused.json:4:"), std::string::npos) << plan.output;
+  EXPECT_NE(plan.output.find(warning), std::string::npos) << plan.output;
+  CommandResult render = runPrisme("render " + scene + " -q -o " + (dir_ / "u.exr").string());
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  EXPECT_NE(render.output.find(warning), std::string::npos) << render.output;
+}
+
 TEST_F(Cli, RenderWarnsOnceThatThePathTracerShadesGouraudLikePhong) {
   std::string text = kTinyScene;
   std::string sphere = R"("radius": 1, "material": "grey"})";
