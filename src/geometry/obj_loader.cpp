@@ -330,8 +330,9 @@ TriangleMesh parseObj(const std::string& text, const std::string& fileName) {
 ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibrary>& libraries,
                               const std::string& fileName) {
   std::string mtlText;
+  obj_syntax::MtlSites sites;
   for (const MtlLibrary& library : libraries)
-    mtlText += obj_syntax::checkMtl(library.text, library.file);
+    mtlText += obj_syntax::checkMtl(library.text, library.file, &sites);
   const ObjValidator validator = validateObj(text, fileName);
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;
@@ -345,7 +346,9 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
   ObjFile out;
   out.mesh = buildMesh(reader.GetAttrib(), reader.GetShapes(), validator.faceCorners(), fileName,
                        &out.triangleMaterial);
-  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+  const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
+  for (size_t k = 0; k < materials.size(); ++k) {
+    const tinyobj::material_t& m = materials[k];
     ObjMaterial o;
     o.name = m.name;
     o.kd = Vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]);
@@ -364,6 +367,10 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
       result.channel = opt.imfchan;
       return result;
     };
+    // Material k is the k-th newmtl (tinyobjloader lists one per newmtl, in file order).
+    if (materials.size() == size_t(sites.materials))
+      for (const obj_syntax::MtlSite& site : sites.sites)
+        if (site.material == static_cast<int>(k)) o.sites[site.keyword] = {site.at, site.line};
     o.mapKd = map(m.diffuse_texname, m.diffuse_texopt);
     o.mapNs = map(m.specular_highlight_texname, m.specular_highlight_texopt);
     o.textured = !m.specular_texname.empty() || !m.bump_texname.empty() ||

@@ -2,9 +2,11 @@
 // Wavefront OBJ meshes through tinyobjloader, behind a validating pre-pass that turns
 // broken input into "file.obj:LINE:COL: error: ..." diagnostics: tinyobjloader itself
 // accepts garbage numbers and out-of-range indices without saying where.
+#include <map>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "geometry/triangle_mesh.h"
 
 namespace prisme {
@@ -37,6 +39,13 @@ struct ObjMaterial {
   };
   Map mapKd, mapNs;
   bool textured = false;  // some other map_* (map_Ks, map_Pr, bump, ...) names a texture
+  // Where its MTL file states each keyword (the last statement of each), so that what is
+  // found wrong in building the material is said at its line; empty when not read from a file.
+  struct Site {
+    SourceLocation at;
+    std::string line;
+  };
+  std::map<std::string, Site> sites;
 };
 
 struct ObjFile {

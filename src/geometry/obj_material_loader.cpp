@@ -54,7 +54,7 @@ bool isTextureKeyword(std::string_view kw) {
 
 class MtlChecker {
  public:
-  explicit MtlChecker(const std::string& file) : file_(file) {}
+  MtlChecker(const std::string& file, MtlSites* sites) : file_(file), sites_(sites) {}
 
   // The line as tinyobjloader is to read it.
   std::string line(std::string_view raw, int lineNo) {
@@ -66,7 +66,16 @@ class MtlChecker {
     if (kw == "newmtl") {
       // tinyobjloader would not see a new material and give the lines below to the last one.
       if (tok.size() < 2) fail(endColumn(tok), "'newmtl' needs a material name");
-    } else if (const char* colourName = colourMeaning(kw)) {
+      if (sites_) material_ = sites_->materials++;
+    }
+    if (sites_ && material_ >= 0) {
+      const int column = isTextureKeyword(kw) ? textureFileColumn(tok)
+                         : tok.size() > 1     ? tok[1].column
+                                              : tok[0].column;
+      sites_->sites.push_back(
+          {material_, std::string(kw), SourceLocation{file_, lineNo_, column}, std::string(raw)});
+    }
+    if (const char* colourName = colourMeaning(kw)) {
       return colour(tok, colourName);
     } else if (const char* scalarName = scalarMeaning(kw)) {
       // "d -halo factor" (MTL specification) is a dissolve that depends on the angle.
@@ -247,15 +256,33 @@ class MtlChecker {
     return spelled;
   }
 
+  // The column of a texture statement's file name: the first token after its options and
+  // their values (the statement is checked before the file is used).
+  static int textureFileColumn(const std::vector<Token>& tok) {
+    size_t i = 1;
+    while (i < tok.size() && isOption(tok[i].text)) {
+      const std::string_view o = tok[i++].text;
+      const size_t values = o == "-s" || o == "-o" || o == "-t" ? 3 : o == "-mm" ? 2 : 1;
+      float value;
+      for (size_t n = 0; n < values && i < tok.size(); ++n) {
+        if (values == 3 && !parseFloat(tok[i].text, value)) break;
+        ++i;
+      }
+    }
+    return i < tok.size() ? tok[i].column : tok[0].column;
+  }
+
   std::string file_;
+  MtlSites* sites_;
+  int material_ = -1;  // the last newmtl's, -1 before the first
   std::string_view raw_;
   int lineNo_ = 0;
 };
 
 }  // namespace
 
-std::string checkMtl(std::string_view text, const std::string& file) {
-  MtlChecker checker(file);
+std::string checkMtl(std::string_view text, const std::string& file, MtlSites* sites) {
+  MtlChecker checker(file, sites);
   std::string out;
   forEachLine(text, [&](std::string_view line, int lineNo) {
     out += checker.line(line, lineNo);

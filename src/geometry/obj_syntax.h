@@ -8,6 +8,8 @@
 #include <system_error>
 #include <vector>
 
+#include "core/error.h"
+
 namespace prisme::obj_syntax {
 
 struct Token {
@@ -81,11 +83,25 @@ void forEachLine(std::string_view text, F&& f) {
   }
 }
 
+// Where MTL files state their materials' values: each statement's first value (a texture
+// statement's file name) and its line, for what is found wrong when a material is built.
+// `material` counts newmtl statements over all the files, as tinyobjloader lists materials.
+struct MtlSite {
+  int material = 0;
+  std::string keyword;
+  SourceLocation at;
+  std::string line;
+};
+struct MtlSites {
+  int materials = 0;  // newmtl statements so far
+  std::vector<MtlSite> sites;
+};
+
 // Checks the numbers of an MTL file (`file` is what diagnostics show) and returns its text
 // as tinyobjloader is to read it: a colour given as one number, a grey by the MTL
 // specification, is spelled out in three, and a texture option given fewer numbers than
 // three gets the specification's defaults, since tinyobjloader would take the texture's
-// file name for the missing ones.
-std::string checkMtl(std::string_view text, const std::string& file);
+// file name for the missing ones. `sites`, when given, gets each statement of a material.
+std::string checkMtl(std::string_view text, const std::string& file, MtlSites* sites = nullptr);
 
 }  // namespace prisme::obj_syntax

@@ -38,18 +38,31 @@ CurvePtr reflectance(const Vec3& rgb, const std::string& what, const std::string
   return std::make_shared<RgbAlbedoCurve>(Vec3d(rgb));
 }
 
-// A texture a mesh file names, relative to the file (`where`), held whole or tiled by the rule
-// a scene's textures follow (README, "Textures", Memory), each texel `scalarOf` its decoded
-// RGB for a scalar image; errors name the material, the texture as the file writes it and
-// where that resolved to.
+// Where a material's value is stated: in the mesh file, which its textures are relative to,
+// and at a line of it (or of its MTL library) when the format has lines, which messages show.
+struct ValueSite {
+  SourceLocation file;  // the mesh file
+  SourceLocation at;    // the statement, or the mesh file
+  std::string line;     // the statement's line, or ""
+};
+ValueSite fileSite(const SourceLocation& where) {
+  return {where, where, ""};
+}
+
+// A texture a mesh file names, relative to the file, held whole or tiled by the rule a
+// scene's textures follow (README, "Textures", Memory), each texel `scalarOf` its decoded RGB
+// for a scalar image; errors, at the statement, name the material, the texture as the file
+// writes it and where that resolved to.
 struct FileTexture {
   std::filesystem::path path;
   std::string file, what, name;
-  SourceLocation where;
+  ValueSite site;
 
   Error fail(const std::string& why) const {
-    return Error(where, "material '" + name + "': " + what + " '" + file + "' (resolved to " +
-                            displayPath(path) + "): " + why);
+    return Error(site.at,
+                 "material '" + name + "': " + what + " '" + file + "' (resolved to " +
+                     displayPath(path) + "): " + why,
+                 site.line);
   }
   Error nonFinite(size_t count) const {
     return fail(std::to_string(count) + " texels are not finite (NaN or Inf)");
@@ -92,18 +105,18 @@ struct FileTexture {
 };
 
 FileTexture fileTexture(const std::string& file, const std::string& what, const std::string& name,
-                        const SourceLocation& where) {
-  std::filesystem::path path = std::filesystem::path(where.file).parent_path() / file;
+                        const ValueSite& site) {
+  std::filesystem::path path = std::filesystem::path(site.file.file).parent_path() / file;
   recordInputFile(path);
-  return {path, file, what, name, where};
+  return {path, file, what, name, site};
 }
 
 // A colour texture times `factor` (in [0, 1]), and the curve that stands for it where one is
 // needed: its mean colour, as a scene's textured kd has.
 TexturePtr colourTexture(const std::string& file, TextureEncoding encoding, const Vec3& factor,
                          TextureMapping mapping, const std::string& what, const std::string& name,
-                         const SourceLocation& where, CurvePtr& mean) {
-  const FileTexture f = fileTexture(file, what, name, where);
+                         const ValueSite& site, CurvePtr& mean) {
+  const FileTexture f = fileTexture(file, what, name, site);
   auto t = std::make_shared<SpectrumTexture>();
   t->kind = SpectrumTexture::Kind::Image;
   t->mapping = mapping;
@@ -125,7 +138,7 @@ TexturePtr colourTexture(const std::string& file, TextureEncoding encoding, cons
 
 FloatTexturePtr scalarTexture(const std::string& file, int channel, float factor, FloatRemap remap,
                               TextureMapping mapping, const std::string& what,
-                              const std::string& name, const SourceLocation& where) {
+                              const std::string& name, const ValueSite& site) {
   // Rec. 709 luminance for -imfchan l (MTL's default for scalar maps), else the channel.
   auto scalarOf = [channel, factor](const Vec3& c) {
     return factor *
@@ -133,7 +146,7 @@ FloatTexturePtr scalarTexture(const std::string& file, int channel, float factor
                 ? (c.x == c.y && c.y == c.z ? c.x : 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z)
                 : c[channel]);
   };
-  const FileTexture f = fileTexture(file, what, name, where);
+  const FileTexture f = fileTexture(file, what, name, site);
   auto t = std::make_shared<FloatTexture>();
   t->kind = FloatTexture::Kind::Image;
   t->mapping = mapping;
@@ -156,12 +169,26 @@ TextureMapping mapping(const ObjMaterial::Map& map) {
   return {map.scale, map.offset};
 }
 
+// Where the MTL states `keyword` for material m, or the mesh file when it does not.
+ValueSite mtlSite(const ObjMaterial& m, const std::string& keyword, const SourceLocation& where) {
+  auto it = m.sites.find(keyword);
+  if (it == m.sites.end()) return fileSite(where);
+  return {where, it->second.at, it->second.line};
+}
+
+// "file:line:column: " of the statement, for a warning (which has no caret).
+std::string warningPrefix(const ValueSite& site) {
+  if (site.at.line == 0) return "";
+  return site.at.file + ":" + std::to_string(site.at.line) + ":" + std::to_string(site.at.column) +
+         ": ";
+}
+
 // map_Kd times Kd (MTL specification); `kd` replaced by the texture's mean.
 TexturePtr mapKd(const ObjMaterial& m, const Vec3& kd, const std::string& name,
                  const SourceLocation& where, CurvePtr& mean) {
   if (m.mapKd.file.empty()) return nullptr;
   return colourTexture(m.mapKd.file, TextureEncoding::Auto, kd, mapping(m.mapKd), "map_Kd", name,
-                       where, mean);
+                       mtlSite(m, "map_Kd", where), mean);
 }
 
 }  // namespace
@@ -183,7 +210,7 @@ MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& n
   TexturePtr baseTexture;
   if (!m.baseColorTexture.empty())
     baseTexture = colourTexture(m.baseColorTexture, TextureEncoding::Srgb, m.baseColor, {},
-                                "baseColorTexture", name, where, base);
+                                "baseColorTexture", name, fileSite(where), base);
   if (m.metallic < 0.5f) {
     d.type = MaterialType::Lambert;
     d.kd = base;
@@ -204,7 +231,7 @@ MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& n
       // Roughness is the texture's linear G channel times roughnessFactor, and α its square.
       FloatTexturePtr t =
           scalarTexture(m.metallicRoughnessTexture, 1, m.roughness, FloatRemap::Square, {},
-                        "metallicRoughnessTexture", name, where);
+                        "metallicRoughnessTexture", name, fileSite(where));
       if (!(t->minValue() >= 0.0f && t->maxValue() <= 1.0f))
         throw Error(where, "material '" + name + "': metallicRoughnessTexture '" +
                                m.metallicRoughnessTexture +
@@ -236,7 +263,8 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
     d.type = MaterialType::Dielectric;
     float eta = m.ni;
     if (!(eta > 1.0f && std::isfinite(eta))) {
-      warnings.push_back("material '" + name + "': illum " + std::to_string(illum) +
+      warnings.push_back(warningPrefix(mtlSite(m, m.sites.count("Ni") ? "Ni" : "illum", where)) +
+                         "material '" + name + "': illum " + std::to_string(illum) +
                          " is glass but Ni is " + num(m.ni) + "; using eta 1.5");
       eta = 1.5f;
     }
@@ -250,8 +278,8 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
       // MTL files routinely give Kd 0.8 and Ks 0.5; energy-conserving Blinn-Phong would
       // reflect more than it receives, so both shrink by the same factor.
       kd /= sum, ks /= sum;
-      warnings.push_back("material '" + name + "': Kd + Ks reaches " + num(sum) +
-                         "; both are scaled by 1/" + num(sum) +
+      warnings.push_back(warningPrefix(mtlSite(m, "Ks", where)) + "material '" + name +
+                         "': Kd + Ks reaches " + num(sum) + "; both are scaled by 1/" + num(sum) +
                          " so that blinn_phong conserves energy");
     }
     d.kd = reflectance(kd, "Kd", name, where);
@@ -262,6 +290,7 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
     d.kdTexture = mapKd(m, kd, name, where, d.kd);
     if (!m.mapNs.file.empty()) {
       // A scalar map multiplies Ns (MTL specification, map_Ns).
+      const ValueSite nsSite = mtlSite(m, "map_Ns", where);
       const char c = m.mapNs.channel;
       FloatTexturePtr t =
           scalarTexture(m.mapNs.file,
@@ -269,10 +298,12 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
                         : c == 'g' ? 1
                         : c == 'b' ? 2
                                    : -1,
-                        m.ns, FloatRemap::None, mapping(m.mapNs), "map_Ns", name, where);
+                        m.ns, FloatRemap::None, mapping(m.mapNs), "map_Ns", name, nsSite);
       if (!(t->minValue() >= 0.0f && std::isfinite(t->maxValue())))
-        throw Error(where, "material '" + name + "': map_Ns '" + m.mapNs.file +
-                               "' gives an exponent below 0 or not finite");
+        throw Error(nsSite.at,
+                    "material '" + name + "': map_Ns '" + m.mapNs.file +
+                        "' gives an exponent below 0 or not finite",
+                    nsSite.line);
       d.exponentTexture = t;
       d.exponent = t->maxValue();
     }
@@ -283,20 +314,23 @@ MaterialDescription mtlMaterial(const ObjMaterial& m, const std::string& name,
   }
   const bool hasKd = d.type == MaterialType::Lambert || d.type == MaterialType::BlinnPhong;
   if (!m.mapKd.file.empty() && !hasKd)
-    warnings.push_back("material '" + name + "': map_Kd '" + m.mapKd.file + "' is not read: the " +
+    warnings.push_back(warningPrefix(mtlSite(m, "map_Kd", where)) + "material '" + name +
+                       "': map_Kd '" + m.mapKd.file + "' is not read: the " +
                        (d.type == MaterialType::Mirror ? "mirror" : "glass") +
                        " it maps to has no diffuse colour");
   if (!m.mapNs.file.empty() && d.type != MaterialType::BlinnPhong)
-    warnings.push_back("material '" + name + "': map_Ns '" + m.mapNs.file +
+    warnings.push_back(warningPrefix(mtlSite(m, "map_Ns", where)) + "material '" + name +
+                       "': map_Ns '" + m.mapNs.file +
                        "' is not read: the model it maps to has no exponent");
   // What the file asks for and the material cannot show is said, not dropped in silence.
   if (m.ke.x > 0.0f || m.ke.y > 0.0f || m.ke.z > 0.0f)
-    warnings.push_back("material '" + name + "': Ke (emission) " + num(m.ke.x) + " " + num(m.ke.y) +
-                       " " + num(m.ke.z) +
+    warnings.push_back(warningPrefix(mtlSite(m, "Ke", where)) + "material '" + name +
+                       "': Ke (emission) " + num(m.ke.x) + " " + num(m.ke.y) + " " + num(m.ke.z) +
                        " is not rendered: a mesh file's materials do not emit; give the shape "
                        "an \"emission\" in the scene");
   if (m.dissolve < 1.0f)
-    warnings.push_back("material '" + name + "': d (dissolve) " + num(m.dissolve) +
+    warnings.push_back(warningPrefix(mtlSite(m, m.sites.count("d") ? "d" : "Tr", where)) +
+                       "material '" + name + "': d (dissolve) " + num(m.dissolve) +
                        " is not rendered: the surface is opaque");
   if (d.kd) {
     d.ka = d.kd;

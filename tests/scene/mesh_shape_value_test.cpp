@@ -322,6 +322,36 @@ TEST(MeshShapeValue, AGltfTexturesUvSetTransformAndClampingSamplerAreWarnedAbout
   EXPECT_NE(all.find("its baseColorTexture's sampler clamps or mirrors"), std::string::npos) << all;
 }
 
+TEST(MeshShapeValue, AMissingMtlTextureIsAnErrorAtItsFileNameInTheMtlLine) {
+  fs::path dir = tempDir();
+  write(dir / "q.obj", "mtllib q.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl red\nf 1 2 3\n");
+  // The second of two materials, with options before the file name.
+  write(dir / "q.mtl",
+        "newmtl blue\nKd 0.1 0.1 0.8\nnewmtl red\nKd 0.8 0.1 0.1\n"
+        "map_Kd -s 2 2 -bm 1 gone.png\n");
+  std::string m = errorOf(scene(R"({"type": "obj", "file": "q.obj"})"), (dir / "s.json").string());
+  EXPECT_NE(m.find("q.mtl:5:21: error: material 'q.obj:red': map_Kd 'gone.png'"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("does not exist"), std::string::npos) << m;
+  EXPECT_NE(m.find("  map_Kd -s 2 2 -bm 1 gone.png\n                      ^"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("referenced from"), std::string::npos) << m;
+}
+
+TEST(MeshShapeValue, WarningsAboutAnMtlMaterialAreLocatedAtTheirStatements) {
+  fs::path dir = tempDir();
+  write(dir / "q.obj", "mtllib q.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl shiny\nf 1 2 3\n");
+  write(dir / "q.mtl", "newmtl shiny\nKd 0.75 0.75 0.75\nKs 0.5 0.5 0.5\nNs 10\nKe 1 1 1\n");
+  SceneDescription s =
+      parseScene(scene(R"({"type": "obj", "file": "q.obj"})"), (dir / "s.json").string());
+  ASSERT_EQ(s.warnings.size(), 2u);
+  const std::string mtl = (dir / "q.mtl").string();
+  EXPECT_EQ(s.warnings[0].rfind(mtl + ":3:4: material 'q.obj:shiny': Kd + Ks", 0), 0u)
+      << s.warnings[0];
+  EXPECT_EQ(s.warnings[1].rfind(mtl + ":5:4: material 'q.obj:shiny': Ke (emission)", 0), 0u)
+      << s.warnings[1];
+}
+
 TEST(MeshShapeValue, AMissingGltfTextureIsAnErrorNamingTheMeshFileAndTheTexture) {
   fs::path dir = tempDir();
   fs::remove_all(dir / "tex");
