@@ -170,7 +170,7 @@ RawRays makeRawRays(const SceneDescription& scene, const SceneGeometry& geometry
       Vec3 wi =
           frame.toWorld(warp::squareToCosineHemisphere(Vec2(rng.nextFloat(), rng.nextFloat())));
       if (!(glm::dot(wi, ng) > 0.0f)) continue;
-      out.secondary.push_back(toRaw(spawnRay(si.p, ng, wi)));
+      out.secondary.push_back(toRaw(spawnRay(si.p, ng, si.pError, wi)));
 
       // Shadow ray as PathTracer::unoccluded builds it, towards a point on an emitter.
       if (emitters.empty()) continue;
@@ -183,8 +183,8 @@ RawRays makeRawRays(const SceneDescription& scene, const SceneGeometry& geometry
       Vec3 lwi = toLight / dist;
       if (!(glm::dot(lwi, ng) > 0.0f)) continue;  // the renderer skips these (f = 0)
       Ray shadow;
-      shadow.origin = offsetRayOrigin(si.p, ng, lwi);
-      Vec3 target = offsetRayOrigin(ls.p, ls.n, -lwi);
+      shadow.origin = offsetRayOrigin(si.p, ng, lwi, si.pError);
+      Vec3 target = offsetRayOrigin(ls.p, ls.n, -lwi, ls.pError);
       Vec3 d = target - shadow.origin;
       float len = glm::length(d);
       if (!(len > 0.0f)) continue;

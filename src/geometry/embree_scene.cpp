@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/frame.h"
+#include "geometry/ray_offset.h"
 #include "geometry/surface_partials.h"
 
 namespace prisme {
@@ -288,6 +289,7 @@ SurfaceInteraction EmbreeScene::interaction(const Ray& ray, const Hit& hit,
   // Re-projecting onto the sphere removes the error of origin + t * dir, which grows
   // with the distance travelled; what is left is a few ULPs that ray offsetting covers.
   si.p = s.center + s.radius * n;
+  si.pError = sphereErrorBound(s.center, s.radius);
   si.ng = si.ns = n;
   // uv and their partials are measured in the sphere's own frame: a rotated globe turns.
   const bool rotated = s.frame != Mat3(1.0f);
@@ -321,6 +323,7 @@ SurfaceInteraction EmbreeScene::meshInteraction(const TriangleMesh& m, const Vec
   // Interpolating the vertices keeps the point on the triangle's plane to within a few
   // ULPs of the vertex coordinates, however far the ray travelled.
   si.p = b0 * p0 + b1 * p1 + b2 * p2;
+  si.pError = triangleErrorBound(p0, p1, p2);
   // A degenerate triangle has no plane (a zero normal); facing the ray is the least
   // surprising answer.
   si.ng = faceNormal.x != 0.0f || faceNormal.y != 0.0f || faceNormal.z != 0.0f ? faceNormal

@@ -17,7 +17,10 @@ struct TriangleVertices {
 };
 
 struct SurfaceInteraction {
-  Vec3 p{0.0f};   // on the surface (re-projected, not origin + t * dir)
+  Vec3 p{0.0f};  // on the surface (re-projected, not origin + t * dir)
+  // A bound on the error of each coordinate of p, from the values it was computed from
+  // (geometry/ray_offset.h): what a ray spawned at p is offset by.
+  Vec3 pError{0.0f};
   Vec3 ng{0.0f};  // geometric normal, unit, from the winding (sphere: outward); NOT flipped
                   // towards the ray -- frontFace says which side the ray came from
   Vec3 ns{0.0f};  // shading normal: ng for Flat, interpolated vertex normals for Phong and

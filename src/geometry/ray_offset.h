@@ -1,18 +1,19 @@
 #pragma once
-// Spawning secondary rays without self-intersection, after Wächter & Binder, "A Fast and
-// Robust Method for Avoiding Self-Intersection" (Ray Tracing Gems, 2019, ch. 6).
+// Spawning secondary rays without self-intersection: the origin is moved off the surface by
+// a bound on the error of the computed hit point, projected on the normal (Pharr, Jakob,
+// Humphreys, "Physically Based Rendering", 4th ed., section 6.8.6).
 //
-// The error of a computed hit point grows with the magnitude of its coordinates, so the
-// offset is made in units of the coordinates' own float spacing (ULPs): a fixed number
-// of representable steps along the normal, which works the same at any scene scale above
-// about 1e-2 (1e5 and 1e8 render as scale 1). Near zero, where ULPs become meaninglessly
-// small compared to the error coming from the other terms of the computation, a small fixed
-// offset is used instead; in a scene of size 1e-3 or below that offset is large against the
-// geometry and contact shadows thin out (measured against scale 1: mean dE2000 0.08 at
-// 1e-3, 0.8 at 1e-4, 6 at 1e-5, where they vanish). Model such scenes in larger units.
-// Because the origin is already outside the error region, spawned rays use tMin = 0.
-#include <bit>
-#include <cstdint>
+// The error of a coordinate of a hit point is that of the values it was computed from: a
+// mesh hit interpolates the triangle's corners, so its error scales with the corners'
+// coordinates, not the point's own (a point near the origin of a triangle 1000 units across
+// has the error of coordinates near 1000). The bound is kErrorUlps units in the last place of
+// those magnitudes, generous against the few ULPs the interpolation leaves, so that it also
+// covers the rounding of Embree's watertight test of the next ray against the same triangle.
+// Since it scales with the geometry, the offset is the same fraction of the scene at every
+// scale: contact shadows and closed rooms render alike from 1e-8 to 1e11 units (a closed
+// box, scenes/hard/enclosure.json, scaled). Spawned rays then use tMin = 0.
+#include <cmath>
+#include <limits>
 
 #include "core/math.h"
 #include "core/ray.h"
@@ -20,35 +21,44 @@
 namespace prisme {
 
 namespace ray_offset_detail {
-// Constants chosen in the chapter: below |x| = 1/32 use a fixed 1/65536 step; above, 256
-// ULPs per unit of normal component (comfortably above the few ULPs of error that
-// barycentric interpolation and Embree's watertight test leave).
-inline constexpr float kOriginThreshold = 1.0f / 32.0f;
-inline constexpr float kFloatScale = 1.0f / 65536.0f;
-inline constexpr float kIntScale = 256.0f;
-
-inline float offsetComponent(float p, float n) {
-  if (std::abs(p) < kOriginThreshold) return p + kFloatScale * n;
-  int32_t ulps = static_cast<int32_t>(kIntScale * n);
-  // For negative floats a larger integer means a larger magnitude, so the step is
-  // negated to keep moving in the direction of n.
-  int32_t bits = std::bit_cast<int32_t>(p) + (p < 0.0f ? -ulps : ulps);
-  return std::bit_cast<float>(bits);
-}
+inline constexpr float kErrorUlps = 256.0f;
+inline constexpr float kEpsilon = std::numeric_limits<float>::epsilon();  // 2^-23
 }  // namespace ray_offset_detail
 
-// Moves p off its surface along ng (unit geometric normal), to the side that w points to.
-inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& ng, const Vec3& w) {
-  Vec3 n = glm::dot(ng, w) < 0.0f ? -ng : ng;
-  return {ray_offset_detail::offsetComponent(p.x, n.x),
-          ray_offset_detail::offsetComponent(p.y, n.y),
-          ray_offset_detail::offsetComponent(p.z, n.z)};
+// The error bound of a point computed from values whose coordinates are at most `magnitude`
+// in absolute value, per coordinate.
+inline Vec3 pointErrorBound(const Vec3& magnitude) {
+  return magnitude * (ray_offset_detail::kErrorUlps * ray_offset_detail::kEpsilon);
+}
+// The bound of a point interpolated from a triangle's corners (or of a point on it). Each
+// magnitude is at least 2^-16 of the largest: a coordinate the interpolation computes
+// exactly (an axis-aligned plane through the origin) has no error, and an offset of zero, or
+// one so small that it flushes to zero in Embree's test, would leave the origin on the
+// plane, which then blocks the ray.
+inline Vec3 triangleErrorBound(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 m = glm::max(glm::abs(a), glm::max(glm::abs(b), glm::abs(c)));
+  const float floor = std::max(m.x, std::max(m.y, m.z)) * 0x1p-16f;
+  return pointErrorBound(glm::max(m, Vec3(floor)));
+}
+// The bound of a point on a sphere, centre + radius * n.
+inline Vec3 sphereErrorBound(const Vec3& center, float radius) {
+  return pointErrorBound(glm::abs(center) + Vec3(std::abs(radius)));
 }
 
-// Ray leaving surface point p (normal ng) in unit direction dir.
-inline Ray spawnRay(const Vec3& p, const Vec3& ng, const Vec3& dir) {
+// Moves p off its surface along ng (unit geometric normal), to the side that w points to, by
+// the error bound pError of p projected on the normal. No rounding step is needed to leave
+// the surface: along the normal's largest component c (at least 1/sqrt 3), the move is at
+// least kErrorUlps / sqrt 3 > 100 ULPs of p[c], since pError[c] bounds |p[c]| that many
+// times over.
+inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& ng, const Vec3& w, const Vec3& pError) {
+  const Vec3 n = glm::dot(ng, w) < 0.0f ? -ng : ng;
+  return p + glm::dot(glm::abs(n), pError) * n;
+}
+
+// Ray leaving surface point p (normal ng, error bound pError) in unit direction dir.
+inline Ray spawnRay(const Vec3& p, const Vec3& ng, const Vec3& pError, const Vec3& dir) {
   Ray r;
-  r.origin = offsetRayOrigin(p, ng, dir);
+  r.origin = offsetRayOrigin(p, ng, dir, pError);
   r.direction = dir;
   r.tMin = 0.0f;
   return r;
@@ -56,9 +66,10 @@ inline Ray spawnRay(const Vec3& p, const Vec3& ng, const Vec3& dir) {
 
 // Shadow ray between two surface points, both offset off their surfaces so that neither
 // endpoint's own surface can occlude it. tMax stops just short of the offset target.
-inline Ray spawnRayTo(const Vec3& from, const Vec3& ngFrom, const Vec3& to, const Vec3& ngTo) {
-  Vec3 o = offsetRayOrigin(from, ngFrom, to - from);
-  Vec3 target = offsetRayOrigin(to, ngTo, from - to);
+inline Ray spawnRayTo(const Vec3& from, const Vec3& ngFrom, const Vec3& errFrom, const Vec3& to,
+                      const Vec3& ngTo, const Vec3& errTo) {
+  Vec3 o = offsetRayOrigin(from, ngFrom, to - from, errFrom);
+  Vec3 target = offsetRayOrigin(to, ngTo, from - to, errTo);
   Vec3 d = target - o;
   float len = glm::length(d);
   Ray r;

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/frame.h"
 #include "core/warp.h"
+#include "geometry/ray_offset.h"
 
 namespace prisme {
 namespace {
@@ -60,7 +61,9 @@ ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
     total += 0.5 * glm::length(glm::cross(Vec3d(b - a), Vec3d(c - a)));
     triangles_.push_back(static_cast<uint32_t>(f));
     cdf_.push_back(total);
-    normals_.push_back(glm::normalize(glm::cross(b - a, c - a)));
+    // In double: for edges longer than ~4e9 the float product's length overflows, and the
+    // light would emit nowhere.
+    normals_.push_back(Vec3(glm::normalize(glm::cross(Vec3d(b) - Vec3d(a), Vec3d(c) - Vec3d(a)))));
   }
   if (!(total > 0.0)) throw Error("emitting mesh '" + mesh.name + "' has no area to sample");
   area_ = static_cast<float>(total);
@@ -68,12 +71,17 @@ ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
   // differ and one normal cannot stand for both.
   if (triangles_.size() == 2 && glm::dot(normals_[0], normals_[1]) > 1.0f - 1e-6f)
     parallelogram_ = asParallelogram(mesh, triangles_[0], triangles_[1], origin_, edge1_, edge2_);
+  // The corners, and the far one, bound what the sum origin + u e1 + v e2 is computed from.
+  if (parallelogram_)
+    error_ = glm::max(triangleErrorBound(origin_, origin_ + edge1_, origin_ + edge2_),
+                      pointErrorBound(glm::abs(origin_ + edge1_ + edge2_)));
 }
 
 ShapeSampler::ShapeSampler(Vec3 center, float radius) : center_(center), radius_(radius) {
   if (!(radius > 0.0f) || !std::isfinite(radius) || !isFinite(center))
     throw Error("emitting sphere needs a finite center and a positive radius");
   area_ = 4.0f * kPi * radius * radius;
+  error_ = sphereErrorBound(center, radius);
 }
 
 ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
@@ -82,10 +90,12 @@ ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
   if (isSphere()) {
     s.n = warp::squareToUniformSphere(u);
     s.p = center_ + radius_ * s.n;
+    s.pError = error_;
     return s;
   }
   if (parallelogram_) {
     s.p = origin_ + u.x * edge1_ + u.y * edge2_;
+    s.pError = error_;
     const bool first = u.x + u.y <= 1.0f;
     s.primId = triangles_[first ? 0 : 1];
     s.n = normals_[0];
@@ -103,6 +113,7 @@ ShapeSample ShapeSampler::sample(Vec2 u, float uComponent) const {
   const Vec3 &a = mesh_->positions[t.x], &b = mesh_->positions[t.y], &c = mesh_->positions[t.z];
   Vec2 bary = warp::squareToUniformTriangle(u);
   s.p = bary.x * a + bary.y * b + (1.0f - bary.x - bary.y) * c;
+  s.pError = triangleErrorBound(a, b, c);
   s.n = normals_[i];  // precomputed: the same expression, once per triangle
   return s;
 }
@@ -150,6 +161,7 @@ bool ShapeSampler::sampleSphereCone(const Vec3& ref, Vec2 u, ConeSample& out) co
   out.n = glm::normalize(
       frame.toWorld(Vec3(sinAlpha * std::cos(phi), sinAlpha * std::sin(phi), cosAlpha)));
   out.p = center_ + radius_ * out.n;
+  out.pError = error_;
   Vec3 w = out.p - ref;
   out.distance = glm::length(w);
   out.wi = w / out.distance;

@@ -16,13 +16,15 @@ namespace prisme {
 
 struct ShapeSample {
   Vec3 p{0.0f};
-  Vec3 n{0.0f};  // geometric normal at p (winding-based for meshes, outward for spheres)
+  Vec3 pError{0.0f};  // bound on p's error per coordinate (geometry/ray_offset.h)
+  Vec3 n{0.0f};       // geometric normal at p (winding-based for meshes, outward for spheres)
   float pdfArea = 0.0f;
   uint32_t primId = 0;  // triangle of the mesh; 0 for spheres
 };
 
 struct ConeSample {
   Vec3 p{0.0f};        // point on the visible cap of the sphere
+  Vec3 pError{0.0f};   // bound on p's error per coordinate (geometry/ray_offset.h)
   Vec3 n{0.0f};        // outward normal at p
   Vec3 wi{0.0f};       // unit direction from the reference point to p
   float distance = 0;  // from the reference point to p
@@ -65,6 +67,7 @@ class ShapeSampler {
   // in triangles_[0], the others in triangles_[1].
   bool parallelogram_ = false;
   Vec3 origin_{0.0f}, edge1_{0.0f}, edge2_{0.0f};
+  Vec3 error_{0.0f};  // the error bound of a sampled point, for a sphere or parallelogram
   Vec3 center_{0.0f};
   float radius_ = 0.0f;
   float area_ = 0.0f;

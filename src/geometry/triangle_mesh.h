@@ -38,9 +38,10 @@ struct TriangleMesh {
   size_t triangleCount() const { return indices.size(); }
 };
 
-// Unnormalised normal of the counter-clockwise winding; its length is twice the area.
-inline Vec3 faceCross(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return glm::cross(b - a, c - a);
+// Unnormalised normal of the counter-clockwise winding; its length is twice the area. In
+// double: for edges longer than ~4e9 the float product's length overflows.
+inline Vec3d faceCross(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return glm::cross(Vec3d(b) - Vec3d(a), Vec3d(c) - Vec3d(a));
 }
 
 // True for triangles whose area is zero up to float rounding (or that contain NaN/inf):

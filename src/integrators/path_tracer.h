@@ -172,7 +172,7 @@ class PathTracer {
       const bool continues = bs && (glm::dot(wi, ng) > 0.0f) != bs->isTransmission();
       const bool roulette = continues && depth + 1 >= s_.desc.render.rouletteDepth;
       const float uRoulette = roulette ? sampler.get1D(dim(Use::Roulette)) : 1.0f;
-      const Ray next = continues ? Ray{offsetRayOrigin(si.p, ng, wi), wi} : Ray{};
+      const Ray next = continues ? Ray{offsetRayOrigin(si.p, ng, wi, si.pError), wi} : Ray{};
       if (samplesLight) {
         float pmf = 0.0f;
         // Numbers only for choices there are (each dimension is addressed on its own, so
@@ -188,7 +188,7 @@ class PathTracer {
                                   woLocal.z)) {
           Vec3 wiLocal = frame.toLocal(ls->wi);
           Spectrum f = bsdf.evalCos(woLocal, wiLocal);
-          if (!f.isZero() && unoccluded(s_.geometry.embree, si.p, ng, *ls, stats)) {
+          if (!f.isZero() && unoccluded(s_.geometry.embree, si.p, ng, si.pError, *ls, stats)) {
             float w = ls->delta ? 1.0f : powerHeuristic(pmf * ls->pdf, bsdf.pdf(woLocal, wiLocal));
             L.addProduct(beta, f, ls->radiance, w / (pmf * ls->pdf));
           }

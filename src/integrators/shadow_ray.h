@@ -8,13 +8,14 @@
 
 namespace prisme {
 
-// `p` the shading point, `ng` its geometric normal on the side the ray leaves from.
+// `p` the shading point, `ng` its geometric normal on the side the ray leaves from, `pError`
+// the bound on p's error.
 template <int N>
-bool unoccluded(const EmbreeScene& embree, const Vec3& p, const Vec3& ng, const LightSample<N>& ls,
-                PathStats& stats) {
+bool unoccluded(const EmbreeScene& embree, const Vec3& p, const Vec3& ng, const Vec3& pError,
+                const LightSample<N>& ls, PathStats& stats) {
   ++stats.shadowRays;
   Ray shadow;
-  shadow.origin = offsetRayOrigin(p, ng, ls.wi);
+  shadow.origin = offsetRayOrigin(p, ng, ls.wi, pError);
   if (std::isinf(ls.distance)) {
     shadow.direction = ls.wi;
   } else {
@@ -22,7 +23,7 @@ bool unoccluded(const EmbreeScene& embree, const Vec3& p, const Vec3& ng, const 
     // light has no surface: the ray stops only where rounding could reach the point, so an
     // occluder a hair's breadth from the light still hides it.
     const bool onSurface = ls.n != Vec3(0.0f);
-    Vec3 target = onSurface ? offsetRayOrigin(ls.p, ls.n, -ls.wi) : ls.p;
+    Vec3 target = onSurface ? offsetRayOrigin(ls.p, ls.n, -ls.wi, ls.pError) : ls.p;
     Vec3 d = target - shadow.origin;
     float len = glm::length(d);
     if (!(len > 0.0f)) return true;

@@ -79,7 +79,7 @@ class WhittedIntegrator {
       // A light is seen when it is on the viewer's side of the true surface and the shadow
       // ray reaches it.
       auto visible = [&](const LightSample<N>& ls) {
-        return glm::dot(ls.wi, ng) > 0.0f && unoccluded(embree, si.p, ng, ls, stats);
+        return glm::dot(ls.wi, ng) > 0.0f && unoccluded(embree, si.p, ng, si.pError, ls, stats);
       };
       Spectrum local = localRadianceWith(s_, si.p, frame, woLocal, bsdf,
                                          material.ambient(repr, wl, si.uvFootprint()), wl, sampler,
@@ -94,7 +94,7 @@ class WhittedIntegrator {
         if ((glm::dot(wi, ng) > 0.0f) == lobes[i].isTransmission()) continue;
         Spectrum beta = b.beta * lobes[i].weight;
         if (beta.isZero()) continue;
-        pending.push_back({Ray{offsetRayOrigin(si.p, ng, wi), wi}, beta, b.depth + 1});
+        pending.push_back({Ray{offsetRayOrigin(si.p, ng, wi, si.pError), wi}, beta, b.depth + 1});
         ++stats.extensionRays;
       }
     }

@@ -20,6 +20,7 @@ struct LightSample {
   Vec3 wi{0.0f};                  // from the shading point towards the light
   Vec3 p{0.0f};                   // point on the light (area, point, spot)
   Vec3 n{0.0f};                   // light normal at p (area)
+  Vec3 pError{0.0f};              // bound on p's error per coordinate (area)
   float distance = 0;             // infinity for directional and environment
   SampledSpectrum<N> radiance{};  // arriving radiance (or intensity/d², irradiance)
   float pdf = 0.0f;  // solid angle, excluding the light selection probability; 1 for delta
@@ -115,6 +116,7 @@ struct Light {
         ConeSample cone;
         if (shape->isSphere() && shape->sampleSphereCone(ref, u, cone)) {
           s.p = cone.p;
+          s.pError = cone.pError;
           s.n = cone.n;
           s.wi = cone.wi;
           s.distance = cone.distance;
@@ -127,6 +129,7 @@ struct Light {
           s.distance = std::sqrt(d2);
           s.wi = d / s.distance;
           s.p = ps.p;
+          s.pError = ps.pError;
           s.n = ps.n;
           float cosLight = std::abs(glm::dot(ps.n, s.wi));
           if (cosLight < 1e-7f) return std::nullopt;

@@ -128,19 +128,19 @@ bool litInExcitationBand(const BispectralFunction& m,
 bool isPlanar(const TriangleMesh& mesh) {
   if (mesh.positions.size() < 4) return true;
   // The normal of the first non-degenerate triangle, and every vertex against its plane.
-  Vec3 n(0.0f), p0 = mesh.positions[0];
+  Vec3d n(0.0), p0(mesh.positions[0]);
   for (const glm::uvec3& t : mesh.indices) {
-    Vec3 c = faceCross(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
-    if (glm::length(c) > 0.0f) {
+    Vec3d c = faceCross(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+    if (glm::length(c) > 0.0) {
       n = glm::normalize(c);
-      p0 = mesh.positions[t.x];
+      p0 = Vec3d(mesh.positions[t.x]);
       break;
     }
   }
-  float extent = 0.0f;
-  for (const Vec3& p : mesh.positions) extent = std::max(extent, glm::length(p - p0));
+  double extent = 0.0;
+  for (const Vec3& p : mesh.positions) extent = std::max(extent, glm::length(Vec3d(p) - p0));
   for (const Vec3& p : mesh.positions)
-    if (std::abs(glm::dot(p - p0, n)) > 1e-5f * extent) return false;
+    if (std::abs(glm::dot(Vec3d(p) - p0, n)) > 1e-5 * extent) return false;
   return true;
 }
 
@@ -215,10 +215,10 @@ bool allInOnePlane(const SceneDescription& s) {
   }
   for (const ShapeDescription& shape : s.shapes)
     for (const glm::uvec3& t : shape.mesh.indices) {
-      Vec3 c = faceCross(shape.mesh.positions[t.x], shape.mesh.positions[t.y],
-                         shape.mesh.positions[t.z]);
-      if (glm::length(c) > 0.0f) {
-        n = glm::normalize(Vec3d(c));
+      Vec3d c = faceCross(shape.mesh.positions[t.x], shape.mesh.positions[t.y],
+                          shape.mesh.positions[t.z]);
+      if (glm::length(c) > 0.0) {
+        n = glm::normalize(c);
         p0 = Vec3d(shape.mesh.positions[t.x]);
         break;
       }

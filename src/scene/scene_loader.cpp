@@ -1,6 +1,7 @@
 #include "scene/scene_loader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +71,34 @@ void warnQuantumYieldsAboveOne(const json::Value& materials, const std::string& 
   }
 }
 
+// Offsets and tests scale with the geometry (geometry/ray_offset.h), so a scene renders the
+// same at any size down to ~1e-8 units (scenes/hard/enclosure.json scaled: L = 1 to 0.1%
+// at 1e-9, 25% lost at 1e-10). Below, areas and squared distances leave single precision's
+// normal range and light is lost: said, at the shapes.
+constexpr double kSmallestExtent = 1e-8;
+void warnTinyScene(const json::Value& shapes, SceneDescription& scene) {
+  Vec3d lo(HUGE_VAL), hi(-HUGE_VAL);
+  for (const ShapeDescription& shape : scene.shapes) {
+    if (shape.kind == ShapeDescription::Kind::Sphere) {
+      lo = glm::min(lo, Vec3d(shape.center) - double(shape.radius));
+      hi = glm::max(hi, Vec3d(shape.center) + double(shape.radius));
+    }
+    for (const Vec3& p : shape.mesh.positions) {
+      lo = glm::min(lo, Vec3d(p));
+      hi = glm::max(hi, Vec3d(p));
+    }
+  }
+  const double extent = glm::length(hi - lo);
+  if (!(extent > 0.0 && extent < kSmallestExtent)) return;
+  const SourceLocation at = shapes.location();
+  scene.warnings.push_back(at.file + ":" + std::to_string(at.line) + ":" +
+                           std::to_string(at.column) + ": the scene's shapes span " +
+                           formatNumber(extent) +
+                           " units: below 1e-8 units, areas and squared distances leave single "
+                           "precision's range and light is lost (model the scene in larger "
+                           "units)");
+}
+
 // Whether material i, or a part of it if it is a mix, reads a texture (at uv).
 bool readsTexture(const SceneDescription& scene, int i, int depth = 0) {
   if (i < 0 || static_cast<size_t>(i) >= scene.materials.size() || depth > 64) return false;
@@ -130,6 +159,7 @@ SceneDescription build(const json::Document& doc) {
       appendShapes((*shapes)[i], i, scene, lookup);
       warnTexturesWithoutUvs((*shapes)[i], before, scene);
     }
+    warnTinyScene(*shapes, scene);
   }
   if (lights) {
     const json::Value* environment = nullptr;

@@ -77,9 +77,11 @@ TEST_P(RayOffset, SpawnedRaysDoNotReHitTheirOwnSurface) {
     Vec3 local(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
     Vec3 up = frame.toWorld(local), down = frame.toWorld(local * Vec3(1, 1, -1));
     Hit hit;
-    if (room.scene.intersect(spawnRay(si.p, si.ng, up), hit) && hit.shapeId == room.floorId)
+    if (room.scene.intersect(spawnRay(si.p, si.ng, si.pError, up), hit) &&
+        hit.shapeId == room.floorId)
       ++reflectedReHits;
-    if (room.scene.intersect(spawnRay(si.p, si.ng, down), hit) && hit.shapeId == room.floorId)
+    if (room.scene.intersect(spawnRay(si.p, si.ng, si.pError, down), hit) &&
+        hit.shapeId == room.floorId)
       ++transmittedReHits;
   }
   EXPECT_EQ(reflectedReHits, 0);
@@ -96,16 +98,16 @@ TEST_P(RayOffset, FloorToWallShadowRaysAreNotBlockedAndDoNotLeak) {
       SurfaceInteraction f = room.floorHit(wallX - gap * scale, z * scale);
       SurfaceInteraction w = room.wallHit(h + gap * scale, (z + 0.1f) * scale);
       // Visibility between the two surfaces: nothing else is in the room.
-      if (room.scene.occluded(spawnRayTo(f.p, f.ng, w.p, w.ng))) ++blocked;
-      if (room.scene.occluded(spawnRayTo(w.p, w.ng, f.p, f.ng))) ++blocked;
+      if (room.scene.occluded(spawnRayTo(f.p, f.ng, f.pError, w.p, w.ng, w.pError))) ++blocked;
+      if (room.scene.occluded(spawnRayTo(w.p, w.ng, w.pError, f.p, f.ng, f.pError))) ++blocked;
       // A ray skimming along the floor into the wall must hit the wall, close by: an
       // origin pushed through the wall would miss it (a leak) or hit it from behind.
       Vec3 dir = room.dirToWorld(glm::normalize(Vec3(1.0f, 0.01f, 0.0f)));
       Hit hit;
-      bool hitWall =
-          room.scene.intersect(spawnRay(f.p, f.ng, dir), hit) && hit.shapeId == room.wallId;
+      bool hitWall = room.scene.intersect(spawnRay(f.p, f.ng, f.pError, dir), hit) &&
+                     hit.shapeId == room.wallId;
       if (!hitWall || hit.t > 1.01f * gap * scale ||
-          !room.scene.interaction(spawnRay(f.p, f.ng, dir), hit).frontFace)
+          !room.scene.interaction(spawnRay(f.p, f.ng, f.pError, dir), hit).frontFace)
         ++leaked;
     }
   }
@@ -114,21 +116,57 @@ TEST_P(RayOffset, FloorToWallShadowRaysAreNotBlockedAndDoNotLeak) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RayOffsetAtScale, RayOffset,
-                         ::testing::Combine(::testing::Values(1e-3f, 1.0f, 1e5f),
+                         ::testing::Combine(::testing::Values(1e-6f, 1e-3f, 1.0f, 1e5f),
                                             ::testing::Bool()));
 
-TEST(RayOffsetFunction, MovesAlongTheNormalToTheSideOfW) {
+TEST(RayOffsetFunction, MovesAlongTheNormalToTheSideOfWByTheProjectedBound) {
   const Vec3 n(0, 1, 0);
   for (float y : {-1e5f, -3.0f, -1e-3f, 0.0f, 1e-3f, 3.0f, 1e5f}) {
     Vec3 p(1.5f, y, -2.0f);
-    Vec3 above = offsetRayOrigin(p, n, {0.3f, 1, 0});
-    Vec3 below = offsetRayOrigin(p, n, {0.3f, -1, 0});
+    const Vec3 err = triangleErrorBound(p, p, p);  // the bound of a point computed from p
+    Vec3 above = offsetRayOrigin(p, n, {0.3f, 1, 0}, err);
+    Vec3 below = offsetRayOrigin(p, n, {0.3f, -1, 0}, err);
     EXPECT_GT(above.y, y);
     EXPECT_LT(below.y, y);
-    EXPECT_EQ(above.x, p.x);  // no normal component: coordinate untouched
-    // Relative to |y| the offset stays tiny at every scale.
-    EXPECT_LT(above.y - y, std::max(1e-4f, 1e-4f * std::abs(y)));
+    EXPECT_EQ(above.x, p.x);                 // no normal component: coordinate untouched
+    EXPECT_GE(above.y - y, 0.999f * err.y);  // the bound, to the rounding of the sum
+    // Relative to the coordinates the offset stays tiny at every scale.
+    EXPECT_LT(above.y - y, 1e-4f * std::max(2.0f, std::abs(y)));
   }
+  // The x and z errors count in proportion to the normal's x and z.
+  const Vec3 tilted = glm::normalize(Vec3(0.0f, 1.0f, 0.1f));
+  const Vec3 err(1.0f, 0.0f, 1.0f);
+  const Vec3 o = offsetRayOrigin(Vec3(0.0f), tilted, tilted, err);
+  EXPECT_NEAR(glm::dot(o, tilted), tilted.z * 1.0f, 1e-6f);
+}
+
+// A hit near the origin of a triangle 2000 units across has the error of coordinates near
+// 1000, not near 0: the offset must come from the corners, or spawned rays re-hit it.
+TEST(RayOffsetFunction, RaysFromNearTheOriginOfAHugeTiltedTriangleDoNotReHitIt) {
+  EmbreeScene scene;
+  TriangleMesh plane = makeQuad({-1000, -87.2f, -996.2f}, {-1000, 87.2f, 996.2f},
+                                {1000, 87.2f, 996.2f}, {1000, -87.2f, -996.2f});
+  scene.addMesh(plane);
+  scene.commit();
+  Rng rng(3, 9);
+  int reHits = 0;
+  for (int i = 0; i < 4000; ++i) {
+    Vec3 target(rng.nextFloat() * 2.0f - 1.0f, 0.0f, rng.nextFloat() * 2.0f - 1.0f);
+    target.y = target.z * 87.2f / 996.2f;
+    Ray r;
+    r.origin = Vec3(0.0f, 3.0f, -2.0f);
+    r.direction = glm::normalize(target - r.origin);
+    Hit hit;
+    ASSERT_TRUE(scene.intersect(r, hit));
+    SurfaceInteraction si = scene.interaction(r, hit);
+    Vec3 ng = si.ngFacing(-r.direction);
+    Frame frame(ng);
+    float cosTheta = std::max(1e-3f, rng.nextFloat());
+    float sinTheta = std::sqrt(1 - cosTheta * cosTheta), phi = 2 * kPi * rng.nextFloat();
+    Vec3 wi = frame.toWorld(Vec3(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta));
+    if (scene.intersect(spawnRay(si.p, ng, si.pError, wi), hit)) ++reHits;
+  }
+  EXPECT_EQ(reHits, 0);
 }
 
 }  // namespace

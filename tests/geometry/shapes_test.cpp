@@ -37,7 +37,7 @@ TEST(Shapes, UvSphereHasAboutTheRequestedTriangleCountAndOutwardWinding) {
     EXPECT_EQ(countDegenerateTriangles(s), 0u);
     for (const glm::uvec3& t : s.indices) {
       Vec3 a = s.positions[t.x], b = s.positions[t.y], d = s.positions[t.z];
-      EXPECT_GT(glm::dot(faceCross(a, b, d), (a + b + d) / 3.0f - c), 0.0f);
+      EXPECT_GT(glm::dot(Vec3(faceCross(a, b, d)), (a + b + d) / 3.0f - c), 0.0f);
     }
     for (size_t v = 0; v < s.positions.size(); ++v) {
       EXPECT_NEAR(glm::length(s.positions[v] - c), r, 1e-6f);

@@ -34,7 +34,7 @@ TEST(MeshNormals, CubeFacesAreWoundOutward) {
   for (const glm::uvec3& t : cube.indices) {
     Vec3 a = cube.positions[t.x], b = cube.positions[t.y], c = cube.positions[t.z];
     Vec3 centroid = (a + b + c) / 3.0f;
-    EXPECT_GT(glm::dot(faceCross(a, b, c), centroid - Vec3(0.5f)), 0.0f);
+    EXPECT_GT(glm::dot(Vec3(faceCross(a, b, c)), centroid - Vec3(0.5f)), 0.0f);
   }
 }
 

@@ -1,6 +1,8 @@
 // The path tracer against analytic answers: the white furnace and inverse-square light.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "geometry/shapes.h"
 #include "integrator_test_scenes.h"
 #include "integrators/render.h"
@@ -123,6 +125,65 @@ TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
   // Only pixel jitter is random: at 256 spp its standard error is below 0.4% per pixel.
   std::cout << "worst relative error over the pixels: " << worst << "\n";
   EXPECT_LT(worst, 0.015);
+}
+
+// The same law on a plane 2000 units across, tilted by 5 degrees so that no coordinate is
+// exact, seen near the origin. A hit there is interpolated from corners near 1000, whose
+// rounding is ~1e-4: an offset sized by the hit point's own coordinates left shadow rays
+// re-hitting the plane, and about half the pixels black (shadow acne).
+TEST(PointLight, AHugeTiltedPlaneNearTheOriginHasNoShadowAcne) {
+  const float tilt = glm::radians(5.0f), c = std::cos(tilt), sn = std::sin(tilt);
+  const auto onPlane = [&](float x, float z) { return Vec3(x, z * sn, z * c); };
+  SceneDescription s;
+  s.camera.position = Vec3(0, 2, -2);
+  s.camera.lookAt = Vec3(0, 0, 0);
+  s.camera.verticalFovDegrees = 30.0f;
+  s.camera.width = s.camera.height = 32;
+  MaterialDescription m;
+  const double kd = 0.5;
+  m.kd = std::make_shared<ConstantCurve>(kd);
+  s.materials.push_back(m);
+  ShapeDescription plane;
+  plane.mesh = makeQuad(onPlane(-1000, -1000), onPlane(-1000, 1000), onPlane(1000, 1000),
+                        onPlane(1000, -1000));
+  plane.material = 0;
+  s.shapes.push_back(plane);
+  LightDescription light;
+  light.kind = LightDescription::Kind::Point;
+  const double intensity = 10.0;
+  light.position = Vec3(0.0f, 3.0f, 0.0f);
+  light.spectrum = std::make_shared<ConstantCurve>(intensity);
+  s.lights.push_back(light);
+  s.render.spp = 16;
+  s.render.maxDepth = 1;
+  RenderOptions o;
+  o.representation = "rgb";
+  o.integrator = "path";
+  RenderResult r = render(s, o);
+  const Vec3d n(0.0, c, -sn);  // the plane's unit normal, facing the light
+  int dark = 0;
+  double worst = 0.0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      // The pixel centre's ray onto the plane (n . p = 0), and the irradiance there.
+      const double t = std::tan(glm::radians(15.0));
+      const Vec3d eye(0, 2, -2), forward = glm::normalize(Vec3d(0, -2, 2));
+      const Vec3d right = glm::normalize(glm::cross(forward, Vec3d(0, 1, 0)));
+      const Vec3d up = glm::cross(right, forward);
+      const Vec3d d = glm::normalize(forward + (2.0 * (x + 0.5) / 32 - 1.0) * t * right +
+                                     (1.0 - 2.0 * (y + 0.5) / 32) * t * up);
+      const Vec3d p = eye - d * (glm::dot(n, eye) / glm::dot(n, d));
+      const Vec3d toLight = Vec3d(light.position) - p;
+      const double dist2 = glm::dot(toLight, toLight);
+      const double expected =
+          kd / kPi * intensity * glm::dot(n, toLight) / std::sqrt(dist2) / dist2;
+      const double got = r.film.xyz(x, y).y;
+      dark += got < 0.5 * expected;
+      worst = std::max(worst, std::abs(got - expected) / expected);
+    }
+  EXPECT_EQ(dark, 0);
+  // Pixel jitter only: the irradiance changes by a few per cent across a pixel.
+  EXPECT_LT(worst, 0.05);
 }
 
 // A plane seen from above under one delta light; returns the mean Y of the centre pixels.

@@ -211,5 +211,34 @@ TEST(HardScenes, IndexMatchedGlassIsInvisible) {
   }
 }
 
+// The closed box seen from inside, every point scaled by `s`: the camera, the walls (which
+// are its emitters) and so the spawned rays' offsets and the light samples' normals.
+SceneDescription enclosureAtScale(float s) {
+  SceneDescription scene = loadScene(kDir + "enclosure.json");
+  scene.camera.position *= s;
+  scene.camera.lookAt *= s;
+  for (ShapeDescription& shape : scene.shapes)
+    for (Vec3& p : shape.mesh.positions) p *= s;
+  return scene;
+}
+
+TEST(HardScenes, TheClosedBoxRendersTheSameFromAHundredMillionthToThreeBillionUnits) {
+  // L = 1 everywhere inside at every scale. Offsets that did not scale with the geometry let
+  // paths leak out of a small box (0.56 at 1e-6); a light normal computed in float was zero
+  // for walls longer than ~4e9 (3e9 lost every light sample). Same seed, same samples: the
+  // scaled renders may differ from scale 1 only by rounding.
+  for (const char* integrator : {"path", "whitted"}) {
+    RenderOptions o;
+    o.representation = "rgb";
+    o.integrator = integrator;
+    const Measured one = measure(render(enclosureAtScale(1.0f), o), 1.0);
+    for (float s : {1e-8f, 1e-6f, 1e-3f, 1e5f, 3e9f}) {
+      RenderResult r = render(enclosureAtScale(s), o);
+      EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+      EXPECT_NEAR(measure(r, 1.0).mean, one.mean, 1e-3) << integrator << " at scale " << s;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace prisme

@@ -429,5 +429,22 @@ TEST(SceneWarnings, AMatrixWithAQuantumYieldAboveOneIsNamedAtItsMaterial) {
       << s.warnings[0];
 }
 
+// Offsets scale with the geometry down to ~1e-8 units; below, single precision loses light,
+// which is said at the shapes, and only there.
+TEST(SceneWarnings, AScenesShapesSpanningLessThan1e8UnitsAreNamed) {
+  const char* tiny = R"({"camera": {"position": [0, 0, -1e-9]},
+  "shapes": [{"type": "sphere", "radius": 1e-9, "emission": {"spectrum": 1}}]})";
+  SceneDescription s = parseScene(tiny, "tiny.json");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("tiny.json:2:13: the scene's shapes span 3.4641e-09 units: below "
+                               "1e-8 units"),
+            std::string::npos)
+      << s.warnings[0];
+  SceneDescription small = parseScene(R"({"camera": {"position": [0, 0, -1e-7]},
+  "shapes": [{"type": "sphere", "radius": 1e-7, "emission": {"spectrum": 1}}]})",
+                                      "small.json");
+  EXPECT_TRUE(small.warnings.empty());
+}
+
 }  // namespace
 }  // namespace prisme
