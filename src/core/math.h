@@ -35,6 +35,9 @@ inline double safeSqrt(double x) {
 inline bool isFinite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+inline bool isFinite(const Vec3d& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 inline float maxComponent(const Vec3& v) {
   return std::max(v.x, std::max(v.y, v.z));

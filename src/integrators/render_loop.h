@@ -184,12 +184,21 @@ RenderResult renderImage(const R& repr, const SceneDescription& scene,
                         ++local.nonFiniteSamples;
                         continue;
                       }
+                      // Finite channels can still sum past float's range in a
+                      // representation's conversion (radiance near 1e38): such a sample is
+                      // dropped and counted like a non-finite one, never written.
+                      const Vec3d xyz = repr.toXyz(L, wl[i]);
+                      const Vec3d xyzReradiated =
+                          keepReradiated ? repr.toXyz(reradiated, wl[i]) : Vec3d(0.0);
+                      if (!isFinite(xyz) || !isFinite(xyzReradiated)) {
+                        ++local.nonFiniteSamples;
+                        continue;
+                      }
                       ++acc.kept[pixel];
                       // The filter's weight f / pdf: exactly 1 for the box and the Gaussian.
                       const double w = film[i].weight;
-                      acc.xyz[pixel] += w * repr.toXyz(L, wl[i]);
-                      if (keepReradiated)
-                        acc.reradiated[pixel] += w * repr.toXyz(reradiated, wl[i]);
+                      acc.xyz[pixel] += w * xyz;
+                      if (keepReradiated) acc.reradiated[pixel] += w * xyzReradiated;
                       for (int c = 0; c < channels; ++c)
                         acc.spectral[pixel * channels + c] += w * L[c];
                     }

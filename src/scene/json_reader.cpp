@@ -257,6 +257,16 @@ Vec3 unitDirectionValue(const Value& v, std::string_view what) {
   return unit;
 }
 
+Vec3 normalValue(const Value& v, std::string_view what) {
+  Vec3d d = threeNumbers(v, what);
+  double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!std::isfinite(largest))
+    throw v.error("'" + std::string(what) + "' must be a direction of finite components");
+  if (largest == 0.0) return Vec3(0.0f);
+  d /= largest;
+  return Vec3(d / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
+}
+
 Vec3 ObjectReader::point(std::string_view key, Vec3 fallback) {
   const Value* v = optional(key);
   return v ? pointValue(*v, key) : fallback;

@@ -32,6 +32,9 @@ Vec3 pointValue(const Value& v, std::string_view what);
 // of 1e38 are a valid direction whose float squared length would be Inf); refuses a zero or
 // non-finite vector. The result has unit length in float.
 Vec3 unitDirectionValue(const Value& v, std::string_view what);
+// A vertex normal: unit as unitDirectionValue, of any finite length, except that a zero normal
+// stays zero (for the mesh's normal repair to count and replace).
+Vec3 normalValue(const Value& v, std::string_view what);
 
 class ObjectReader {
  public:

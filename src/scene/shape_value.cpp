@@ -100,7 +100,10 @@ TriangleMesh parseTriangles(json::ObjectReader& r) {
   }
   TriangleMesh mesh = makeTriangleList(std::move(positions), std::move(indices));
   if (const json::Value* n = r.optional("normals")) {
-    mesh.normals = parseVec3List(*n, "normals");
+    if (!n->isArray() || n->size() == 0)
+      throw n->error("expected a non-empty array of [x, y, z] directions for normals");
+    for (size_t i = 0; i < n->size(); ++i)
+      mesh.normals.push_back(json::normalValue((*n)[i], "normals[" + std::to_string(i) + "]"));
     if (mesh.normals.size() != mesh.positions.size())
       throw n->error("expected one normal per position: " + std::to_string(mesh.positions.size()) +
                      " positions, " + std::to_string(mesh.normals.size()) + " normals");

@@ -275,6 +275,12 @@ void checkEmissionFits(const SpectralCurve& curve, const json::Value& at, const 
                    ", beyond " + formatNumber(kMaxEmission) +
                    ": the renderer works in single precision (largest 3.4e38), where light this "
                    "strong overflows; lower the scale or the values");
+  if (peak > 0.0 && peak < kMinEmission)
+    throw at.error(what + " peaks at only " + formatNumber(peak) + ", below " +
+                   formatNumber(kMinEmission) +
+                   ": the renderer works in single precision (smallest normal 1.2e-38), where "
+                   "light this weak flushes to zero; raise the scale or the values (an emission "
+                   "of 0 is fine)");
 }
 
 std::filesystem::path resolveScenePath(const json::Value& at, const std::string& relative) {

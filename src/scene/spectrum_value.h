@@ -33,8 +33,13 @@ CurvePtr parseSpectrum(const json::Value& value, SpectrumRole role);
 // whose largest number is 3.4e38: 1e39 overflows at once and turned every sample into NaN
 // and the image black. The Sun's spectral radiance is about 2e7 W m^-2 sr^-1 nm^-1.
 inline constexpr double kMaxEmission = 1e20;
+// The smallest peak a light that emits at all may have: its products with BSDF values and
+// pdfs would fall below float's normal range (1.2e-38) and flush to zero, a black image (or,
+// in rgb, a partly black one) from a light the scene gives.
+inline constexpr double kMinEmission = 1e-30;
 // Throws, located at `at`, when `curve` (already scaled) exceeds kMaxEmission somewhere in
-// 300-830 nm, or `largest` when given (an environment map's largest texel times its scale).
+// 300-830 nm, or `largest` when given (an environment map's largest texel times its scale),
+// or when its peak is above 0 but below kMinEmission.
 void checkEmissionFits(const SpectralCurve& curve, const json::Value& at, const std::string& what,
                        double largest = 0.0);
 

@@ -157,7 +157,9 @@ class HeroRepresentation {
     Vec3d xyz(0.0);
     for (int j = 0; j < wl.count; ++j)
       if (wl.weight[j] != 0.0f)
-        xyz += obs.eval(wl.observed[j]) * static_cast<double>(s[j] * wl.weight[j]);
+        // In double: the weight, up to ~4e3, would take a finite radiance above ~1e35 past
+        // float's range.
+        xyz += obs.eval(wl.observed[j]) * (static_cast<double>(s[j]) * wl.weight[j]);
     return xyz / obs.yIntegral;
   }
 

@@ -186,6 +186,52 @@ TEST(PointLight, AHugeTiltedPlaneNearTheOriginHasNoShadowAcne) {
   EXPECT_LT(worst, 0.05);
 }
 
+// Radiance near float's limit: a point light 1e-9 above a plane gives L = kd/pi I/h^2 =
+// 2.5e37. Every representation gives it (hero's weights, up to ~4e3, took a finite channel
+// past float's range in its conversion to XYZ, which wrote NaN with a count of 0); at
+// 2e-10, where L passes float's range, every sample is dropped and counted.
+TEST(PointLight, RadianceNearFloatsLimitIsRightOrDroppedAndCountedInEveryRepresentation) {
+  const auto scene = [](float h) {
+    SceneDescription s;
+    s.camera.position = Vec3(0, 1, 0);
+    s.camera.lookAt = Vec3(0, 0, 0);
+    s.camera.up = Vec3(0, 0, 1);
+    s.camera.verticalFovDegrees = 1e-9f;
+    s.camera.width = s.camera.height = 2;
+    MaterialDescription m;
+    m.kd = std::make_shared<ConstantCurve>(0.8);
+    s.materials.push_back(m);
+    ShapeDescription plane;
+    plane.mesh = makeQuad(Vec3(-1, 0, -1), Vec3(1, 0, -1), Vec3(1, 0, 1), Vec3(-1, 0, 1));
+    plane.material = 0;
+    s.shapes.push_back(plane);
+    LightDescription light;
+    light.kind = LightDescription::Kind::Point;
+    light.position = Vec3(0.0f, h, 0.0f);
+    light.spectrum = std::make_shared<ConstantCurve>(1e20);
+    s.lights.push_back(light);
+    s.render.spp = 16;
+    return s;
+  };
+  const double h = double(1e-9f), expected = 0.8 / kPi * 1e20 / (h * h);
+  for (const char* repr : {"rgb", "meyer", "hero:4", "hero:1", "full:5"}) {
+    RenderOptions o;
+    o.representation = repr;
+    o.integrator = "local";
+    RenderResult r = render(scene(1e-9f), o);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << repr;
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) {
+        const double got = r.film.xyz(x, y).y;
+        ASSERT_TRUE(std::isfinite(got)) << repr;
+        // hero's wavelengths are random: one sample's flat-spectrum estimate is within ~25%.
+        EXPECT_NEAR(got / expected, 1.0, 0.25) << repr;
+      }
+    RenderResult over = render(scene(2e-10f), o);
+    EXPECT_EQ(over.stats.nonFiniteSamples, 4u * 16u) << repr;
+  }
+}
+
 // A plane seen from above under one delta light; returns the mean Y of the centre pixels.
 double litPlaneCentre(const LightDescription& light) {
   SceneDescription s;

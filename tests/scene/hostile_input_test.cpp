@@ -230,6 +230,35 @@ TEST(HostileFloats, EmissionBeyondWhatFloatsHoldIsRefusedAtItsScale) {
             "no error");
 }
 
+// Light this weak flushes to zero in single precision: the image came out black (meyer,
+// hero, full) or partly black (rgb) with no word. Refused at the value; 0 stays valid.
+TEST(HostileFloats, EmissionTooWeakForFloatsIsRefusedAndZeroIsNot) {
+  std::string e = error(
+      withCamera(R"({"fov": 40})", R"("lights": [{"type": "environment", "radiance": 1e-38}])"));
+  EXPECT_TRUE(contains(e, "environment light radiance peaks at only 1e-38, below 1e-30")) << e;
+  e = error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "quad",
+      "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
+      "emission": {"spectrum": 1, "scale": 1e-35}}])"));
+  EXPECT_TRUE(contains(e, "emission peaks at only 1e-35")) << e;
+  EXPECT_EQ(
+      error(withCamera(R"({"fov": 40})", R"("lights": [{"type": "environment", "radiance": 0}])")),
+      "no error");
+  EXPECT_EQ(error(withCamera(R"({"fov": 40})",
+                             R"("lights": [{"type": "environment", "radiance": 1e-30}])")),
+            "no error");
+}
+
+// A vertex normal is a direction: any finite length is normalised in double, as "direction"
+// is; the message for a too-long one asked to scale the scene down, which cannot help.
+TEST(HostileFloats, VertexNormalsOfAnyFiniteLengthAreNormalised) {
+  EXPECT_EQ(
+      error(withCamera(R"({"fov": 40})", R"("materials": {"m": {"type": "lambert", "kd": 0.5}},
+      "shapes": [{"type": "triangles", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+      "indices": [[0, 1, 2]], "normals": [[0, 0, 1e30], [0, 0, 2], [0, 0, 1e-30]],
+      "material": "m"}])")),
+      "no error");
+}
+
 // Messages that say what is wrong: a fractional index is not "out of range", a seed beyond
 // 2^53 shows all its digits, and the spectra offered are those a SPECTRUM may name.
 TEST(HostileSemantics, MessagesNameTheActualFault) {
