@@ -203,6 +203,20 @@ bool isClosedConvexSeenFromOutside(const TriangleMesh& mesh, const SceneDescript
   return true;
 }
 
+// An analytic sphere with the camera or a point-like light inside it (or on it) is a closed
+// room seen from within: it shades and lights itself, unlike a sphere seen from outside.
+bool sphereSeenFromInside(const ShapeDescription& sphere, const SceneDescription& s) {
+  const auto inside = [&](const Vec3& q) {
+    return glm::length(Vec3d(q) - Vec3d(sphere.center)) <= double(sphere.radius) * (1.0 + 1e-6);
+  };
+  if (inside(s.camera.position)) return true;
+  for (const LightDescription& l : s.lights)
+    if ((l.kind == LightDescription::Kind::Point || l.kind == LightDescription::Kind::Spot) &&
+        inside(l.position))
+      return true;
+  return false;
+}
+
 // Every shape a planar mesh in one common plane: such surfaces cannot see each other, so
 // they neither shade nor light one another (a strip of flat steps, a split quad).
 bool allInOnePlane(const SceneDescription& s) {
@@ -286,12 +300,14 @@ SceneEffects analyseEffects(const SceneDescription& s) {
 
   const std::vector<const MaterialDescription*> leaves = usedLeaves(s);
   const std::vector<const SpectralCurve*> lights = lightCurves(s);
-  size_t receivers = 0, meshes = 0, curved = 0;
+  size_t receivers = 0, meshes = 0, curved = 0, insideSpheres = 0;
   for (const ShapeDescription& shape : s.shapes) {
     if (shape.material >= 0) ++receivers;
     if (shape.kind == ShapeDescription::Kind::Mesh) {
       ++meshes;
       if (!isPlanar(shape.mesh) && !isClosedConvexSeenFromOutside(shape.mesh, s)) ++curved;
+    } else if (sphereSeenFromInside(shape, s)) {
+      ++insideSpheres;
     }
   }
   const bool anyLight = !lights.empty();
@@ -306,6 +322,8 @@ SceneEffects analyseEffects(const SceneDescription& s) {
     set(Effect::Shadows, true, std::to_string(s.shapes.size()) + " shapes: one can shade another");
   else if (curved > 0)
     set(Effect::Shadows, true, "a non-planar mesh can shade itself");
+  else if (insideSpheres > 0)
+    set(Effect::Shadows, true, "a sphere seen from inside can shade itself");
   else
     set(Effect::Shadows, false, "a single convex shape cannot shade itself");
 
@@ -359,6 +377,8 @@ SceneEffects analyseEffects(const SceneDescription& s) {
         std::to_string(receivers) + " shapes with materials reflect light onto each other");
   else if (receivers == 1 && curved > 0)
     set(Effect::IndirectLight, true, "a non-planar mesh can reflect light onto itself");
+  else if (receivers == 1 && insideSpheres > 0)
+    set(Effect::IndirectLight, true, "a sphere seen from inside reflects light onto itself");
   else
     set(Effect::IndirectLight, false,
         receivers == 0 ? "nothing reflects" : "a single convex shape sees no other surface");

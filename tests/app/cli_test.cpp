@@ -3,6 +3,8 @@
 // problems found before rendering, the printed summary, and usage errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -643,6 +645,29 @@ TEST_F(Cli, SlurmScriptQuotesEveryPathAndRefusesWhatTheTasksWouldRefuse) {
 }
 
 }  // namespace
+
+// Inside a white sphere of albedo a with a point light of intensity I at its centre, every
+// wall point gets E = I / r^2 directly and the interreflection sums to L = (a / pi) E / (1 - a).
+// The plan's own choice must simulate it (it chose the local model and gave the direct half).
+TEST_F(Cli, TheDefaultPlanInsideASphereGivesItsClosedFormRadiance) {
+  std::string scene = write("inside.json", R"({
+  "camera": {"position": [0, 0, 0], "direction": [0.3, 0.2, 1], "fov": 60, "resolution": [8, 8]},
+  "render": {"spp": 64, "max_depth": 16},
+  "materials": {"w": {"type": "lambert", "kd": 0.5}},
+  "shapes": [{"type": "sphere", "radius": 1, "material": "w"}],
+  "lights": [{"type": "point", "position": [0, 0, 0], "intensity": 1}]})");
+  std::string exr = (dir_ / "inside.exr").string();
+  CommandResult r = runPrisme("render " + scene + " -q --no-png --xyz -r rgb -o " + exr);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  prisme::ExrImage img = prisme::readExr(exr);
+  const auto y = std::find(img.channelNames.begin(), img.channelNames.end(), "Y");
+  ASSERT_NE(y, img.channelNames.end());
+  const std::vector<float>& Y = img.channels[static_cast<size_t>(y - img.channelNames.begin())];
+  double mean = 0.0;
+  for (float v : Y) mean += v;
+  mean /= double(Y.size());
+  EXPECT_NEAR(mean, 0.5 / M_PI / (1.0 - 0.5), 0.01 * 0.3183) << r.output;
+}
 
 TEST_F(Cli, IntegratorOptionOverridesTheSceneAndRejectsUnknownNamesWithASuggestion) {
   std::string scene = write("tiny.json", kTinyScene);

@@ -124,9 +124,10 @@ SceneDescription scene(const std::string& materials, const std::string& shapes,
                     "<plan>");
 }
 
-const char* kSphere = R"([{"type": "sphere", "radius": 1, "material": "m"}])";
-const char* kTwoSpheres = R"([{"type": "sphere", "radius": 1, "material": "m"},
-                              {"type": "sphere", "center": [3, 0, 0], "radius": 1, "material": "m"}])";
+// In front of the default camera (at the origin, looking along +z), which is outside them.
+const char* kSphere = R"([{"type": "sphere", "center": [0, 0, 5], "radius": 1, "material": "m"}])";
+const char* kTwoSpheres = R"([{"type": "sphere", "center": [0, 0, 5], "radius": 1, "material": "m"},
+                              {"type": "sphere", "center": [3, 0, 5], "radius": 1, "material": "m"}])";
 const char* kPointLight = R"([{"type": "point", "position": [0, 5, 0], "intensity": 10}])";
 
 TEST(RenderPlan, ASingleConvexShapeNeedsOnlyTheLocalModelInRgb) {
@@ -137,6 +138,32 @@ TEST(RenderPlan, ASingleConvexShapeNeedsOnlyTheLocalModelInRgb) {
   EXPECT_EQ(p.representation, "rgb");
   EXPECT_EQ(p.maxDepth, 0);
   EXPECT_TRUE(p.dropped.empty());
+}
+
+// An analytic sphere with the camera or a point light inside it is a closed room: it shades
+// and lights itself. The plan took it for a convex shape seen from outside and chose the local
+// model, which gave half the light of a point light at its centre, and an environment seen
+// through walls, with nothing dropped.
+TEST(RenderPlan, AnAnalyticSphereSeenFromInsideShadesAndLightsItself) {
+  const std::string lambert = R"({"m": {"type": "lambert", "kd": 0.5}})";
+  const auto plan = [&](const std::string& camera, const std::string& lights) {
+    return planRender(
+        parseScene(R"({"camera": )" + camera + R"(, "materials": )" + lambert +
+                       R"(, "shapes": [{"type": "sphere", "radius": 1, "material": "m"}])" +
+                       R"(, "lights": )" + lights + "}",
+                   "<plan>"));
+  };
+  const std::string inside = R"({"position": [0, 0, 0], "direction": [0, 0, 1]})";
+  const std::string outside = R"({"position": [0, 0, -5], "look_at": [0, 0, 0]})";
+  const std::string centreLight = R"([{"type": "point", "position": [0, 0, 0], "intensity": 1}])";
+  const std::string sky = R"([{"type": "environment", "radiance": 1}])";
+  for (const auto& [camera, lights] :
+       {std::pair{inside, centreLight}, std::pair{inside, sky}, std::pair{outside, centreLight}}) {
+    RenderPlan p = plan(camera, lights);
+    EXPECT_EQ(describeEffects(p.effects.found), "shadows, indirect") << camera << lights;
+    EXPECT_EQ(p.integrator, "path");
+  }
+  EXPECT_EQ(plan(outside, kPointLight).integrator, "local");
 }
 
 // A tessellated sphere bounds a convex solid as the analytic one does: seen from outside it
