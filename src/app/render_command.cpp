@@ -86,18 +86,18 @@ void checkReradiatedLayer(const SceneDescription& scene, const RepresentationSpe
     used = used || (fluorescent && inUse[i]);
   }
   if (!used)
-    throw Error("prisme: error: --reradiated: " + scene.file +
-                (defined ? " defines a fluorescent material but no shape uses it"
-                         : " has no fluorescent material") +
-                ", so nothing is reradiated");
+    throw UsageError("prisme: error: --reradiated: " + scene.file +
+                     (defined ? " defines a fluorescent material but no shape uses it"
+                              : " has no fluorescent material") +
+                     ", so nothing is reradiated");
   if (spec.kind != RepresentationSpec::Kind::Full && spec.kind != RepresentationSpec::Kind::Hero)
-    throw Error("prisme: error: --reradiated: " + spec.name() +
-                " cannot carry fluorescence (choose full:STEP or hero:N with --repr)");
+    throw UsageError("prisme: error: --reradiated: " + spec.name() +
+                     " cannot carry fluorescence (choose full:STEP or hero:N with --repr)");
   const IntegratorInfo* info = findIntegrator(integrator);
   if (info && !(info->simulates & integrator_effects::kFluorescence))
-    throw Error("prisme: error: --reradiated: the " + integrator +
-                " integrator renders fluorescent materials by their diagonal (no change of "
-                "wavelength), so nothing is reradiated (use --integrator path)");
+    throw UsageError("prisme: error: --reradiated: the " + integrator +
+                     " integrator renders fluorescent materials by their diagonal (no change of "
+                     "wavelength), so nothing is reradiated (use --integrator path)");
 }
 
 // The partial render in `resumePath`, checked against this render: everything that decides
@@ -222,8 +222,8 @@ void run(Options o) {
   RepresentationSpec spec = RepresentationSpec::parse(plan.representation);
   spec.uv = needsUvBins(scene, plan.integrator);  // as render() resolves it, for the name
   if (o.spectral && spec.kind != RepresentationSpec::Kind::Full)
-    throw Error("prisme: error: --spectral needs a full:STEP representation; " + spec.name() +
-                " has no spectral channels (choose one with --repr full:5)");
+    throw UsageError("prisme: error: --spectral needs a full:STEP representation; " + spec.name() +
+                     " has no spectral channels (choose one with --repr full:5)");
   if (o.reradiated) checkReradiatedLayer(scene, spec, plan.integrator);
   OutputOptions out;
   out.workingSpace = o.workingSpace == "acescg" ? WorkingSpace::AcesCg : WorkingSpace::Rec709;

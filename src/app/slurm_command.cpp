@@ -152,8 +152,9 @@ void run(const SlurmOptions& o) {
   const RenderPlan plan = planRender(scene, {o.integrator, o.representation});
   if (o.spectral &&
       RepresentationSpec::parse(plan.representation).kind != RepresentationSpec::Kind::Full)
-    throw Error("prisme: error: --spectral needs a full:STEP representation; " +
-                plan.representation + " has no spectral channels (choose one with --repr full:5)");
+    throw UsageError("prisme: error: --spectral needs a full:STEP representation; " +
+                     plan.representation +
+                     " has no spectral channels (choose one with --repr full:5)");
   const int spp = o.spp.value_or(scene.render.spp);
   if (o.shardBy == "samples" && spp < o.shards)
     throw Error("prisme: error: --shards " + std::to_string(o.shards) + " --shard-by samples: " +

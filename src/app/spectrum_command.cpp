@@ -189,7 +189,11 @@ void run(const SpectrumOptions& o) {
             << "\n";
   if (!emitter) std::cout << "illuminant    " << light->describe() << "\n";
   std::cout << "representation " << spec.name() << "\n";
-  std::cout << "XYZ           " << xyz.x << " " << xyz.y << " " << xyz.z << "\n";
+  // Relative colorimetry (CIE 15): the white's Y is 1, so the light's absolute level, which a
+  // render does show, is not here.
+  std::cout << "XYZ           " << xyz.x << " " << xyz.y << " " << xyz.z
+            << "  (relative: " << (emitter ? "the emitter's own" : "the illuminant's")
+            << " Y = 1)\n";
   std::cout << "xyY           " << xyy.x << " " << xyy.y << " " << xyy.Y << "\n";
   std::cout << "CIELAB        " << lab.x << " " << lab.y << " " << lab.z
             << "  (white: " << (emitter ? "itself" : "the illuminant") << ")\n";
@@ -204,7 +208,10 @@ void run(const SpectrumOptions& o) {
 
 void addSpectrumCommand(CLI::App& app) {
   auto options = std::make_shared<SpectrumOptions>();
-  CLI::App* cmd = app.add_subcommand("spectrum", "Print the XYZ / sRGB colour of a spectrum");
+  CLI::App* cmd = app.add_subcommand(
+      "spectrum",
+      "Print the XYZ / sRGB colour of a spectrum, relative: scaled so that the illuminant's "
+      "Y (an emitter's own) is 1");
   cmd->add_option("name", options->name,
                   "spectrum name (d65, tcs01, cornell_red, ...) or file; a measured "
                   "reradiation matrix (ciba12, ...) or BFC file prints its cleaning and yields")

@@ -40,7 +40,11 @@ MeshFileMaterial readMaterial(const aiMaterial& a) {
   aiColor4D base;
   if (a.Get(AI_MATKEY_BASE_COLOR, base) == aiReturn_SUCCESS)
     m.baseColor = Vec3(base.r, base.g, base.b);
+  aiColor3D emissive;
+  if (a.Get(AI_MATKEY_COLOR_EMISSIVE, emissive) == aiReturn_SUCCESS)
+    m.emissive = Vec3(emissive.r, emissive.g, emissive.b);
   ai_real f;
+  if (a.Get(AI_MATKEY_OPACITY, f) == aiReturn_SUCCESS) m.opacity = float(f);
   if (a.Get(AI_MATKEY_METALLIC_FACTOR, f) == aiReturn_SUCCESS) m.metallic = float(f);
   if (a.Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == aiReturn_SUCCESS) m.roughness = float(f);
   auto first = [&](aiTextureType t) {

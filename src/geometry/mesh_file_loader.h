@@ -19,6 +19,8 @@ struct MeshFileMaterial {
   float metallic = 1.0f, roughness = 1.0f;
   std::string baseColorTexture, metallicRoughnessTexture;
   bool textured = false;  // some other texture (normal, occlusion, emissive, ...), not read
+  Vec3 emissive{0.0f};    // emissiveFactor, which prisme does not render from a file
+  float opacity = 1.0f;   // the base colour's alpha, which prisme does not render either
   // What the file asks of the textures that are read and prisme does not do (a texCoord
   // other than 0, KHR_texture_transform, a clamped or mirrored sampler), one phrase each.
   std::vector<std::string> unsupported;

@@ -245,6 +245,15 @@ MaterialDescription gltfMaterial(const MeshFileMaterial& m, const std::string& n
   }
   d.ka = d.type == MaterialType::Lambert ? d.kd : d.ks;
   d.kaTexture = baseTexture;
+  // What the file asks for and the material cannot show is said, not dropped in silence.
+  if (m.emissive.x > 0.0f || m.emissive.y > 0.0f || m.emissive.z > 0.0f)
+    warnings.push_back("material '" + name + "': emissiveFactor " + num(m.emissive.x) + " " +
+                       num(m.emissive.y) + " " + num(m.emissive.z) +
+                       " is not rendered: a mesh file's materials do not emit; give the shape "
+                       "an \"emission\" in the scene");
+  if (m.opacity < 1.0f)
+    warnings.push_back("material '" + name + "': the base colour's alpha " + num(m.opacity) +
+                       " is not rendered: the surface is opaque");
   return d;
 }
 

@@ -273,6 +273,8 @@ TEST_F(Cli, BadOptionValuesAndCombinationsExitWithTwoAndWriteNothing) {
       {"-o " + (dir_ / "a.tif").string(), "unknown image extension '.tif'"},
       {"-o " + out + " --png " + (dir_ / "a.exr").string(), "unknown image extension '.exr'"},
       {"-o " + (dir_ / "c.png").string() + " --xyz", "--xyz applies to the EXR only"},
+      {"--spectral -r rgb -o " + out, "--spectral needs a full:STEP representation"},
+      {"--reradiated -r full:5 -o " + out, "has no fluorescent material"},
   };
   for (const auto& [args, message] : cases) {
     CommandResult r = runPrisme("render " + scene + " -q " + args);

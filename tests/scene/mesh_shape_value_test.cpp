@@ -208,6 +208,35 @@ TEST(MeshShapeValue, GltfMaterialsMapMetalToGgxCookTorranceAndDielectricToLamber
   EXPECT_TRUE(s.warnings.empty());
 }
 
+// A quad whose material emits and is half transparent: neither is rendered from a mesh
+// file, and both are said (as MTL's Ke and d are), not dropped in silence.
+TEST(MeshShapeValue, AGltfMaterialsEmissionAndAlphaAreWarnedAbout) {
+  fs::path dir = tempDir();
+  write(dir / "emit.gltf",
+        R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+  "materials": [{"name": "emit", "emissiveFactor": [1, 0.5, 0.25],
+    "pbrMetallicRoughness": {"metallicFactor": 0, "baseColorFactor": [1, 1, 1, 0.5]}}],
+  "buffers": [{"byteLength": 60, "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAACAPwAAgD8AAAAAAACAvwAAgD8AAAAAAAACAAEAAAADAAIA"}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [-1, -1, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
+  SceneDescription s = parseScene(
+      R"({"camera": {"position": [0, 0, -3]}, "shapes": [{"type": "mesh", "file": "emit.gltf"}]})",
+      (dir / "s.json").string());
+  std::string all;
+  for (const std::string& w : s.warnings) all += w + "\n";
+  EXPECT_NE(all.find("material 'emit.gltf:emit': emissiveFactor 1 0.5 0.25 is not rendered"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("material 'emit.gltf:emit': the base colour's alpha 0.5 is not rendered"),
+            std::string::npos)
+      << all;
+}
+
 TEST(MeshShapeValue, TheScenesMaterialOverridesTheGltfMaterials) {
   std::string text = R"({"camera": {"position": [0, 0, -5]},
     "materials": {"grey": {"type": "lambert", "kd": 0.5}},
