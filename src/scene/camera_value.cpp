@@ -128,9 +128,16 @@ CameraDescription parseCamera(const json::Value& value) {
   if (!isFinite(view))
     throw(lookAt ? *lookAt : value)
         .error("the camera's view direction is not finite in single precision");
-  if (!(glm::length(right) >= 1e-3f))
-    throw(up ? *up : value)
-        .error("the camera 'up' vector must be non-zero and not parallel to the view direction");
+  if (!(glm::length(right) >= 1e-3f)) {
+    if (up)
+      throw up->error(
+          "the camera 'up' vector must be non-zero and not parallel to the view direction");
+    // The default up: the view is what the scene gave, so the message points there.
+    const json::Value* given = lookAt ? lookAt : direction;
+    throw(given ? *given : value)
+        .error("the camera looks straight up or down, along the default 'up' [0, 1, 0]; give "
+               "an 'up' that is not parallel to the view direction");
+  }
 
   const json::Value* fov = r.optional("fov");
   const json::Value* focal = r.optional("focal_length");

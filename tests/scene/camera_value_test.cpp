@@ -83,5 +83,22 @@ TEST(CameraValue, AFocalLengthGivingNoFieldOfViewIsALocatedError) {
   EXPECT_EQ(errorOf(scene(R"({"focal_length": 35, "film_size": 25})")), "no error");
 }
 
+// A view along the default up has no right vector: said at the view the scene gave (the
+// caret sat on the camera object), or at 'up' when the scene gave that.
+TEST(CameraValue, AViewParallelToUpIsLocatedAtTheKeyThatMadeIt) {
+  std::string m = errorOf(scene(R"({"direction": [0, 1, 0.0001]})"));
+  EXPECT_TRUE(contains(m,
+                       "inline.json:2:27: error: the camera looks straight up or down, along "
+                       "the default 'up' [0, 1, 0]"))
+      << m;
+  m = errorOf(scene(R"({"position": [0, 0, 0], "look_at": [0, -5, 0]})"));
+  EXPECT_TRUE(contains(m, "inline.json:2:48: error: the camera looks straight up or down")) << m;
+  m = errorOf(scene(R"({"direction": [1, 0, 0], "up": [2, 0, 0]})"));
+  EXPECT_TRUE(contains(m,
+                       "inline.json:2:44: error: the camera 'up' vector must be non-zero and not "
+                       "parallel"))
+      << m;
+}
+
 }  // namespace
 }  // namespace prisme
