@@ -135,8 +135,9 @@ CameraDescription parseCamera(const json::Value& value) {
     // The default up: the view is what the scene gave, so the message points there.
     const json::Value* given = lookAt ? lookAt : direction;
     throw(given ? *given : value)
-        .error("the camera looks straight up or down, along the default 'up' [0, 1, 0]; give "
-               "an 'up' that is not parallel to the view direction");
+        .error(
+            "the camera looks straight up or down, along the default 'up' [0, 1, 0]; give "
+            "an 'up' that is not parallel to the view direction");
   }
 
   const json::Value* fov = r.optional("fov");
