@@ -4,14 +4,20 @@
 
 namespace prisme {
 
-std::string formatDiagnostic(const SourceLocation& where, std::string_view message,
-                             std::string_view sourceLine) {
+std::string locationPrefix(const SourceLocation& where) {
   // Built with a stream: GCC 12 warns falsely (-Wrestrict) on chained string '+'.
   std::ostringstream out;
   out << (where.file.empty() ? std::string_view("<input>") : std::string_view(where.file));
   if (where.line > 0) out << ':' << where.line;
   if (where.line > 0 && where.column > 0) out << ':' << where.column;
-  out << ": error: " << message;
+  out << ": ";
+  return out.str();
+}
+
+std::string formatDiagnostic(const SourceLocation& where, std::string_view message,
+                             std::string_view sourceLine) {
+  std::ostringstream out;
+  out << locationPrefix(where) << "error: " << message;
   if (!sourceLine.empty()) {
     out << "\n  " << sourceLine;
     if (where.column > 0) {

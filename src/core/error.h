@@ -13,6 +13,10 @@ struct SourceLocation {
   int column = 0;    // 1-based; 0 means "whole line"
 };
 
+// "file:line:col: " (the line and column only when known), as diagnostics and located
+// warnings start.
+std::string locationPrefix(const SourceLocation& where);
+
 // Formats "file:line:col: error: message" followed, when sourceLine is not empty, by
 // the line itself and a caret under the column.
 std::string formatDiagnostic(const SourceLocation& where, std::string_view message,

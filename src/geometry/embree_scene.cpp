@@ -134,8 +134,7 @@ uint32_t EmbreeScene::attachMesh(std::unique_ptr<TriangleMesh> mesh) {
   std::vector<Vec3> normals(mesh->indices.size());
   for (size_t f = 0; f < normals.size(); ++f) {
     const glm::uvec3 t = mesh->indices[f];
-    const Vec3d a(mesh->positions[t.x]), b(mesh->positions[t.y]), c(mesh->positions[t.z]);
-    const Vec3d cr = glm::cross(b - a, c - a);
+    const Vec3d cr = faceCross(mesh->positions[t.x], mesh->positions[t.y], mesh->positions[t.z]);
     const double len = glm::length(cr);
     normals[f] = (len > 0.0 && std::isfinite(len)) ? Vec3(cr / len) : Vec3(0.0f);
   }

@@ -346,9 +346,7 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
   ObjFile out;
   out.mesh = buildMesh(reader.GetAttrib(), reader.GetShapes(), validator.faceCorners(), fileName,
                        &out.triangleMaterial);
-  const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
-  for (size_t k = 0; k < materials.size(); ++k) {
-    const tinyobj::material_t& m = materials[k];
+  for (const tinyobj::material_t& m : reader.GetMaterials()) {
     ObjMaterial o;
     o.name = m.name;
     o.kd = Vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]);
@@ -367,10 +365,6 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
       result.channel = opt.imfchan;
       return result;
     };
-    // Material k is the k-th newmtl (tinyobjloader lists one per newmtl, in file order).
-    if (materials.size() == size_t(sites.materials))
-      for (const obj_syntax::MtlSite& site : sites.sites)
-        if (site.material == static_cast<int>(k)) o.sites[site.keyword] = {site.at, site.line};
     o.mapKd = map(m.diffuse_texname, m.diffuse_texopt);
     o.mapNs = map(m.specular_highlight_texname, m.specular_highlight_texopt);
     o.textured = !m.specular_texname.empty() || !m.bump_texname.empty() ||
@@ -380,6 +374,10 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
                  !m.displacement_texname.empty() || !m.reflection_texname.empty();
     out.materials.push_back(o);
   }
+  // Material k is the k-th newmtl (tinyobjloader lists one per newmtl, in file order).
+  if (out.materials.size() == size_t(sites.materials))
+    for (const obj_syntax::MtlSite& site : sites.sites)
+      out.materials[static_cast<size_t>(site.material)].sites[site.keyword] = {site.at, site.line};
   return out;
 }
 

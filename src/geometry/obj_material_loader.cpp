@@ -56,7 +56,8 @@ class MtlChecker {
  public:
   MtlChecker(const std::string& file, MtlSites* sites) : file_(file), sites_(sites) {}
 
-  // The line as tinyobjloader is to read it.
+  // The line as tinyobjloader is to read it; a statement of a material is recorded in the
+  // sites once it is checked, at its first value (a texture statement's file name).
   std::string line(std::string_view raw, int lineNo) {
     raw_ = raw;
     lineNo_ = lineNo;
@@ -68,13 +69,17 @@ class MtlChecker {
       if (tok.size() < 2) fail(endColumn(tok), "'newmtl' needs a material name");
       if (sites_) material_ = sites_->materials++;
     }
-    if (sites_ && material_ >= 0) {
-      const int column = isTextureKeyword(kw) ? textureFileColumn(tok)
-                         : tok.size() > 1     ? tok[1].column
-                                              : tok[0].column;
-      sites_->sites.push_back(
-          {material_, std::string(kw), SourceLocation{file_, lineNo_, column}, std::string(raw)});
-    }
+    valueColumn_ = tok.size() > 1 ? tok[1].column : tok[0].column;
+    std::string out = checked(tok);
+    if (sites_ && material_ >= 0)
+      sites_->sites.push_back({material_, std::string(kw),
+                               SourceLocation{file_, lineNo_, valueColumn_}, std::string(raw)});
+    return out;
+  }
+
+ private:
+  std::string checked(const std::vector<Token>& tok) {
+    const std::string_view kw = tok[0].text;
     if (const char* colourName = colourMeaning(kw)) {
       return colour(tok, colourName);
     } else if (const char* scalarName = scalarMeaning(kw)) {
@@ -92,10 +97,9 @@ class MtlChecker {
     } else if (isTextureKeyword(kw)) {
       return texture(tok);
     }
-    return std::string(raw);
+    return std::string(raw_);
   }
 
- private:
   [[noreturn]] void fail(int column, const std::string& message) const {
     throw Error(SourceLocation{file_, lineNo_, column}, message, raw_);
   }
@@ -196,7 +200,7 @@ class MtlChecker {
 
   // map_* [options] file: the options' values are checked and, where tinyobjloader needs
   // them, completed; the file name is the rest of the line, as tinyobjloader reads it.
-  std::string texture(const std::vector<Token>& tok) const {
+  std::string texture(const std::vector<Token>& tok) {
     const std::string_view kw = tok[0].text;
     std::string options;
     bool completed = false;
@@ -248,6 +252,7 @@ class MtlChecker {
       }
     }
     if (i >= tok.size()) fail(endColumn(tok), quoted(kw) + " names no texture file");
+    valueColumn_ = tok[i].column;
     if (!completed) return std::string(raw_);
     std::string spelled(kw);
     spelled += options;
@@ -256,25 +261,10 @@ class MtlChecker {
     return spelled;
   }
 
-  // The column of a texture statement's file name: the first token after its options and
-  // their values (the statement is checked before the file is used).
-  static int textureFileColumn(const std::vector<Token>& tok) {
-    size_t i = 1;
-    while (i < tok.size() && isOption(tok[i].text)) {
-      const std::string_view o = tok[i++].text;
-      const size_t values = o == "-s" || o == "-o" || o == "-t" ? 3 : o == "-mm" ? 2 : 1;
-      float value;
-      for (size_t n = 0; n < values && i < tok.size(); ++n) {
-        if (values == 3 && !parseFloat(tok[i].text, value)) break;
-        ++i;
-      }
-    }
-    return i < tok.size() ? tok[i].column : tok[0].column;
-  }
-
   std::string file_;
   MtlSites* sites_;
-  int material_ = -1;  // the last newmtl's, -1 before the first
+  int material_ = -1;    // the last newmtl's, -1 before the first
+  int valueColumn_ = 0;  // where the statement being checked has its first value
   std::string_view raw_;
   int lineNo_ = 0;
 };

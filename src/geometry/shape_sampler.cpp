@@ -61,9 +61,9 @@ ShapeSampler::ShapeSampler(const TriangleMesh& mesh) : mesh_(&mesh) {
     total += 0.5 * glm::length(glm::cross(Vec3d(b - a), Vec3d(c - a)));
     triangles_.push_back(static_cast<uint32_t>(f));
     cdf_.push_back(total);
-    // In double: for edges longer than ~4e9 the float product's length overflows, and the
-    // light would emit nowhere.
-    normals_.push_back(Vec3(glm::normalize(glm::cross(Vec3d(b) - Vec3d(a), Vec3d(c) - Vec3d(a)))));
+    // faceCross is in double: for edges longer than ~4e9 a float product's length overflows,
+    // and the light would emit nowhere.
+    normals_.push_back(Vec3(glm::normalize(faceCross(a, b, c))));
   }
   if (!(total > 0.0)) throw Error("emitting mesh '" + mesh.name + "' has no area to sample");
   area_ = static_cast<float>(total);

@@ -176,11 +176,10 @@ ValueSite mtlSite(const ObjMaterial& m, const std::string& keyword, const Source
   return {where, it->second.at, it->second.line};
 }
 
-// "file:line:column: " of the statement, for a warning (which has no caret).
+// "file:line:column: " of the statement, for a warning (which has no caret); nothing for
+// a value without a line, whose warning names its material alone.
 std::string warningPrefix(const ValueSite& site) {
-  if (site.at.line == 0) return "";
-  return site.at.file + ":" + std::to_string(site.at.line) + ":" + std::to_string(site.at.column) +
-         ": ";
+  return site.at.line == 0 ? "" : locationPrefix(site.at);
 }
 
 // map_Kd times Kd (MTL specification); `kd` replaced by the texture's mean.

@@ -38,9 +38,8 @@ void warnUnusedMaterials(const json::Value& materials, const std::string& file,
   if (materials.type() != json::Type::Object) return;
   for (const json::Member& m : materials.members())
     if (auto it = byName.find(m.key); it != byName.end() && !used[it->second])
-      scene.warnings.push_back(file + ":" + std::to_string(m.keyLine) + ":" +
-                               std::to_string(m.keyColumn) + ": material '" + m.key +
-                               "' is defined but no shape uses it");
+      scene.warnings.push_back(locationPrefix({file, m.keyLine, m.keyColumn}) + "material '" +
+                               m.key + "' is defined but no shape uses it");
 }
 
 // A measured matrix whose column reradiates more photons than it absorbs (a quantum yield
@@ -62,9 +61,9 @@ void warnQuantumYieldsAboveOne(const json::Value& materials, const std::string& 
       if (matrix->quantumYield(i) > matrix->quantumYield(worst)) worst = i;
     if (!matrix->excitation().empty() && matrix->quantumYield(worst) > kQuantumYieldWarning)
       scene.warnings.push_back(
-          file + ":" + std::to_string(m.keyLine) + ":" + std::to_string(m.keyColumn) +
-          ": material '" + m.key + "': its reradiation matrix '" + matrix->name() +
-          "' has a quantum yield of " + formatNumber(matrix->quantumYield(worst)) + " at " +
+          locationPrefix({file, m.keyLine, m.keyColumn}) + "material '" + m.key +
+          "': its reradiation matrix '" + matrix->name() + "' has a quantum yield of " +
+          formatNumber(matrix->quantumYield(worst)) + " at " +
           formatNumber(matrix->excitation()[worst]) +
           " nm excitation: more photons out than absorbed, which no fluorescent material "
           "does (check the file; it renders as given)");
@@ -90,9 +89,7 @@ void warnTinyScene(const json::Value& shapes, SceneDescription& scene) {
   }
   const double extent = glm::length(hi - lo);
   if (!(extent > 0.0 && extent < kSmallestExtent)) return;
-  const SourceLocation at = shapes.location();
-  scene.warnings.push_back(at.file + ":" + std::to_string(at.line) + ":" +
-                           std::to_string(at.column) + ": the scene's shapes span " +
+  scene.warnings.push_back(locationPrefix(shapes.location()) + "the scene's shapes span " +
                            formatNumber(extent) +
                            " units: below 1e-8 units, areas and squared distances leave single "
                            "precision's range and light is lost (model the scene in larger "
@@ -121,9 +118,7 @@ void warnTexturesWithoutUvs(const json::Value& value, size_t firstShape, SceneDe
     if (!readsTexture(scene, shape.material)) continue;
     if (std::find(warned.begin(), warned.end(), shape.material) != warned.end()) continue;
     warned.push_back(shape.material);
-    const SourceLocation at = value.location();
-    scene.warnings.push_back(at.file + ":" + std::to_string(at.line) + ":" +
-                             std::to_string(at.column) + ": material '" +
+    scene.warnings.push_back(locationPrefix(value.location()) + "material '" +
                              scene.materials[shape.material].name +
                              "' reads a texture, but this mesh has no uvs: every triangle "
                              "repeats the texture over its barycentric coordinates");

@@ -72,29 +72,38 @@ INSTANTIATE_TEST_SUITE_P(EveryRepresentation, WhiteFurnace,
                          ::testing::Values("rgb", "meyer", "hero:4", "full:5"),
                          testing::representationParamName);
 
-TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
+// A lambert quad of albedo kd under one point light, direct light only: the scene of the
+// inverse-square tests, each of which places its own camera.
+SceneDescription quadUnderPointLight(TriangleMesh quad, double kd, Vec3 light, double intensity) {
   SceneDescription s;
+  MaterialDescription m;
+  m.kd = std::make_shared<ConstantCurve>(kd);
+  s.materials.push_back(m);
+  ShapeDescription plane;
+  plane.mesh = std::move(quad);
+  plane.material = 0;
+  s.shapes.push_back(plane);
+  LightDescription l;
+  l.kind = LightDescription::Kind::Point;
+  l.position = light;
+  l.spectrum = std::make_shared<ConstantCurve>(intensity);
+  s.lights.push_back(l);
+  s.render.maxDepth = 1;
+  return s;
+}
+
+TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
+  const double kd = 0.5, intensity = 5.0, h = 1.0;
+  SceneDescription s = quadUnderPointLight(
+      makeQuad(Vec3(-10, 0, -10), Vec3(10, 0, -10), Vec3(10, 0, 10), Vec3(-10, 0, 10)), kd,
+      Vec3(0.3f, h, 0.2f), intensity);
+  const LightDescription& light = s.lights[0];
   s.camera.position = Vec3(0, 3, 0);
   s.camera.lookAt = Vec3(0, 0, 0);
   s.camera.up = Vec3(0, 0, 1);
   s.camera.verticalFovDegrees = 60.0f;
   s.camera.width = s.camera.height = 24;
-  MaterialDescription m;
-  const double kd = 0.5;
-  m.kd = std::make_shared<ConstantCurve>(kd);
-  s.materials.push_back(m);
-  ShapeDescription plane;
-  plane.mesh = makeQuad(Vec3(-10, 0, -10), Vec3(10, 0, -10), Vec3(10, 0, 10), Vec3(-10, 0, 10));
-  plane.material = 0;
-  s.shapes.push_back(plane);
-  LightDescription light;
-  light.kind = LightDescription::Kind::Point;
-  const double intensity = 5.0, h = 1.0;
-  light.position = Vec3(0.3f, h, 0.2f);
-  light.spectrum = std::make_shared<ConstantCurve>(intensity);
-  s.lights.push_back(light);
   s.render.spp = 256;
-  s.render.maxDepth = 1;
   RenderOptions o;
   o.representation = "full:10";
   RenderResult r = render(s, o);
@@ -134,28 +143,16 @@ TEST(PointLight, DiffusePlaneMatchesInverseSquareCosineIrradiance) {
 TEST(PointLight, AHugeTiltedPlaneNearTheOriginHasNoShadowAcne) {
   const float tilt = glm::radians(5.0f), c = std::cos(tilt), sn = std::sin(tilt);
   const auto onPlane = [&](float x, float z) { return Vec3(x, z * sn, z * c); };
-  SceneDescription s;
+  const double kd = 0.5, intensity = 10.0;
+  SceneDescription s = quadUnderPointLight(makeQuad(onPlane(-1000, -1000), onPlane(-1000, 1000),
+                                                    onPlane(1000, 1000), onPlane(1000, -1000)),
+                                           kd, Vec3(0.0f, 3.0f, 0.0f), intensity);
+  const LightDescription& light = s.lights[0];
   s.camera.position = Vec3(0, 2, -2);
   s.camera.lookAt = Vec3(0, 0, 0);
   s.camera.verticalFovDegrees = 30.0f;
   s.camera.width = s.camera.height = 32;
-  MaterialDescription m;
-  const double kd = 0.5;
-  m.kd = std::make_shared<ConstantCurve>(kd);
-  s.materials.push_back(m);
-  ShapeDescription plane;
-  plane.mesh = makeQuad(onPlane(-1000, -1000), onPlane(-1000, 1000), onPlane(1000, 1000),
-                        onPlane(1000, -1000));
-  plane.material = 0;
-  s.shapes.push_back(plane);
-  LightDescription light;
-  light.kind = LightDescription::Kind::Point;
-  const double intensity = 10.0;
-  light.position = Vec3(0.0f, 3.0f, 0.0f);
-  light.spectrum = std::make_shared<ConstantCurve>(intensity);
-  s.lights.push_back(light);
   s.render.spp = 16;
-  s.render.maxDepth = 1;
   RenderOptions o;
   o.representation = "rgb";
   o.integrator = "path";
@@ -192,24 +189,14 @@ TEST(PointLight, AHugeTiltedPlaneNearTheOriginHasNoShadowAcne) {
 // 2e-10, where L passes float's range, every sample is dropped and counted.
 TEST(PointLight, RadianceNearFloatsLimitIsRightOrDroppedAndCountedInEveryRepresentation) {
   const auto scene = [](float h) {
-    SceneDescription s;
+    SceneDescription s = quadUnderPointLight(
+        makeQuad(Vec3(-1, 0, -1), Vec3(1, 0, -1), Vec3(1, 0, 1), Vec3(-1, 0, 1)), 0.8,
+        Vec3(0.0f, h, 0.0f), 1e20);
     s.camera.position = Vec3(0, 1, 0);
     s.camera.lookAt = Vec3(0, 0, 0);
     s.camera.up = Vec3(0, 0, 1);
     s.camera.verticalFovDegrees = 1e-9f;
     s.camera.width = s.camera.height = 2;
-    MaterialDescription m;
-    m.kd = std::make_shared<ConstantCurve>(0.8);
-    s.materials.push_back(m);
-    ShapeDescription plane;
-    plane.mesh = makeQuad(Vec3(-1, 0, -1), Vec3(1, 0, -1), Vec3(1, 0, 1), Vec3(-1, 0, 1));
-    plane.material = 0;
-    s.shapes.push_back(plane);
-    LightDescription light;
-    light.kind = LightDescription::Kind::Point;
-    light.position = Vec3(0.0f, h, 0.0f);
-    light.spectrum = std::make_shared<ConstantCurve>(1e20);
-    s.lights.push_back(light);
     s.render.spp = 16;
     return s;
   };
