@@ -60,7 +60,8 @@ std::string referenceCachePath(const std::string& dir, const ReferenceKey& key) 
 }
 
 std::optional<CachedReference> loadReference(const std::string& path, const ReferenceKey& key) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
   try {
     ExrImage exr = readExr(path);
     auto k = exr.stringAttributes.find("prisme:cacheKey");

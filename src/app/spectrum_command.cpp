@@ -38,7 +38,8 @@ std::string joined(const std::vector<std::string>& names) {
 
 CurvePtr resolve(const std::string& nameOrPath, const std::string& column = {}) {
   if (hasNamedSpectrum(nameOrPath)) return namedSpectrum(nameOrPath);
-  if (!std::filesystem::exists(nameOrPath))
+  std::error_code ec;
+  if (!std::filesystem::exists(nameOrPath, ec))
     return namedSpectrum(nameOrPath);  // throws, listing the known names
   SpectrumTable table = loadSpectrumTable(nameOrPath);
   const std::string names = joined(table.columnNames);

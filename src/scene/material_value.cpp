@@ -364,7 +364,9 @@ void fluorescent(json::ObjectReader& r, MaterialDescription& m, const json::Valu
                                                       &measuredReradiation(name));
   } else {
     std::filesystem::path path = resolveScenePath(v, name);
-    if (!std::filesystem::exists(path)) {
+    // The non-throwing overloads: a name too long for the file system is an unknown name.
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
       throw v.error(unknownName("reradiation matrix", name, measuredReradiationNames()) +
                     "; nor is it a BFC file (resolved to " + displayPath(path) + ")");
     }

@@ -563,6 +563,15 @@ TEST_F(Cli, SpectrumRefusesABfcMatrixThatCreatesEnergyAsASceneWould) {
   EXPECT_NE(render.output.find("times the energy it receives"), std::string::npos) << render.output;
 }
 
+// A name longer than the file system allows is an unknown spectrum, not an uncaught
+// filesystem_error.
+TEST_F(Cli, SpectrumNameTooLongForAFileIsAnUnknownSpectrum) {
+  CommandResult r = runPrisme("spectrum " + std::string(5000, 'x'));
+  EXPECT_EQ(r.exitCode, 1) << r.output.substr(0, 200);
+  EXPECT_NE(r.output.find("prisme: error: unknown spectrum 'xxx"), std::string::npos)
+      << r.output.substr(0, 200);
+}
+
 // A texture is an input like the scene file: a render named after it is refused before
 // anything is written, and the texture is untouched.
 TEST_F(Cli, AnOutputNamedAfterATextureTheSceneReadsIsRefused) {

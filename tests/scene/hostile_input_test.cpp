@@ -209,6 +209,25 @@ TEST(HostileSemantics, NulByteInASpectrumPathIsRefused) {
   EXPECT_TRUE(contains(e, "after 'a.spd'")) << e;
 }
 
+// A name longer than the file system allows (ENAMETOOLONG) makes the throwing overloads of
+// std::filesystem raise filesystem_error; each site that resolves a name to a file answers
+// with a located error instead.
+TEST(HostileSemantics, FileNamesTooLongForTheFileSystemAreLocatedErrors) {
+  const std::string longName(5000, 'a');
+  const std::pair<std::string, std::string> materials[] = {
+      {R"({"type": "fluorescent", "matrix": ")" + longName + "\"}", "nor is it a BFC file"},
+      {R"({"type": "lambert", "kd": ")" + longName + ".spd\"}", "not found"}};
+  for (const auto& [material, says] : materials) {
+    std::string e = error(withCamera(R"({"fov": 40})", R"("materials": {"m": )" + material + "}"));
+    EXPECT_TRUE(contains(e, "inline.json:1:")) << e.substr(0, 200);
+    EXPECT_TRUE(contains(e, says)) << e.substr(0, 200);
+  }
+  std::string e = error(withCamera(
+      R"({"fov": 40})", R"("shapes": [{"type": "obj", "file": ")" + longName + R"(.obj"}])"));
+  EXPECT_TRUE(contains(e, "OBJ file 'aaaa")) << e.substr(0, 200);
+  EXPECT_TRUE(contains(e, "not found")) << e.substr(0, 200);
+}
+
 // Light this strong overflows single precision in the first product: every sample turned NaN
 // and the image black. Refused at the value, for each kind of emitter.
 TEST(HostileFloats, EmissionBeyondWhatFloatsHoldIsRefusedAtItsScale) {
