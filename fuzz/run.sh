@@ -7,7 +7,7 @@
 #
 #   fuzz/run.sh [--seconds N] [--target NAME] [--build DIR]
 #
-# NAME is scene, obj, spectrum, bfc, exr or png (default: all). Reproducers of findings are
+# NAME is scene, obj, spectrum, bfc, exr, png or pbrt (default: all). Reproducers of findings are
 # copied to DIR/findings/<target>/; rerun one with DIR/<target>_fuzzer FILE. The
 # Jakob-Hanika table is taken from build/ (or $PRISME_RGB2SPEC_TABLE) when it exists.
 set -euo pipefail
@@ -15,7 +15,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
 seconds=30
-all=(scene obj spectrum bfc exr png)
+all=(scene obj spectrum bfc exr png pbrt)
 targets=()
 # An option that takes a value, given last without one.
 needs_value() { [ $# -ge 2 ] || { echo "run.sh: $1 needs a value" >&2; exit 2; }; }

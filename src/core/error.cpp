@@ -1,6 +1,8 @@
 #include "core/error.h"
 
+#include <algorithm>
 #include <sstream>
+#include <string>
 
 namespace prisme {
 
@@ -14,21 +16,47 @@ std::string locationPrefix(const SourceLocation& where) {
   return out.str();
 }
 
+namespace {
+
+// A UTF-8 continuation byte: a cut before one would split a character.
+bool continuesCharacter(char c) {
+  return (static_cast<unsigned char>(c) & 0xc0u) == 0x80u;
+}
+
+}  // namespace
+
+std::string quotedLine(std::string_view sourceLine, int column) {
+  if (sourceLine.empty()) return {};
+  // A generated scene can hold a whole mesh on one line: a line longer than the window is
+  // quoted around the column only, its cut ends marked "...".
+  size_t begin = 0, end = sourceLine.size();
+  if (sourceLine.size() > kQuotedLineWindow) {
+    const size_t at = column > 0 ? static_cast<size_t>(column - 1) : 0;
+    begin = std::min(at > kQuotedLineWindow / 2 ? at - kQuotedLineWindow / 2 : 0,
+                     sourceLine.size() - kQuotedLineWindow);
+    while (begin > 0 && continuesCharacter(sourceLine[begin])) --begin;
+    end = begin + kQuotedLineWindow;
+    while (end < sourceLine.size() && continuesCharacter(sourceLine[end])) ++end;
+  }
+  const std::string_view head = begin > 0 ? "..." : "";
+  std::string out = "\n  ";
+  out.append(head).append(sourceLine.substr(begin, end - begin));
+  if (end < sourceLine.size()) out += "...";
+  if (column > 0) {
+    out.append("\n  ").append(head.size(), ' ');
+    // Keep tabs so the caret lines up with the line as the terminal shows it.
+    for (size_t i = begin; i + 1 < static_cast<size_t>(column) && i < end; ++i)
+      out += sourceLine[i] == '\t' ? '\t' : ' ';
+    out += '^';
+  }
+  return out;
+}
+
 std::string formatDiagnostic(const SourceLocation& where, std::string_view message,
                              std::string_view sourceLine) {
-  std::ostringstream out;
-  out << locationPrefix(where) << "error: " << message;
-  if (!sourceLine.empty()) {
-    out << "\n  " << sourceLine;
-    if (where.column > 0) {
-      out << "\n  ";
-      // Keep tabs so the caret lines up with the line as the terminal shows it.
-      for (int i = 0; i + 1 < where.column && i < static_cast<int>(sourceLine.size()); ++i)
-        out << (sourceLine[i] == '\t' ? '\t' : ' ');
-      out << '^';
-    }
-  }
-  return out.str();
+  std::string out = locationPrefix(where);
+  out.append("error: ").append(message);
+  return out + quotedLine(sourceLine, where.column);
 }
 
 std::string_view lineOf(std::string_view text, int line) {

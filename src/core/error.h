@@ -1,6 +1,7 @@
 #pragma once
 // Errors that point at the user's input: file:line:column, the offending line and a
 // caret under the column, in the style of a compiler diagnostic.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -16,6 +17,14 @@ struct SourceLocation {
 // "file:line:col: " (the line and column only when known), as diagnostics and located
 // warnings start.
 std::string locationPrefix(const SourceLocation& where);
+
+// The longest source line a diagnostic quotes whole; longer ones are quoted around the
+// column.
+inline constexpr size_t kQuotedLineWindow = 160;
+
+// "\n  " and the line, then, when column > 0, "\n  " and a caret under the column; "" for
+// an empty line. What diagnostics and located warnings append.
+std::string quotedLine(std::string_view sourceLine, int column);
 
 // Formats "file:line:col: error: message" followed, when sourceLine is not empty, by
 // the line itself and a caret under the column.

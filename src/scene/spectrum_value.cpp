@@ -319,15 +319,7 @@ Error referencedFrom(const std::exception& error, const json::Value& at) {
   out << error.what() << "\nreferenced from "
       << (at.doc() ? at.doc()->fileName() : std::string("<input>")) << ':' << at.line() << ':'
       << at.column();
-  if (at.doc()) {
-    std::string_view line = lineOf(at.doc()->text(), at.line());
-    if (!line.empty()) {
-      out << "\n  " << line << "\n  ";
-      for (int i = 0; i + 1 < at.column() && i < static_cast<int>(line.size()); ++i)
-        out << (line[i] == '\t' ? '\t' : ' ');
-      out << '^';
-    }
-  }
+  if (at.doc()) out << quotedLine(lineOf(at.doc()->text(), at.line()), at.column());
   return Error(out.str());
 }
 

@@ -26,15 +26,8 @@ std::string Loc::where() const {
 }
 
 std::string Loc::warning(std::string_view message) const {
-  std::string out = where() + ": warning: " + std::string(message);
-  std::string_view source = file ? lineOf(file->text, line) : std::string_view{};
-  if (!source.empty()) {
-    out += "\n  " + std::string(source) + "\n  ";
-    for (int i = 0; i + 1 < column && i < static_cast<int>(source.size()); ++i)
-      out += source[i] == '\t' ? '\t' : ' ';
-    out += '^';
-  }
-  return out;
+  return where() + ": warning: " + std::string(message) +
+         quotedLine(file ? lineOf(file->text, line) : std::string_view{}, column);
 }
 
 Tokenizer::Tokenizer(std::shared_ptr<const SourceFile> file)

@@ -2,6 +2,8 @@
 // shape kind in one scene goes through parseScene, with its checks of keys and ranges.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -77,6 +79,36 @@ TEST(PbrtLoads, ASphereKeepsPbrtsPoleAndTurnsWithItsTransform) {
     EXPECT_NEAR(glm::length(sphere.sphereFrame * Vec3(1, 0, 0) - k.uZero), 0.0f, 1e-5f)
         << k.transform << c.json;
   }
+}
+
+// A loader error is moved to the pbrt directive its JSON line came from. A mesh converts to
+// one long line: reading the location off it once overflowed the stack (std::regex recursed
+// per character), and the message quoted the whole line.
+TEST(PbrtLoads, ALoaderErrorInAHugeMeshIsLocatedAtItsDirectiveWithAShortQuote) {
+  std::string points, indices;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i)
+    points += std::to_string(i % 100) + " 0 " + std::to_string(i / 100) + " ";
+  for (int i = 0; i + 2 < n; ++i)
+    indices += std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + " ";
+  const std::string path = ::testing::TempDir() + "huge_mesh.pbrt";
+  const std::string text = std::string(testing::kCamera) +
+                           "Shape \"trianglemesh\" \"integer indices\" [" + indices +
+                           "] \"point3 P\" [" + points + "1e39 0 0]\n";
+  std::ofstream(path, std::ios::binary) << text;
+  Conversion c = convertText(text, path, path + ".json");
+  try {
+    parseConverted(c, path + ".json");
+    ADD_FAILURE() << "a coordinate beyond float's range was accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path + ":5:1: error: coordinate 1e+39 of 'positions[100000]'", 0), 0u)
+        << what.substr(0, 300);
+    EXPECT_NE(what.find("(this directive converts to: {\"type\": \"triangles\""), std::string::npos)
+        << what.substr(0, 300);
+    EXPECT_LT(what.size(), 1000u) << what.substr(0, 300);
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
