@@ -92,7 +92,7 @@ if(PRISME_RGB2SPEC_TABLE)
   set(_rgb2spec_exclude EXCLUDE_FROM_ALL)
 endif()
 add_executable(prisme_rgb2spec_gen ${_rgb2spec_exclude}
-  src/tools/rgb2spec_gen.cpp src/core/error.cpp src/spectral/spectrum_file.cpp
+  src/tools/rgb2spec_gen.cpp src/core/error.cpp src/core/file_text.cpp src/spectral/spectrum_file.cpp
   src/spectral/spectral_curve.cpp src/spectral/spectrum_library.cpp src/spectral/cie.cpp
   src/spectral/colorimetry.cpp src/spectral/rgb_upsampling_fit.cpp)
 target_include_directories(prisme_rgb2spec_gen PRIVATE ${CMAKE_SOURCE_DIR}/src)

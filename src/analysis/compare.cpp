@@ -10,6 +10,7 @@
 #include "analysis/compare_outputs.h"
 #include "analysis/compare_render.h"
 #include "core/error.h"
+#include "core/file_text.h"
 #include "core/input_files.h"
 #include "image/exr_io.h"
 #include "image/resume_data.h"
@@ -22,11 +23,9 @@ namespace prisme::analysis {
 namespace {
 
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read scene '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  FileText file = readFileText(path);
+  if (!file.problem.empty()) throw Error("cannot read scene '" + path + "': " + file.problem);
+  return std::move(file.text);
 }
 
 // Reference halves from the cache, or rendered (and cached).

@@ -266,6 +266,10 @@ MeshFile loadMeshFile(const std::string& path) {
   if (!std::ifstream(path, std::ios::binary))
     throw Error(SourceLocation{path},
                 std::string("cannot open mesh file: ") + std::strerror(errno));
+  // assimp seeks and reads to the end: a device (/dev/zero) or a pipe would never end.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(SourceLocation{path}, "cannot read mesh file: it is not a regular file");
   // assimp logs only through a DefaultLogger someone created; prisme creates none, so its
   // importers stay silent and everything they report reaches the user through GetErrorString.
   Assimp::Importer importer;

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/file_text.h"
 #include "core/suggest.h"
 #include "geometry/obj_syntax.h"
 #include "geometry/polygon_triangulation.h"
@@ -382,13 +383,10 @@ ObjFile parseObjWithMaterials(const std::string& text, const std::vector<MtlLibr
 }
 
 TriangleMesh loadObj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error(SourceLocation{path}, std::string("cannot open OBJ file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(SourceLocation{path}, "cannot read OBJ file");
-  return parseObj(text.str(), path);
+  FileText file = readFileText(path);
+  if (!file.problem.empty())
+    throw Error(SourceLocation{path}, "cannot read OBJ file: " + file.problem);
+  return parseObj(file.text, path);
 }
 
 }  // namespace prisme

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_text.h"
 #include "core/format.h"
 #include "core/input_files.h"
 #include "geometry/obj_loader.h"
@@ -287,13 +288,10 @@ namespace {
 
 std::string readText(const std::string& path, const SourceLocation& at, const std::string& what,
                      const std::string& line) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error(at, "cannot open " + what + " '" + path + "': " + std::strerror(errno), line);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(at, "cannot read " + what + " '" + path + "'", line);
-  return text.str();
+  FileText file = readFileText(path);
+  if (!file.problem.empty())
+    throw Error(at, "cannot read " + what + " '" + path + "': " + file.problem, line);
+  return std::move(file.text);
 }
 
 }  // namespace

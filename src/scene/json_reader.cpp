@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/file_text.h"
 #include "core/suggest.h"
 
 namespace prisme::json {
@@ -46,15 +47,9 @@ std::string range(double min, double max) {
 }  // namespace
 
 std::unique_ptr<Document> Document::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  // A directory opens fine on Linux and reads as empty, which would be a baffling error.
-  if (!in || std::filesystem::is_directory(path, ec))
-    throw Error(SourceLocation{path}, std::string("cannot read file: ") +
-                                          (in ? "it is a directory" : std::strerror(errno)));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(SourceLocation{path}, "cannot read file");
-  return parse(std::move(text), path);
+  FileText file = readFileText(path);
+  if (!file.problem.empty()) throw Error(SourceLocation{path}, "cannot read file: " + file.problem);
+  return parse(std::move(file.text), path);
 }
 
 std::string_view describe(Type type) {

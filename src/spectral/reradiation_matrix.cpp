@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_text.h"
 #include "core/text_fields.h"
 #include "spectral/embedded_data.h"
 
@@ -317,11 +318,10 @@ ReradiationMatrix loadBfc(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw Error("reradiation matrix '" + path + "' is a directory, not a BFC file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open reradiation matrix '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parseBfc(s.str(), path);
+  FileText file = readFileText(path);
+  if (!file.problem.empty())
+    throw Error("cannot read reradiation matrix '" + path + "': " + file.problem);
+  return parseBfc(file.text, path);
 }
 
 namespace {

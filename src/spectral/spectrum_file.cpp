@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_text.h"
 #include "core/text_fields.h"
 
 namespace prisme {
@@ -112,11 +113,10 @@ SpectrumTable parseSpectrumTable(std::string_view text, const std::string& fileN
 }
 
 SpectrumTable loadSpectrumTable(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": error: cannot open spectrum file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseSpectrumTable(buffer.str(), path);
+  FileText file = readFileText(path);
+  if (!file.problem.empty())
+    throw Error(SourceLocation{path}, "cannot read spectrum file: " + file.problem);
+  return parseSpectrumTable(file.text, path);
 }
 
 }  // namespace prisme

@@ -228,6 +228,22 @@ TEST(HostileSemantics, FileNamesTooLongForTheFileSystemAreLocatedErrors) {
   EXPECT_TRUE(contains(e, "not found")) << e.substr(0, 200);
 }
 
+// A device never ends: reading /dev/zero as a spectrum, matrix or OBJ file once filled memory.
+TEST(HostileSemantics, ADeviceNamedAsAFileIsRefusedAtTheName) {
+  for (const std::string& material :
+       {std::string(R"({"type": "lambert", "kd": "/dev/zero"})"),
+        std::string(R"({"type": "fluorescent", "matrix": "/dev/zero"})")}) {
+    std::string e = error(withCamera(R"({"fov": 40})", R"("materials": {"m": )" + material + "}"));
+    EXPECT_TRUE(contains(e, "it is a device, not a file")) << e;
+    EXPECT_TRUE(contains(e, "referenced from")) << e;
+  }
+  std::string e =
+      error(withCamera(R"({"fov": 40})", R"("shapes": [{"type": "obj", "file": "/dev/zero"}])"));
+  EXPECT_TRUE(contains(e, "cannot read OBJ file '/dev/zero': it is a device, not a file") &&
+              contains(e, "referenced from"))
+      << e;
+}
+
 // Light this strong overflows single precision in the first product: every sample turned NaN
 // and the image black. Refused at the value, for each kind of emitter.
 TEST(HostileFloats, EmissionBeyondWhatFloatsHoldIsRefusedAtItsScale) {

@@ -157,7 +157,7 @@ TEST(MeshShapeValue, AMissingMtllibIsAnErrorAtItsLineInTheObj) {
   fs::path dir = tempDir();
   write(dir / "q.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nmtllib gone.mtl\nf 1 2 3\n");
   std::string m = errorOf(scene(R"({"type": "obj", "file": "q.obj"})"), (dir / "s.json").string());
-  EXPECT_NE(m.find("q.obj:4:8: error: cannot open material library"), std::string::npos) << m;
+  EXPECT_NE(m.find("q.obj:4:8: error: cannot read material library"), std::string::npos) << m;
   EXPECT_NE(m.find("referenced from"), std::string::npos) << m;
 }
 

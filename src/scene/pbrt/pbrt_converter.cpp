@@ -4,20 +4,19 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
+#include "core/file_text.h"
+
 namespace prisme::pbrt {
 
 std::shared_ptr<const SourceFile> readPbrtSource(const std::filesystem::path& path,
                                                  const Loc* from) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    std::string message = "cannot read pbrt file '" + path.string() + "'";
+  FileText file = readFileText(path.string());
+  if (!file.problem.empty()) {
+    std::string message = "cannot read pbrt file '" + path.string() + "': " + file.problem;
     if (from) throw from->error(message);
     throw Error(message);
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return std::make_shared<SourceFile>(SourceFile{path.string(), s.str()});
+  return std::make_shared<SourceFile>(SourceFile{path.string(), std::move(file.text)});
 }
 
 Converter::Converter(const ConvertOptions& options, const std::filesystem::path& jsonPath)
