@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "geometry/ply_header.h"
 
 namespace prisme {
 namespace {
@@ -270,6 +271,7 @@ MeshFile loadMeshFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(SourceLocation{path}, "cannot read mesh file: it is not a regular file");
+  if (extension == ".ply") checkPlyHeader(path);
   // assimp logs only through a DefaultLogger someone created; prisme creates none, so its
   // importers stay silent and everything they report reaches the user through GetErrorString.
   Assimp::Importer importer;

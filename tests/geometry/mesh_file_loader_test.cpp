@@ -312,6 +312,30 @@ TEST(MeshFileLoader, BrokenFilesAreErrorsNamingTheFile) {
   EXPECT_NE(m.find(".ply, .gltf, .glb"), std::string::npos) << m;
 }
 
+// assimp reserves what a PLY header declares before reading: a 200-byte file claiming 10^11
+// vertices once filled memory. The header is checked against the file's size first.
+TEST(MeshFileLoader, APlyHeaderDeclaringMoreThanTheFileHoldsIsLocatedAtItsCount) {
+  fs::path dir = tempDir();
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nproperty float "
+      "y\nproperty float z\nend_header\n0 0 0\n";
+  std::string path = write(dir / "huge_count.ply", header);
+  std::string m = errorOf(path);
+  EXPECT_EQ(m.rfind(path + ":3:16: error: element 'vertex' declares 99999999999 entries", 0), 0u)
+      << m;
+  EXPECT_NE(m.find("\n  element vertex 99999999999\n                 ^"), std::string::npos) << m;
+  // Binary: three floats per vertex, so 3 vertices need 36 bytes; 35 are one short, and a
+  // list property's values may be none, so the face needs only its count byte.
+  Poly tri{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}};
+  std::string whole = binaryPly(tri);
+  const size_t body = whole.find("end_header\n") + 11;
+  std::string shortBody = whole.substr(0, body) + whole.substr(body, 35);
+  m = errorOf(write(dir / "short.ply", shortBody));
+  EXPECT_NE(m.find("element 'vertex' declares 3 entries"), std::string::npos) << m;
+  // The whole file loads.
+  EXPECT_EQ(loadMeshFile(write(dir / "whole.ply", whole)).mesh.indices.size(), 1u);
+}
+
 TEST(MeshFileLoader, AssimpPrintsNothingEvenForBrokenFiles) {
   fs::path dir = tempDir();
   Poly bad{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 7}}};
