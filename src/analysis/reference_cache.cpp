@@ -1,11 +1,13 @@
 #include "analysis/reference_cache.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/parse_number.h"
 #include "image/exr_io.h"
 
 namespace prisme::analysis {
@@ -70,7 +72,10 @@ std::optional<CachedReference> loadReference(const std::string& path, const Refe
     CachedReference ref;
     ref.halves.a = fromExr(exr, "A.");
     ref.halves.b = fromExr(exr, "B.");
-    ref.seconds = std::stod(exr.stringAttributes.at("prisme:referenceSeconds"));
+    std::optional<double> seconds =
+        parseWhole<double>(exr.stringAttributes.at("prisme:referenceSeconds"));
+    if (!seconds || !std::isfinite(*seconds) || *seconds < 0.0) return std::nullopt;
+    ref.seconds = *seconds;
     return ref;
   } catch (const std::exception&) {
     return std::nullopt;  // a damaged cache entry is re-rendered, not an error

@@ -1,5 +1,6 @@
 #include "app/merge_command.h"
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "app/output_paths.h"
 #include "core/error.h"
 #include "core/format.h"
+#include "core/parse_number.h"
 #include "image/render_output.h"
 #include "image/render_parts.h"
 
@@ -65,13 +67,13 @@ RenderResult mergedResult(const std::vector<RenderPart>& parts, const FilmSums& 
   for (float nm; wl >> nm;) r.wavelengths.push_back(nm);
   r.spp = r.sppEnd = sums.sppDone;
   r.sppTarget = coverage.sppTarget;
-  r.seed = std::stoull(parts.front().header.seed);
+  r.seed = parseWhole<uint64_t>(parts.front().header.seed).value_or(0);  // checked on reading
   r.sampler = parseSamplerKind(parts.front().header.sampler).value_or(SamplerKind::Sobol);
+  // A part without a valid render time (absent, or a damaged NaN or negative value)
+  // adds none: the sum is a report, not an input.
   for (const RenderPart& p : parts) {
-    try {
-      r.seconds += std::stod(attribute(p.image, "prisme:renderSeconds"));
-    } catch (const std::exception&) {
-    }
+    std::optional<double> s = parseWhole<double>(attribute(p.image, "prisme:renderSeconds"));
+    if (s && std::isfinite(*s) && *s >= 0.0) r.seconds += *s;
   }
   r.stats.nonFiniteSamples = sums.nonFiniteSamples;
   const std::string dropped = attribute(first, "prisme:droppedEffects");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/parse_number.h"
 
 namespace prisme {
 namespace {
@@ -20,13 +21,7 @@ std::string attribute(const ExrImage& image, const std::string& name) {
 }
 
 int intAttribute(const ExrImage& image, const std::string& name, const std::string& path) {
-  const std::string text = attribute(image, name);
-  try {
-    size_t used = 0;
-    int v = std::stoi(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
+  if (std::optional<int> v = parseWhole<int>(attribute(image, name))) return *v;
   throw Error("prisme: error: " + quoted(path) + ": the part attribute " + name +
               " is missing or not a number");
 }
@@ -173,6 +168,8 @@ RenderPart readRenderPart(const std::string& path) {
     throw Error(where + "it holds no per-pixel sums to merge");
   p.header.representation = attribute(p.image, "prisme:representation");
   p.header.seed = attribute(p.image, "prisme:seed");
+  if (!parseWhole<uint64_t>(p.header.seed))
+    throw Error(where + "the part attribute prisme:seed is missing or not a number");
   p.header.sampler = attribute(p.image, "prisme:sampler");
   p.header.sceneDigest = attribute(p.image, "prisme:sceneDigest");
   p.header.sppDone = intAttribute(p.image, "prisme:spp", path);

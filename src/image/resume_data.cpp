@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "core/error.h"
+#include "core/parse_number.h"
 
 namespace prisme {
 namespace {
@@ -53,10 +54,8 @@ std::vector<double> readDoubles(const ExrImage& image, const std::string& name,
 
 int intAttribute(const ExrImage& image, const std::string& name, const std::string& path) {
   auto it = image.stringAttributes.find(name);
-  try {
-    if (it != image.stringAttributes.end()) return std::stoi(it->second);
-  } catch (const std::exception&) {
-  }
+  if (it != image.stringAttributes.end())
+    if (std::optional<int> v = parseWhole<int>(it->second)) return *v;
   throw Error("cannot resume from '" + path + "': the attribute " + name +
               " is missing or not a number");
 }
@@ -119,8 +118,17 @@ FilmSums readResumeData(const ExrImage& image, const std::string& path, ResumeHe
     throw Error("cannot resume from '" + path + "': its sample range " +
                 std::to_string(sums.sppFirst) + " to " + std::to_string(sums.sppDone) +
                 " is not a range");
-  sums.nonFiniteSamples =
-      std::stoull(get("prisme:nonFiniteSamples").empty() ? "0" : get("prisme:nonFiniteSamples"));
+  // Absent from files written before the count was kept: none counted.
+  const std::string nonFinite = get("prisme:nonFiniteSamples");
+  std::optional<std::uint64_t> count =
+      nonFinite.empty() ? std::optional<std::uint64_t>(0) : parseWhole<std::uint64_t>(nonFinite);
+  if (!count)
+    throw Error("cannot resume from '" + path +
+                "': the attribute prisme:nonFiniteSamples is not a number");
+  sums.nonFiniteSamples = *count;
+  if (!parseWhole<std::uint64_t>(header.seed))
+    throw Error("cannot resume from '" + path +
+                "': the attribute prisme:seed is missing or not a number");
   for (int c = 0; c < 3; ++c) {
     std::vector<double> plane = readDoubles(image, std::string(1, "XYZ"[c]), path);
     for (size_t i = 0; i < plane.size(); ++i) sums.xyz[i][c] = plane[i];

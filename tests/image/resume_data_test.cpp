@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/error.h"
 #include "core/input_files.h"
 #include "image/resume_data.h"
 
@@ -62,6 +63,39 @@ TEST_F(SceneDigest, BytesMovedBetweenFilesOrAFileRemovedChangeTheDigest) {
   write("b", "");
   EXPECT_NE(contentDigest({a, b}), contentDigest({a, dir_ / "absent"}));
   EXPECT_EQ(contentDigest({}), "");
+}
+
+// A damaged attribute is named in the error: std::stoull's bare "stoull" once reached users.
+TEST(ResumeData, DamagedCountsAndSeedsAreNamedErrors) {
+  FilmSums sums(2, 2, 0);
+  sums.sppDone = 4;
+  ExrImage image;
+  image.width = image.height = 2;
+  image.stringAttributes["prisme:seed"] = "7";
+  addResumeData(image, sums, 8, "digest");
+  ResumeHeader header;
+  EXPECT_EQ(readResumeData(image, "r.exr", header).sppDone, 4);
+  EXPECT_EQ(header.seed, "7");
+  const std::pair<const char*, const char*> damaged[] = {
+      {"prisme:nonFiniteSamples", "x"},
+      {"prisme:nonFiniteSamples", "99999999999999999999"},
+      {"prisme:nonFiniteSamples", "-1"},
+      {"prisme:seed", "x"},
+      {"prisme:seed", ""},
+      {"prisme:spp", "1e99"},
+      {"prisme:sppTarget", "8 spp"}};
+  for (const auto& [name, value] : damaged) {
+    ExrImage bad = image;
+    bad.stringAttributes[name] = value;
+    try {
+      readResumeData(bad, "r.exr", header);
+      ADD_FAILURE() << name << " = '" << value << "' was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("'r.exr': the attribute ") + name),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(InputFileCollector, CollectsWhatIsRecordedWhileItLivesEvenIfRecordedBefore) {
