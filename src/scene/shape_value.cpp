@@ -4,6 +4,7 @@
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -195,6 +196,11 @@ ShapeDescription parseOne(const json::Value& value, size_t index,
                                         " must be in (0, " + formatNumber(json::kMaxCoordinate) +
                                         "]");
     shape.radius = static_cast<float>(radius);
+    // A radius that rounds to zero or a subnormal in single precision gives Embree no sphere.
+    if (!(shape.radius >= std::numeric_limits<float>::min()))
+      throw value.find("radius")->error("sphere radius " + formatNumber(radius) + " is below " +
+                                        formatNumber(std::numeric_limits<float>::min()) +
+                                        ", the smallest a float holds at full precision");
     if (const json::Value* t = r.optional("tessellation")) {
       SphereTessellation tess = parseTessellation(*t);
       shape.kind = ShapeDescription::Kind::Mesh;
@@ -226,6 +232,10 @@ ShapeDescription parseOne(const json::Value& value, size_t index,
             "use an OBJ mesh for an ellipsoid");
       shape.center = Vec3(m * Vec4(shape.center, 1.0f));
       shape.radius *= s;
+      if (!(shape.radius >= std::numeric_limits<float>::min()))
+        throw t->error("the transform scales the sphere's radius to " + formatNumber(shape.radius) +
+                       ", below " + formatNumber(std::numeric_limits<float>::min()) +
+                       ", the smallest a float holds at full precision");
       shape.sphereFrame = Mat3(m) / s * shape.sphereFrame;
     } else {
       try {

@@ -244,6 +244,13 @@ TEST(HostileSemantics, ADeviceNamedAsAFileIsRefusedAtTheName) {
       << e;
 }
 
+TEST(HostileFloats, ASphereRadiusBelowWhatAFloatHoldsIsLocatedAtTheRadius) {
+  std::string e = error(withCamera(
+      R"({"fov": 40})", R"("shapes": [{"type": "sphere", "radius": 1e-300, "material": "m"}])"));
+  EXPECT_TRUE(contains(e, "inline.json:1:65: error: sphere radius 1e-300 is below 1.17549e-38"))
+      << e;
+}
+
 // Light this strong overflows single precision in the first product: every sample turned NaN
 // and the image black. Refused at the value, for each kind of emitter.
 TEST(HostileFloats, EmissionBeyondWhatFloatsHoldIsRefusedAtItsScale) {
