@@ -132,11 +132,25 @@ void checkSbatchText(const std::string& option, const std::string& value, bool p
   }
 }
 
+// A path the script quotes for the shell: quoting keeps spaces and quotes, but a line break
+// would end a comment line or, on a line of its own equal to a here-document's delimiter,
+// the job script it is in, and what followed would run on the submit host.
+void checkScriptPath(const std::string& option, const std::string& value) {
+  for (char c : value)
+    if (std::iscntrl(static_cast<unsigned char>(c)))
+      throw Error("prisme: error: " + option + " '" + value +
+                  "': the job scripts cannot hold a path with a line break or another control "
+                  "character");
+}
+
 void run(const SlurmOptions& o) {
   // Everything that would fail on the cluster fails here, before anything is submitted.
   if (!fs::path(o.output).has_extension() ||
       imageKind(o.output, "-o", {ImageKind::Exr}) != ImageKind::Exr)
     throw Error("prisme: error: -o '" + o.output + "': the merged image is an EXR");
+  checkScriptPath("-o", o.output);
+  checkScriptPath("the scene", o.scene);
+  checkScriptPath("--prisme", o.prisme);
   checkOutputFile(o.output, "-o", {o.scene});
   checkSbatchText(o.partsDir.empty() ? "the parts directory (-o NAME.exr.parts)" : "--parts-dir",
                   absolute(o.partsDir.empty() ? o.output + ".parts" : o.partsDir), true,

@@ -647,7 +647,12 @@ TEST_F(Cli, SlurmScriptQuotesEveryPathAndRefusesWhatTheTasksWouldRefuse) {
            {"--spectral -r rgb", "--spectral needs a full:STEP representation"},
            {"--shards 3", "image has 2 tiles of 16x16, so 1 tasks would have nothing to render"},
            {"--parts-dir '" + (dir_ / "two words").string() + "'", "a #SBATCH line cannot hold"},
-           {"--partition 'a b'", "--partition 'a b': a #SBATCH line cannot hold"}}) {
+           {"--partition 'a b'", "--partition 'a b': a #SBATCH line cannot hold"},
+           // A line of its own equal to the here-document's delimiter would end the job
+           // script, and what followed it would run on the submit host.
+           {"--prisme '/x\nPRISME_SHARDS\necho INJECTED'",
+            "--prisme '/x\nPRISME_SHARDS\necho INJECTED': the job scripts cannot hold a path with "
+            "a line break"}}) {
     CommandResult r = runPrisme("slurm-script " + scene + " " + args + " -o " + out);
     EXPECT_NE(r.exitCode, 0) << args;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
