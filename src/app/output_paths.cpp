@@ -1,6 +1,7 @@
 #include "app/output_paths.h"
 
 #include <unistd.h>
+#include <climits>
 
 #include <algorithm>
 #include <cctype>
@@ -84,6 +85,18 @@ void checkOutputDirectory(const std::string& dir, std::string_view option) {
     fail(existing == fs::path(dir) ? "it exists and is not a directory"
                                    : "'" + existing.string() + "' is not a directory");
   }
+  // A name too long for the file system would fail only when the first file is written,
+  // after the render.
+  const long nameMax = ::pathconf(existing.c_str(), _PC_NAME_MAX);
+  for (const fs::path& part : fs::path(dir))
+    if (part.string().size() > static_cast<std::size_t>(nameMax > 0 ? nameMax : 255))
+      fail("the name '" + part.string().substr(0, 16) + "...' is " +
+           std::to_string(part.string().size()) + " bytes long, more than the " +
+           std::to_string(nameMax > 0 ? nameMax : 255) + " its file system allows");
+  if (fs::absolute(dir, ec).string().size() + 64 >= PATH_MAX)
+    fail("the path is " + std::to_string(fs::absolute(dir, ec).string().size()) +
+         " bytes long, too close to the system's limit of " + std::to_string(PATH_MAX - 1) +
+         " for the files made in it");
   // access() also reports a read-only file system (EROFS).
   if (::access(existing.c_str(), W_OK | X_OK) != 0) {
     const int err = errno;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -85,6 +86,15 @@ Target resolve(const fs::path& finalPath) {
     why += fs::exists(dir, ec) ? "' is not a directory" : "' does not exist";
     fail(finalPath, why);
   }
+  // Refused here, before a render, not when the finished file is renamed into place.
+  const long nameMax = ::pathconf(dir.empty() ? "." : dir.c_str(), _PC_NAME_MAX);
+  const std::size_t name = t.path.filename().string().size();
+  if (name > static_cast<std::size_t>(nameMax > 0 ? nameMax : 255))
+    fail(finalPath, "the file name is " + std::to_string(name) + " bytes long, more than the " +
+                        std::to_string(nameMax > 0 ? nameMax : 255) + " its file system allows");
+  if (t.path.string().size() >= PATH_MAX)
+    fail(finalPath, "the path is " + std::to_string(t.path.string().size()) +
+                        " bytes long; the system's limit is " + std::to_string(PATH_MAX - 1));
   return t;
 }
 

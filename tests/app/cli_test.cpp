@@ -367,6 +367,27 @@ TEST_F(Cli, CompareRefusesAFileAsOutputDirectoryBeforeRendering) {
   EXPECT_NE(r.output.find("it exists and is not a directory"), std::string::npos) << r.output;
 }
 
+// Names too long for the file system once failed only when the first file was written, after
+// the render (the EXR's rename, the reference cache's directory).
+TEST_F(Cli, OutputNamesTooLongForTheFileSystemAreRefusedBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  const std::string longName = (dir_ / std::string(300, 'b')).string();
+  for (const std::string& args :
+       {"render " + scene + " -q -o " + longName + ".exr",
+        "render " + scene + " -q -o " + (dir_ / "ok.exr").string() + " --png " + longName + ".png",
+        "compare " + scene + " -q -r rgb -o " + (dir_ / "cmp").string() + " --cache-dir " +
+            longName}) {
+    CommandResult r = runPrisme(args);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("bytes long, more than the 255 its file system allows"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("rendering"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "ok.exr"));
+  EXPECT_FALSE(fs::exists(dir_ / "cmp"));
+}
+
 TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
   fs::create_directories(dir_ / "a");
   fs::create_directories(dir_ / "b");

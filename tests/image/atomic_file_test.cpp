@@ -120,6 +120,17 @@ TEST_F(AtomicFile, LongestLegalNameWorksBecauseTheTemporaryNameIsShort) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
+// A name too long for the file system once failed only at the rename, after the render.
+TEST_F(AtomicFile, ANameLongerThanTheFileSystemAllowsIsRefusedUpFront) {
+  const fs::path target = dir_ / (std::string(252, 'n') + ".exr");  // 256 bytes
+  EXPECT_NE(errorOf(target).find("': the file name is 256 bytes long, more than the 255 its file "
+                                 "system allows"),
+            std::string::npos)
+      << errorOf(target);
+  EXPECT_THROW(AtomicOutput{target}, Error);
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
 TEST_F(AtomicFile, TemporaryNamesAreUnpredictable) {
   AtomicOutput a(dir_ / "x.exr"), b(dir_ / "x.exr");
   // Nothing of the final name or the process id is in them.
