@@ -137,6 +137,7 @@ SceneComparison compareScene(const CompareOptions& o, const std::string& scenePa
     c.referenceImage = refHalves.mean();
   }
   c.whiteGiven = o.whiteY.has_value();
+  c.whiteFallback = !c.whiteGiven && whiteLuminanceFallsBack(c.referenceImage);
   c.whiteY = o.whiteY ? *o.whiteY : whiteLuminance(c.referenceImage);
   c.white = chooseWhite(o.whitePoint, &scene);
   Vec3d white = labWhite(c.whiteY, c.white.xyz);

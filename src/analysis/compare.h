@@ -77,7 +77,8 @@ struct SceneComparison {
   uint64_t seed = 0;
   double whiteY = 1.0;
   bool whiteGiven = false;
-  LabWhite white;  // chromaticity of the Lab white
+  bool whiteFallback = false;  // the reference is black at the percentile: Y = 1
+  LabWhite white;              // chromaticity of the Lab white
   std::optional<double> timeBudget;
   ReferenceInfo reference;
   XyzImage referenceImage;

@@ -18,11 +18,23 @@ double percentile(std::vector<float> values, double p) {
   return values[k];
 }
 
-double whiteLuminance(const XyzImage& reference, double p) {
+namespace {
+
+double percentileY(const XyzImage& reference, double p) {
   std::vector<float> y(reference.size());
   for (size_t i = 0; i < y.size(); ++i) y[i] = static_cast<float>(reference.pixels[i].y);
-  double w = percentile(std::move(y), p);
-  return w > 0.0 && std::isfinite(w) ? w : 1.0;
+  return percentile(std::move(y), p);
+}
+
+}  // namespace
+
+bool whiteLuminanceFallsBack(const XyzImage& reference, double p) {
+  const double w = percentileY(reference, p);
+  return !(w > 0.0 && std::isfinite(w));
+}
+
+double whiteLuminance(const XyzImage& reference, double p) {
+  return whiteLuminanceFallsBack(reference, p) ? 1.0 : percentileY(reference, p);
 }
 
 Vec3d labWhite(double whiteY) {

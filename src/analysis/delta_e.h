@@ -14,8 +14,13 @@ namespace prisme::analysis {
 inline constexpr double kWhitePercentile = 0.99;
 
 // Y of the perfect white for Lab: the given percentile of the image's Y (nearest rank);
-// falls back to 1 for an image that is black at that rank.
+// falls back to 1 for an image that is black (or negative) at that rank.
 double whiteLuminance(const XyzImage& reference, double percentile = kWhitePercentile);
+// Whether whiteLuminance falls back to 1 for this image.
+bool whiteLuminanceFallsBack(const XyzImage& reference, double percentile = kWhitePercentile);
+// How a report names where the white's luminance came from.
+inline constexpr const char* kWhiteFallbackSource =
+    "the default, as the reference's 99th percentile of Y is not positive";
 // The D65 white point with luminance whiteY.
 Vec3d labWhite(double whiteY);
 // The white of chromaticity `unitWhite` (XYZ with Y = 1) with luminance whiteY.

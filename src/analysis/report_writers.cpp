@@ -43,7 +43,9 @@ std::string whiteName(const SceneComparison& c) {
 }
 
 std::string whiteSource(const SceneComparison& c) {
-  return c.whiteGiven ? "given with --white" : "99th percentile of the reference's Y";
+  return c.whiteGiven      ? "given with --white"
+         : c.whiteFallback ? kWhiteFallbackSource
+                           : "99th percentile of the reference's Y";
 }
 
 }  // namespace

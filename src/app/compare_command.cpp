@@ -117,7 +117,7 @@ void addCompareCommand(CLI::App& app) {
       ->check(intRange(1, 65536));
   cmd->add_option("--white", c.whiteY,
                   "luminance Y of the Lab white (default: 99th percentile of the reference's Y)")
-      ->check(positiveNumber());
+      ->check(numberRange(1e-12, 1e12));
   cmd->add_option("--white-point", c.whitePoint,
                   "chromaticity of the Lab white: scene (the scene's illuminant; D65 if it has "
                   "none or several), or a spectrum name: d65, a, f11, e, d50, ...")

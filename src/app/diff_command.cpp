@@ -36,7 +36,10 @@ void run(const Options& o) {
   std::cout << "dE2000 of " << o.test << " against " << o.reference << " (" << map.width << "x"
             << map.height << "; Lab white " << displayName(white) << " (" << white.source
             << ") at Y = " << formatSignificant(whiteY, 4)
-            << (o.whiteY ? ", given" : ", 99th percentile of the reference's Y") << ")\n";
+            << (o.whiteY                       ? ", given"
+                : whiteLuminanceFallsBack(ref) ? std::string(", ") + kWhiteFallbackSource
+                                               : ", 99th percentile of the reference's Y")
+            << ")\n";
   std::cout << "mean " << fixed(s.mean, 4) << "  p95 " << fixed(s.p95, 4) << "  max "
             << fixed(s.max, 4) << "  rms " << fixed(s.rms, 4) << "\n";
   if (!o.heatmap.empty()) {
@@ -61,7 +64,7 @@ void addDiffCommand(CLI::App& app) {
   cmd->add_option("--heatmap", o->heatmap, "write a dE2000 heat map PNG");
   cmd->add_option("--white", o->whiteY,
                   "luminance Y of the Lab white (default: 99th percentile of the reference's Y)")
-      ->check(positiveNumber());
+      ->check(numberRange(1e-12, 1e12));
   cmd->add_option("--white-point", o->whitePoint,
                   "chromaticity of the Lab white: scene (the illuminant of the scene the "
                   "reference names in prisme:scene; else D65), or a spectrum: d65, a, f11, ...")

@@ -72,6 +72,13 @@ TEST(WhiteLuminance, IsThe99thPercentileOfY) {
   // 200 pixels: Y = 0.01 .. 2.00; nearest rank 198 -> 1.98.
   EXPECT_NEAR(whiteLuminance(img), 1.98, 1e-6);    // Y is ranked in float
   EXPECT_EQ(whiteLuminance(XyzImage(3, 3)), 1.0);  // black: fall back to 1
+  // Reports name the fallback as such, not as the percentile it is not.
+  EXPECT_FALSE(whiteLuminanceFallsBack(img));
+  EXPECT_TRUE(whiteLuminanceFallsBack(XyzImage(3, 3)));
+  XyzImage negative(2, 2);
+  for (Vec3d& p : negative.pixels) p = Vec3d(0.0, -1.0, 0.0);
+  EXPECT_TRUE(whiteLuminanceFallsBack(negative));
+  EXPECT_EQ(whiteLuminance(negative), 1.0);
   Vec3d w = labWhite(2.0);
   EXPECT_NEAR(w.y, 2.0, 1e-12);
   EXPECT_NEAR(w.x / w.y, color::kWhiteD65.x, 1e-12);
