@@ -77,8 +77,11 @@ void addCompareCommand(CLI::App& app) {
   cmd->add_option("scenes", c.scenes, "scene files: prisme JSON, or pbrt-v4 (.pbrt)")
       ->required()
       ->check(CLI::ExistingFile);
+  // One argument per occurrence (split at commas, and -r may be repeated): an unbounded
+  // list would take the scene files after it as representations.
   cmd->add_option("-r,--repr", c.representations, "representations, comma-separated")
       ->delimiter(',')
+      ->allow_extra_args(false)
       ->check(representationName())
       ->capture_default_str();
   CLI::Option* referenceRepr =
@@ -112,6 +115,7 @@ void addCompareCommand(CLI::App& app) {
                   "samplers, comma-separated: each representation is rendered with each "
                   "(sobol, independent; default: the scene's)")
       ->delimiter(',')
+      ->allow_extra_args(false)
       ->check(CLI::IsMember({"sobol", "independent"}));
   cmd->add_option("--width", c.width, "render width in pixels, keeping the aspect ratio")
       ->check(intRange(1, 65536));

@@ -388,6 +388,19 @@ TEST_F(Cli, OutputNamesTooLongForTheFileSystemAreRefusedBeforeRendering) {
   EXPECT_FALSE(fs::exists(dir_ / "cmp"));
 }
 
+// -r and --sampler take one comma-separated argument per occurrence: an unbounded list once
+// took the scene after it for a representation ("unknown representation 'tiny.json'").
+TEST_F(Cli, CompareListOptionsBeforeTheSceneLeaveTheSceneAlone) {
+  std::string scene = write("tiny.json", kTinyScene);
+  const fs::path out = dir_ / "cmp";
+  CommandResult r = runPrisme("compare -r rgb,meyer -r hero:4 --sampler sobol " + scene +
+                              " -q --no-cache --spp 2 --reference-spp 2 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string table = read((out / "table.csv").string());
+  for (const char* repr : {"rgb", "meyer", "hero:4"})
+    EXPECT_NE(table.find(std::string("\n") + repr + ","), std::string::npos) << repr << table;
+}
+
 TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
   fs::create_directories(dir_ / "a");
   fs::create_directories(dir_ / "b");
