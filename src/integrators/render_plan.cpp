@@ -6,6 +6,7 @@
 #include "core/format.h"
 #include "integrators/integrator_registry.h"
 #include "scene/scene_description.h"
+#include "spectral/curve_checks.h"
 #include "spectral/representation_dispatch.h"
 
 namespace prisme {
@@ -67,8 +68,14 @@ std::string gouraudWarning(const SceneDescription& scene, const std::string& int
 }
 
 std::string darknessWarning(const SceneDescription& scene, const std::string& integrator) {
-  // A light whose spectrum is zero everywhere ("scale": 0) gives none.
-  const auto emits = [](const CurvePtr& c) { return c && c->maxValue() > 0.0; };
+  // A light whose spectrum is zero at every wavelength prisme renders gives none: "scale": 0,
+  // a blackbody at 1e-300 K, a Gaussian centred far outside 300-830 nm.
+  const auto emits = [](const CurvePtr& c) {
+    if (!c || !(c->maxValue() > 0.0)) return false;
+    for (double nm : checkWavelengths(*c))
+      if (c->eval(nm) > 0.0) return true;
+    return false;
+  };
   for (const LightDescription& l : scene.lights)
     if (emits(l.spectrum)) return {};
   for (const ShapeDescription& s : scene.shapes)

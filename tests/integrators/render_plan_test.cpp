@@ -281,6 +281,14 @@ TEST(RenderPlan, ASceneWithNothingThatGivesLightIsWarnedBlack) {
                       R"([{"type": "point", "position": [0, 5, 0], "intensity": 10, "scale": 0}])"),
                 "path"),
             "");
+  // So are lights whose spectrum is zero at every wavelength prisme renders.
+  for (const char* intensity : {R"({"blackbody": 1e-300})", R"({"gaussian": [1e300, 10]})"})
+    EXPECT_NE(darknessWarning(scene(m, kSphere,
+                                    std::string(R"([{"type": "point", "position": [0, 5, 0], )") +
+                                        R"("intensity": )" + intensity + "}]"),
+                              "path"),
+              "")
+        << intensity;
   EXPECT_EQ(darknessWarning(scene(m, kSphere, kPointLight), "path"), "");
   const char* glowing = R"([{"type": "sphere", "radius": 1, "material": "m",
                              "emission": {"spectrum": 1}}])";
