@@ -75,12 +75,13 @@ void checkReferenceExr(const std::string& path, const std::string& scenePath) {
     return it == exr.stringAttributes.end() ? std::string() : it->second;
   };
   const std::string where = "prisme: error: --reference-exr '" + path + "': ";
+  // A shard's part is resumable too, but is finished by merging, not by --resume.
+  if (!attribute("prisme:part").empty())
+    throw Error(where + "it is one part of a sharded render; combine the parts with prisme merge");
   if (attribute("prisme:resumable") == "yes")
     throw Error(where + "it is a partial render (" + attribute("prisme:spp") + " of " +
                 attribute("prisme:sppTarget") +
                 " spp); finish it with prisme render --resume first");
-  if (!attribute("prisme:part").empty())
-    throw Error(where + "it is one part of a sharded render; combine the parts with prisme merge");
   const std::string stored = attribute("prisme:scene");
   std::error_code ec;
   if (!stored.empty() && fs::is_regular_file(stored, ec) &&

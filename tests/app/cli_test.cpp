@@ -401,6 +401,22 @@ TEST_F(Cli, CompareListOptionsBeforeTheSceneLeaveTheSceneAlone) {
     EXPECT_NE(table.find(std::string("\n") + repr + ","), std::string::npos) << repr << table;
 }
 
+// A shard's part carries resume sums too, but --resume refuses parts: the advice is merge.
+TEST_F(Cli, CompareRefusesAShardPartAsReferenceWithTheAdviceToMerge) {
+  std::string scene = write("tiny.json", kTinyScene);
+  const std::string part = (dir_ / "part.exr").string();
+  CommandResult shard =
+      runPrisme("render " + scene + " -q --shard 0/2 --shard-by samples -o " + part);
+  ASSERT_EQ(shard.exitCode, 0) << shard.output;
+  CommandResult r = runPrisme("compare " + scene + " -q --no-cache -r rgb --reference-exr " + part +
+                              " -o " + (dir_ / "cmp").string());
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("it is one part of a sharded render; combine the parts with prisme "
+                          "merge"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
   fs::create_directories(dir_ / "a");
   fs::create_directories(dir_ / "b");

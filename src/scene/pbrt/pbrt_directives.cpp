@@ -209,7 +209,7 @@ void Converter::directive(const Token& word, Tokenizer& tokens, int depth) {
     if (!p.is_absolute()) p = std::filesystem::path(at.file->path).parent_path() / p;
     recordInputFile(p);
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(p, ec))
+    if (!std::filesystem::exists(p, ec))
       throw fileLoc.error(d + " file '" + name + "' not found (resolved to " +
                           p.lexically_normal().string() + ")");
     parse(readPbrtSource(p, &fileLoc), depth + 1);

@@ -2,6 +2,7 @@
 // the triangle winding that gives prisme's emitters the side pbrt-v4's emit on.
 #include <cmath>
 
+#include "core/format.h"
 #include "scene/pbrt/pbrt_converter.h"
 
 namespace prisme::pbrt {
@@ -45,7 +46,11 @@ std::vector<int> indexList(const ParamList& params, const char* name, size_t cor
                        std::to_string(p->numbers.size()));
   for (double x : p->numbers) {
     if (x < 0 || x >= static_cast<double>(vertices))
-      throw p->loc.error("vertex index " + std::to_string(static_cast<long long>(x)) +
+      // Converting a double beyond long long's range is undefined: such a one is printed
+      // as the double it is.
+      throw p->loc.error("vertex index " +
+                         (std::abs(x) < 1e15 ? std::to_string(static_cast<long long>(x))
+                                             : formatNumber(x)) +
                          " is out of range: there are " + std::to_string(vertices) + " vertices");
     idx.push_back(static_cast<int>(x));
   }

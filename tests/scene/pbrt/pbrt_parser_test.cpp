@@ -87,6 +87,25 @@ TEST(PbrtParser, MissingIncludeFileIsLocatedAtItsName) {
       << e;
 }
 
+// A device exists but never ends: refused with the reason, at the name.
+TEST(PbrtParser, AnIncludedDeviceIsRefusedAtItsName) {
+  std::string e = errorOf("WorldBegin\nInclude \"/dev/zero\"\n");
+  EXPECT_NE(e.find("test.pbrt:2:9: error: cannot read pbrt file '/dev/zero': it is a device, "
+                   "not a file"),
+            std::string::npos)
+      << e;
+}
+
+// An index beyond long long's range is printed as the number it is (converting it to an
+// integer type was undefined and printed -9223372036854775808).
+TEST(PbrtParser, AHugeVertexIndexIsReportedAsWritten) {
+  std::string e = errorOf(std::string(kCamera) +
+                          "Shape \"trianglemesh\" \"integer indices\" [0 1 99999999999999999999] "
+                          "\"point3 P\" [0 0 0 1 0 0 0 1 0]\n");
+  EXPECT_NE(e.find("vertex index 1e+20 is out of range: there are 3 vertices"), std::string::npos)
+      << e;
+}
+
 TEST(PbrtParser, IncludeResolvesAgainstTheIncludingFile) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("prisme_pbrt_include_" + std::to_string(getpid()));
