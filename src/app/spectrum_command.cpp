@@ -79,6 +79,20 @@ std::string ratio(double v) {
   return s.str();
 }
 
+// Three coordinates to five decimals, or as numbers where that would take more than a
+// column (a file of values near 1e30 must not print thirty digits).
+std::string triple(const Vec3d& v) {
+  std::ostringstream s;
+  for (int i = 0; i < 3; ++i) {
+    if (i) s << ' ';
+    if (std::abs(v[i]) < 1e6)
+      s << std::fixed << std::setprecision(5) << v[i];
+    else
+      s << formatNumber(v[i]);
+  }
+  return s.str();
+}
+
 // A bispectral matrix: what cleaning changed, then energy and quantum yield per excitation.
 void printReradiation(const ReradiationMatrix& m) {
   const ReradiationCleaning& c = m.cleaning();
@@ -192,13 +206,13 @@ void run(const SpectrumOptions& o) {
   std::cout << "representation " << spec.name() << "\n";
   // Relative colorimetry (CIE 15): the white's Y is 1, so the light's absolute level, which a
   // render does show, is not here.
-  std::cout << "XYZ           " << xyz.x << " " << xyz.y << " " << xyz.z
+  std::cout << "XYZ           " << triple(xyz)
             << "  (relative: " << (emitter ? "the emitter's own" : "the illuminant's")
             << " Y = 1)\n";
-  std::cout << "xyY           " << xyy.x << " " << xyy.y << " " << xyy.Y << "\n";
-  std::cout << "CIELAB        " << lab.x << " " << lab.y << " " << lab.z
+  std::cout << "xyY           " << triple(Vec3d(xyy.x, xyy.y, xyy.Y)) << "\n";
+  std::cout << "CIELAB        " << triple(lab)
             << "  (white: " << (emitter ? "itself" : "the illuminant") << ")\n";
-  std::cout << "linear sRGB   " << rgb.x << " " << rgb.y << " " << rgb.z
+  std::cout << "linear sRGB   " << triple(rgb)
             << "  (Rec.709 primaries, D65 white, no adaptation)\n";
   std::cout << "sRGB 8-bit    " << static_cast<int>(std::lround(encoded.x * 255)) << " "
             << static_cast<int>(std::lround(encoded.y * 255)) << " "

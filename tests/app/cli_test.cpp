@@ -613,6 +613,17 @@ TEST_F(Cli, SpectrumRefusesABfcMatrixThatCreatesEnergyAsASceneWould) {
   EXPECT_NE(render.output.find("times the energy it receives"), std::string::npos) << render.output;
 }
 
+// Values a column cannot hold are printed as numbers, not as thirty digits.
+TEST_F(Cli, SpectrumOfHugeValuesPrintsShortNumbers) {
+  CommandResult r = runPrisme("spectrum " + write("huge.spd", "400 1e30\n500 1e30\n"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("XYZ           9.50466e+29 1e+30 1.08896e+30"), std::string::npos)
+      << r.output;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("warning") == std::string::npos) EXPECT_LT(line.size(), 120u) << line;
+}
+
 // A name longer than the file system allows is an unknown spectrum, not an uncaught
 // filesystem_error.
 TEST_F(Cli, SpectrumNameTooLongForAFileIsAnUnknownSpectrum) {
