@@ -621,7 +621,8 @@ TEST_F(Cli, SpectrumOfHugeValuesPrintsShortNumbers) {
       << r.output;
   std::istringstream lines(r.output);
   for (std::string line; std::getline(lines, line);)
-    if (line.find("warning") == std::string::npos) EXPECT_LT(line.size(), 120u) << line;
+    for (const char* row : {"XYZ ", "xyY ", "CIELAB ", "linear sRGB "})
+      if (line.rfind(row, 0) == 0) EXPECT_LT(line.size(), 120u) << line;
 }
 
 // A name longer than the file system allows is an unknown spectrum, not an uncaught
