@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/compare.h"
+#include "analysis/lab_white.h"
 #include "app/cli_support.h"
 #include "app/output_paths.h"
 #include "spectral/representation_dispatch.h"
@@ -46,6 +47,8 @@ void run(Options& o) {
       if (o.compare.samplers[i] == o.compare.samplers[j])
         throw Error("prisme: error: --sampler lists " + o.compare.samplers[i] + " twice");
   if (o.compare.referenceExr.empty()) RepresentationSpec::parse(o.compare.reference);
+  // A white point named by spectrum, checked now rather than after the reference's render.
+  if (o.compare.whitePoint != "scene") analysis::chooseWhite(o.compare.whitePoint, nullptr);
   if (o.sharedCache) o.compare.cacheDir = sharedCacheDir();
   // Output problems too: the renders take minutes.
   checkOutputDirectory(o.compare.outputDir, "-o");

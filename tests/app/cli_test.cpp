@@ -417,6 +417,17 @@ TEST_F(Cli, CompareRefusesAShardPartAsReferenceWithTheAdviceToMerge) {
       << r.output;
 }
 
+TEST_F(Cli, CompareRefusesAnUnknownWhitePointBeforeRendering) {
+  std::string scene = write("tiny.json", kTinyScene);
+  CommandResult r =
+      runPrisme("compare " + scene + " -r rgb --white-point zero -o " + (dir_ / "cmp").string());
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("--white-point: no spectrum named 'zero'"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("reference"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "cmp"));
+}
+
 TEST_F(Cli, CompareRefusesTwoScenesThatWouldShareADirectory) {
   fs::create_directories(dir_ / "a");
   fs::create_directories(dir_ / "b");
