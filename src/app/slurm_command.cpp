@@ -155,6 +155,9 @@ void run(const SlurmOptions& o) {
   checkSbatchText(o.partsDir.empty() ? "the parts directory (-o NAME.exr.parts)" : "--parts-dir",
                   absolute(o.partsDir.empty() ? o.output + ".parts" : o.partsDir), true,
                   "; choose a --parts-dir without them");
+  checkOutputDirectory(
+      absolute(o.partsDir.empty() ? o.output + ".parts" : o.partsDir),
+      o.partsDir.empty() ? "the parts directory (-o NAME.exr.parts)" : "--parts-dir");
   checkSbatchText("--partition", o.partition, false);
   checkSbatchText("--time", o.timeLimit, false);
   // Each task renders the scene file itself (a .pbrt is converted on the task); it is read

@@ -721,6 +721,7 @@ TEST_F(Cli, SlurmScriptQuotesEveryPathAndRefusesWhatTheTasksWouldRefuse) {
            {"--shards 3", "image has 2 tiles of 16x16, so 1 tasks would have nothing to render"},
            {"--parts-dir '" + (dir_ / "two words").string() + "'", "a #SBATCH line cannot hold"},
            {"--partition 'a b'", "--partition 'a b': a #SBATCH line cannot hold"},
+           {"--parts-dir /dev/null", "--parts-dir '/dev/null': it exists and is not a directory"},
            // A line of its own equal to the here-document's delimiter would end the job
            // script, and what followed it would run on the submit host.
            {"--prisme '/x\nPRISME_SHARDS\necho INJECTED'",
