@@ -1,6 +1,8 @@
 #include "scene/pbrt/json_out.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 
 namespace prisme::pbrt {
 namespace {
@@ -45,6 +47,15 @@ const JsonOut* JsonOut::find(const std::string& key) const {
   for (const auto& [k, v] : members())
     if (k == key) return &v;
   return nullptr;
+}
+
+bool JsonOut::hasNonFinite() const {
+  if (const double* x = std::get_if<double>(&data_)) return !std::isfinite(*x);
+  if (const Array* a = std::get_if<Array>(&data_))
+    return std::any_of(a->begin(), a->end(), [](const JsonOut& v) { return v.hasNonFinite(); });
+  if (const Object* o = std::get_if<Object>(&data_))
+    return std::any_of(o->begin(), o->end(), [](const auto& m) { return m.second.hasNonFinite(); });
+  return false;
 }
 
 void JsonOut::write(std::string& out, int depth) const {

@@ -34,6 +34,9 @@ class JsonOut {
   const Array& items() const { return std::get<Array>(data_); }
   const Object& members() const { return std::get<Object>(data_); }
 
+  // Whether a number anywhere in it is infinite or NaN (JSON has no such numbers).
+  bool hasNonFinite() const;
+
   // Sets (or replaces) a member of an object.
   JsonOut& set(const std::string& key, JsonOut value);
   const JsonOut* find(const std::string& key) const;

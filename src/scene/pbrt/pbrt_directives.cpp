@@ -82,7 +82,16 @@ void Converter::directive(const Token& word, Tokenizer& tokens, int depth) {
     std::string type = string(tokens, word, what);
     return std::make_pair(type, parseParams(tokens));
   };
-  auto concat = [&](const Mat4d& m) { gs_.ctm = gs_.ctm * m; };
+  // Finite numbers can still multiply past a double's range (1e308 on a diagonal, twice):
+  // refused at the directive that overflows, not as an "inf" in the converted document.
+  auto concat = [&](const Mat4d& m) {
+    const Mat4d product = gs_.ctm * m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!std::isfinite(product[c][r]))
+          throw at.error(d + " takes the current transformation beyond a double's range");
+    gs_.ctm = product;
+  };
   // Rendering options belong before WorldBegin (pbrt-v4 refuses them after it); read there,
   // a Film would reset what an earlier one set.
   if (worldBegun_ && (d == "Film" || d == "Sampler" || d == "Integrator" || d == "PixelFilter"))
@@ -105,10 +114,8 @@ void Converter::directive(const Token& word, Tokenizer& tokens, int depth) {
     // 16 numbers, column by column: the translation is the 13th to 15th.
     std::vector<double> v = numbers(tokens, word, 16);
     Mat4d m = glm::make_mat4(v.data());
-    if (d == "Transform")
-      gs_.ctm = m;
-    else
-      concat(m);
+    if (d == "Transform") gs_.ctm = Mat4d(1.0);
+    concat(m);
   } else if (d == "Identity") {
     gs_.ctm = Mat4d(1.0);
   } else if (d == "CoordinateSystem") {

@@ -68,6 +68,10 @@ void Converter::light(const std::string& type, const ParamList& params, const Lo
   if (!(scale >= 0.0 && std::isfinite(scale))) throw at.error(what + ": scale must be >= 0");
   if (scale != 1.0) l.set("scale", scale);
   reportUnused(params, what);
+  if (l.hasNonFinite())
+    throw at.error(what +
+                   " transformed goes beyond a double's range (its transformation "
+                   "scales or moves it too far)");
   l.setComment(at.where());
   lights_.push(l);
 }
@@ -132,6 +136,10 @@ void Converter::infinite(const ParamList& params, const Loc& at, const std::stri
   if (!(scale >= 0.0 && std::isfinite(scale))) throw at.error(what + ": scale must be >= 0");
   if (scale != 1.0) l.set("scale", scale);
   reportUnused(params, what);
+  if (l.hasNonFinite())
+    throw at.error(what +
+                   " transformed goes beyond a double's range (its transformation "
+                   "scales or moves it too far)");
   l.setComment(at.where());
   lights_.push(l);
 }

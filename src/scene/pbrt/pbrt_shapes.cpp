@@ -48,10 +48,10 @@ std::vector<int> indexList(const ParamList& params, const char* name, size_t cor
     if (x < 0 || x >= static_cast<double>(vertices))
       // Converting a double beyond long long's range is undefined: such a one is printed
       // as the double it is.
-      throw p->loc.error("vertex index " +
-                         (std::abs(x) < 1e15 ? std::to_string(static_cast<long long>(x))
-                                             : formatNumber(x)) +
-                         " is out of range: there are " + std::to_string(vertices) + " vertices");
+      throw p->loc.error(
+          "vertex index " +
+          (std::abs(x) < 1e15 ? std::to_string(static_cast<long long>(x)) : formatNumber(x)) +
+          " is out of range: there are " + std::to_string(vertices) + " vertices");
     idx.push_back(static_cast<int>(x));
   }
   return idx;
@@ -206,6 +206,12 @@ void Converter::shape(ShapeRecord r, const Mat4d& instance) {
   if (!materialName.empty()) out.set("material", materialName);
   if (emits) out.set("emission", s.areaLight->emission);
   reportUnused(params, what);
+  // Finite parameters under a finite transformation can still give an infinite radius or
+  // position (a scale of 1e308 applied to a radius of 10).
+  if (out.hasNonFinite())
+    throw r.loc.error(what +
+                      " transformed goes beyond a double's range (its transformation "
+                      "scales or moves it too far)");
   out.setComment(r.loc.where());
   shapes_.push(out);
 }

@@ -106,6 +106,25 @@ TEST(PbrtParser, AHugeVertexIndexIsReportedAsWritten) {
       << e;
 }
 
+// Finite numbers that multiply past a double's range are refused where they do, not turned
+// into an "inf" the converted document cannot hold.
+TEST(PbrtParser, TransformationsBeyondADoublesRangeAreLocated) {
+  const std::string huge = "ConcatTransform [1e308 0 0 0 0 1e308 0 0 0 0 1e308 0 0 0 0 1]\n";
+  std::string e = errorOf(std::string(kCamera) + huge + "Scale 10 10 10\nShape \"sphere\"\n");
+  EXPECT_NE(e.find("test.pbrt:6:1: error: Scale takes the current transformation beyond a "
+                   "double's range"),
+            std::string::npos)
+      << e;
+  e = errorOf(std::string(kCamera) + huge + "Shape \"sphere\" \"float radius\" 10\n");
+  EXPECT_NE(e.find("test.pbrt:6:1: error: Shape \"sphere\" transformed goes beyond a double's "
+                   "range"),
+            std::string::npos)
+      << e;
+  e = errorOf(std::string(kCamera) + huge +
+              "LightSource \"point\" \"point3 from\" [10 0 0] \"rgb I\" [1 1 1]\n");
+  EXPECT_NE(e.find("transformed goes beyond a double's range"), std::string::npos) << e;
+}
+
 TEST(PbrtParser, IncludeResolvesAgainstTheIncludingFile) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("prisme_pbrt_include_" + std::to_string(getpid()));
