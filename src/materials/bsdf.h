@@ -75,6 +75,12 @@ class Bsdf {
           components_[i].model);
       lobes_ |= componentLobes_[i];
     }
+    // The integrator leaves a transmissive BSDF's frame as the geometry has it (glass must
+    // know inside from outside), so a one-sided component mixed with one (a Lambert or
+    // mirror layer over glass) would see the back side as black: it is mirrored through
+    // the tangent plane there instead, as the integrator does for a one-sided BSDF alone.
+    for (int i = 0; i < count_; ++i)
+      mirrorsBackSide_[i] = isTwoSided() && !(componentLobes_[i] & kLobeTransmission);
   }
   // Appends another BSDF's components scaled by `weight` (mixes).
   void addAll(const Bsdf& other, float weight) {
@@ -124,7 +130,8 @@ class Bsdf {
       std::visit(
           [&](const auto& m) {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
-              f += m.evalCos(wo, wi) * weights_[i];
+              f += (mirrored(i, wo) ? m.evalCos(flipZ(wo), flipZ(wi)) : m.evalCos(wo, wi)) *
+                   weights_[i];
           },
           components_[i].model);
     return f;
@@ -141,7 +148,8 @@ class Bsdf {
         std::visit(
             [&](const auto& m) {
               if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
-                p += m.pdf(wo, wi) * (weights_[i] / total);
+                p += (mirrored(i, wo) ? m.pdf(flipZ(wo), flipZ(wi)) : m.pdf(wo, wi)) *
+                     (weights_[i] / total);
             },
             components_[i].model);
     return p;
@@ -157,8 +165,12 @@ class Bsdf {
       std::visit(
           [&](const auto& m) {
             if constexpr (requires { m.deltaLobes(wo, out); }) {
-              int added = m.deltaLobes(wo, out + n);
-              for (int j = n; j < n + added; ++j) out[j].weight *= weights_[i];
+              const bool flip = mirrored(i, wo);
+              int added = m.deltaLobes(flip ? flipZ(wo) : wo, out + n);
+              for (int j = n; j < n + added; ++j) {
+                out[j].weight *= weights_[i];
+                if (flip) out[j].wi = flipZ(out[j].wi);
+              }
               n += added;
             }
           },
@@ -194,12 +206,27 @@ class Bsdf {
   }
 
  private:
+  bool mirrored(int i, const Vec3& wo) const { return mirrorsBackSide_[i] && wo.z < 0.0f; }
+  static Vec3 flipZ(Vec3 v) {
+    v.z = -v.z;
+    return v;
+  }
+
   std::optional<BsdfSample<N>> sampleOne(int i, const Vec3& wo, float uLobe, Vec2 u) const {
     return std::visit(
         [&](const auto& m) -> std::optional<BsdfSample<N>> {
           if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
             return std::nullopt;
           } else {
+            if (mirrored(i, wo)) {
+              // One-sided models have no eta ratio: only the direction is mirrored back.
+              auto s = m.sample(flipZ(wo), uLobe, u);
+              if (s) {
+                s->wi = flipZ(s->wi);
+                if (weights_[i] != 1.0f) s->weight *= weights_[i];
+              }
+              return s;
+            }
             auto s = m.sample(wo, uLobe, u);
             if (s) {
               if (weights_[i] != 1.0f) s->weight *= weights_[i];
@@ -226,6 +253,7 @@ class Bsdf {
   std::array<Slot, kMaxComponents> components_;
   std::array<float, kMaxComponents> weights_{};
   std::array<uint32_t, kMaxComponents> componentLobes_{};  // set by updateLobes()
+  std::array<bool, kMaxComponents> mirrorsBackSide_{};     // likewise
   int count_ = 0;
   uint32_t lobes_ = kLobeNone;
 };

@@ -5,6 +5,7 @@
 
 #include "integrator_test_scenes.h"
 #include "integrators/render.h"
+#include "scene/scene_loader.h"
 #include "spectral/dispersion.h"
 
 namespace prisme {
@@ -183,6 +184,54 @@ TEST(MaterialFurnace, NoMaterialBrightensAUniformEnvironmentInAnyRepresentation)
         EXPECT_GE(mean, 0.98 - 5.0 * stderror)
             << c.name << " in " << repr << " darkens the furnace: mean Y " << mean;
       }
+    }
+}
+
+// A mix of a one-sided model with a transmissive one (a Lambert or mirror layer over glass):
+// the integrator keeps a transmissive BSDF's frame as the geometry has it, so the one-sided
+// part once saw every back-side hit as black. Lossless parts keep the furnace at exactly 1,
+// inside the sphere and on a quad seen from behind.
+TEST(MaterialFurnace, MixesOfGlassWithOneSidedModelsNeitherDarkenNorBrighten) {
+  const std::string sphere = R"({"type": "sphere", "radius": 1, "material": "m"})";
+  // Seen from behind: the camera is at z = -4, the quad faces +z.
+  const std::string backQuad =
+      R"({"type": "quad", "vertices": [[-5, -5, 0], [5, -5, 0], [5, 5, 0], [-5, 5, 0]],
+          "material": "m"})";
+  // The quad is a single interface: seen from behind, the camera is on the glass side, where
+  // transmitted radiance is eta^2 = 2.25 times brighter; the glass's share is kept small.
+  struct Mix {
+    std::string materials, shape;
+    const char* weight;
+  };
+  const Mix mixes[] = {
+      {R"("a": {"type": "mirror"}, "b": {"type": "dielectric", "eta": 1.5})", sphere, "0.5"},
+      {R"("a": {"type": "lambert", "kd": 1}, "b": {"type": "dielectric", "eta": 1.5})", sphere,
+       "0.5"},
+      {R"("a": {"type": "lambert", "kd": 1}, "b": {"type": "dielectric", "eta": 1.5})", backQuad,
+       "0.99"}};
+  for (const Mix& mix : mixes)
+    for (const char* repr : {"rgb", "hero:4"}) {
+      const std::string text = R"({"camera": {"position": [0, 0, -4], "look_at": [0, 0, 0],
+          "fov": 30, "resolution": [16, 16]}, "render": {"spp": 32, "max_depth": 64},
+          "materials": {)" + mix.materials +
+                               R"(, "m": {"type": "mix", "materials": ["a", "b"], "weight": )" +
+                               mix.weight + R"(}},
+          "shapes": [)" + mix.shape +
+                               R"(], "lights": [{"type": "environment", "radiance": 1}]})";
+      SceneDescription s = parseScene(text, "mix_furnace.json");
+      RenderOptions o;
+      o.representation = repr;
+      RenderResult r = render(s, o);
+      EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << mix.materials << " " << repr;
+      double sum = 0.0, lowest = 1e9;
+      for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+          sum += r.film.xyz(x, y).y;
+          lowest = std::min(lowest, r.film.xyz(x, y).y);
+        }
+      // Before, the sphere's mean was 0.83 and the quad's 0.002.
+      EXPECT_NEAR(sum / 256.0, 1.0, 0.02) << mix.materials << " " << mix.shape << " " << repr;
+      EXPECT_GT(lowest, 0.8) << mix.materials << " " << mix.shape << " " << repr;
     }
 }
 
