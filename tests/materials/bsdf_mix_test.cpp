@@ -5,6 +5,7 @@
 // nested mixes, in Bsdf::addAll and in Material.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include "core/error.h"
@@ -184,6 +185,42 @@ TEST(BsdfMixAlbedo, EstimatorMatchesTheAnalyticAlbedoOfLambertPlusDeltaMixes) {
   }
   // Lambert with a mirror, with gold, with glass, and the scaled-down Lambert + mirror.
   EXPECT_EQ(checked, 4);
+}
+
+// A transmissive mix keeps the geometry's frame (the integrator must not turn glass), so its
+// one-sided components see the viewer below the surface: they are mirrored through the
+// tangent plane there. From below, the Lambert of "0.3 glass + 0.7 lambert" is the same
+// Lambert: evalCos and pdf are those above at the mirrored directions, its samples stay on
+// the viewer's side, and its part of the estimator is 0.7 kd (it was 0: black from behind).
+TEST(BsdfMixAlbedo, OneSidedPartsOfATransmissiveMixSeeTheBackSideMirrored) {
+  const auto cases = testcases::mixCases();
+  const auto it = std::find_if(cases.begin(), cases.end(), [](const MixCase& m) {
+    return m.name == "0.3 dielectric eta=1.5 + 0.7 lambert";
+  });
+  ASSERT_NE(it, cases.end());
+  const MixCase& mix = *it;
+  const auto flip = [](Vec3 v) { return Vec3(v.x, v.y, -v.z); };
+  for (float cosTheta : {0.9f, 0.3f}) {
+    const Vec3 wo = testcases::incident(cosTheta), below = flip(wo);
+    Rng rng(31, 32);
+    Estimate lambert;
+    for (int i = 0; i < kEstimatorSamples; ++i) {
+      auto s = mix.bsdf.sample(below, rng.nextFloat(), {rng.nextFloat(), rng.nextFloat()});
+      if (!s || s->isDelta()) {
+        lambert.addZero();
+        continue;
+      }
+      ASSERT_LT(s->wi.z, 0.0f) << "a mirrored Lambert sample left the viewer's side";
+      EXPECT_EQ(mix.bsdf.pdf(below, s->wi), mix.bsdf.pdf(wo, flip(s->wi)));
+      const Spec f = mix.bsdf.evalCos(below, s->wi), up = mix.bsdf.evalCos(wo, flip(s->wi));
+      for (int c = 0; c < kN; ++c) EXPECT_EQ(f[c], up[c]);
+      lambert.add(s->weight);
+    }
+    const Spec kd = *mix.parts[1].analyticNonDeltaAlbedo;
+    for (int c = 0; c < kN; ++c)
+      EXPECT_NEAR(lambert.mean(c), 0.7 * kd[c], kSigmas * lambert.standardError(c) + 1e-6)
+          << "cos θo = " << cosTheta << ", channel " << c;
+  }
 }
 
 TEST_P(BsdfMixSampling, PdfAndEvalCosAreTheWeightedSumsOfTheComponents) {
