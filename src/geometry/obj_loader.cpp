@@ -298,8 +298,8 @@ TriangleMesh buildMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyob
     if (int n = objNormal[v]; n >= 0) {
       Vec3 given(attrib.normals[3 * size_t(n)], attrib.normals[3 * size_t(n) + 1],
                  attrib.normals[3 * size_t(n) + 2]);
-      if (isFinite(given) && glm::dot(given, given) > 1e-20f) {
-        mesh.normals[v] = glm::normalize(given);
+      if (usableNormal(given)) {
+        mesh.normals[v] = normalisedInDouble(given);
         continue;
       }
       ++mesh.report.replacedNormals;

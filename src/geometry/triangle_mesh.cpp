@@ -29,17 +29,21 @@ double angleBetween(const Vec3d& u, const Vec3d& v) {
   return std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v));
 }
 
-bool usableNormal(const Vec3& n) {
-  float len2 = glm::dot(n, n);
-  return isFinite(n) && len2 > 1e-20f;
-}
-
 void countStatus(NormalStatus s, MeshReport& r) {
   if (s == NormalStatus::Cancelled) ++r.cancelledNormals;
   if (s == NormalStatus::Isolated) ++r.isolatedVertices;
 }
 
 }  // namespace
+
+bool usableNormal(const Vec3& n) {
+  const Vec3d d(n);
+  return isFinite(n) && glm::dot(d, d) > 0.0;
+}
+
+Vec3 normalisedInDouble(const Vec3& n) {
+  return Vec3(glm::normalize(Vec3d(n)));
+}
 
 WeightedNormals angleWeightedNormals(const std::vector<Vec3>& positions,
                                      const std::vector<glm::uvec3>& indices) {
@@ -145,7 +149,7 @@ void transformMesh(TriangleMesh& mesh, const Mat4& m) {
   for (Vec3& n : mesh.normals) {
     Vec3 t = normalMatrix * n;
     // Invalid input normals are left for repairNormals() to count and replace.
-    if (usableNormal(t)) n = glm::normalize(t);
+    if (usableNormal(t)) n = normalisedInDouble(t);
   }
   if (det < 0.0f)
     for (glm::uvec3& t : mesh.indices) std::swap(t.y, t.z);
@@ -175,7 +179,7 @@ MeshReport repairNormals(TriangleMesh& mesh) {
   for (size_t v = 0; v < mesh.normals.size(); ++v) {
     Vec3& n = mesh.normals[v];
     if (usableNormal(n)) {
-      n = glm::normalize(n);  // tolerate unnormalised input silently: it is not an error
+      n = normalisedInDouble(n);  // unnormalised input is tolerated silently: not an error
       continue;
     }
     n = computed.normals[v];

@@ -90,6 +90,12 @@ MeshReport computeVertexNormals(TriangleMesh& mesh, VertexNormalWeighting weight
 // (all of them when mesh.normals is empty); returns what it found and replaced.
 MeshReport repairNormals(TriangleMesh& mesh);
 
+// Whether a given vertex normal has a direction: finite and of any non-zero length, the
+// length taken in double, where neither 1e-30 nor 1e30 squared leaves the range (as for a
+// scene's own normals). Such a normal is normalised in double too.
+bool usableNormal(const Vec3& n);
+Vec3 normalisedInDouble(const Vec3& n);
+
 size_t countDegenerateTriangles(const TriangleMesh& mesh);
 
 }  // namespace prisme

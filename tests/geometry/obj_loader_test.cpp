@@ -95,6 +95,21 @@ TEST_F(ObjLoader, PerCornerNormalsAreDeIndexedAndNaNNormalsReplaced) {
   }
 }
 
+// Any finite non-zero length has a direction: 1e-30 squared underflowed a float and such a
+// normal was counted as zero-length and replaced; 1e30 squared overflowed.
+TEST_F(ObjLoader, NormalsOfTinyOrHugeLengthAreNormalisedNotReplaced) {
+  TriangleMesh m = loadObj(write("tiny_normals.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                 "vn 0 0 1e-30\nvn 0 1e-30 1e-30\nvn 0 0 1e30\n"
+                                 "f 1//1 2//2 3//3\n"));
+  EXPECT_EQ(m.report.replacedNormals, 0u) << m.report.summary();
+  ASSERT_EQ(m.normals.size(), 3u);
+  EXPECT_NEAR(m.normals[0].z, 1.0f, 1e-6f);
+  EXPECT_NEAR(m.normals[1].y, std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(m.normals[1].z, std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(m.normals[2].z, 1.0f, 1e-6f);
+}
+
 TEST_F(ObjLoader, OutOfRangeFaceIndexNamesFileLineAndIndex) {
   std::string text = kCube;
   text.insert(text.find("f 1 4 3 2"), "f 1 2 9\n");  // line 10
