@@ -48,7 +48,7 @@ bool signOk(double x, IndexSign sign) {
 // A tiny index is the mirror case: 1e-20 squares to nothing and its inverse square
 // overflows, and 1e-300 is 0 as a float (an eta that passed as positive).
 // A conductor's Fresnel term squares n² - k² and takes 4 n² k² (fresnel.cpp): an index whose
-// fourth power, times 4, overflows (above ~9.6e9) made NaN samples and a black object.
+// fourth power, times 4, overflows (above ~3.04e9) made NaN samples and a black object.
 bool indexFitsFloat(double x) {
   if (x == 0.0) return true;  // k = 0; a zero eta is refused as non-positive
   const float f = static_cast<float>(x);
